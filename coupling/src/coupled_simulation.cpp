@@ -2,6 +2,8 @@
 
 #include "nwt/bem/error.h"
 
+#include <string>
+
 namespace nwt::coupling {
 
 CoupledSimulation::CoupledSimulation(const SimTK::MultibodySystem& system, const SimTK::State& initial, double dt,
@@ -22,6 +24,40 @@ void CoupledSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd&
   for (int i = 0; i < Yd.size(); ++i) ydot(i) = Yd[i];
   lastEvalTime_ = t;
   lastEvalY_ = y;
+}
+
+SteppingState CoupledSimulation::getSteppingState() const {
+  SteppingState s;
+  s.t = getTime();
+  s.steps = steps_;
+  s.evaluations = stepper_.evaluations();
+  s.y = y_;
+  if (stepper_.hasCurrent())
+    for (int k = 0; k < stepper_.historySize(); ++k) s.history.push_back(stepper_.history(k));
+  return s;
+}
+
+void CoupledSimulation::setSteppingState(const SteppingState& s) {
+  if (s.y.size() != y_.size()) {
+    throw InputError("restart", "the checkpoint's state has " + std::to_string(s.y.size()) +
+                                    " entries, this system has " + std::to_string(y_.size()));
+  }
+  if (s.history.size() > 4) {
+    throw InputError("restart", "the checkpoint's integrator history has " + std::to_string(s.history.size()) +
+                                    " entries (at most 4)");
+  }
+  for (const auto& h : s.history)
+    if (h.size() != y_.size()) throw InputError("restart", "the checkpoint's integrator history has the wrong size");
+  y_ = s.y;
+  steps_ = s.steps;
+  state_.setTime(s.t);
+  SimTK::Vector& Y = state_.updY();
+  for (int i = 0; i < y_.size(); ++i) Y[i] = y_(i);
+  lastEvalTime_ = NAN;
+  stepper_.reset();
+  if (!s.history.empty()) stepper_.setHistory(s.history);
+  stepper_.setEvaluations(static_cast<int>(s.evaluations));
+  system_.realize(state_, SimTK::Stage::Position);
 }
 
 void CoupledSimulation::realizeCurrent() {

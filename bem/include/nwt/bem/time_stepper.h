@@ -36,6 +36,8 @@ class TimeStepper {
   /// Forgets the history (after a change of state outside the integrator).
   void reset() { have_ = false; nhist_ = 0; }
   int evaluations() const { return evals_; }
+  /// Restores the evaluation count (restarts).
+  void setEvaluations(int n) { evals_ = n; }
   Integrator method() const { return method_; }
   double dt() const { return dt_; }
 

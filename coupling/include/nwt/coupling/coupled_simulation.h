@@ -8,10 +8,22 @@
 #include <Simbody.h>
 
 #include <functional>
+#include <vector>
 
 #include "nwt/bem/time_stepper.h"
 
 namespace nwt::coupling {
+
+/// Everything that determines the rest of a coupled run, for checkpoints: restoring
+/// it with setSteppingState() and stepping on gives bit-for-bit the same states as
+/// the uninterrupted run.
+struct SteppingState {
+  double t = 0.0;                        ///< time [s]
+  long steps = 0;                        ///< steps taken so far
+  long evaluations = 0;                  ///< model evaluations so far
+  Eigen::VectorXd y;                     ///< Simbody's Y = [q; u; z] (z: the fluid)
+  std::vector<Eigen::VectorXd> history;  ///< integrator history, newest first (opaque; empty after RK4)
+};
 
 class CoupledSimulation {
  public:
@@ -30,6 +42,12 @@ class CoupledSimulation {
   int getNumEvaluations() const { return stepper_.evaluations(); }
   const bem::TimeStepper& stepper() const { return stepper_; }
   bem::TimeStepper& updStepper() { return stepper_; }
+
+  /// The state of the stepping (time, Y, history) for a checkpoint.
+  SteppingState getSteppingState() const;
+  /// Restores a state from getSteppingState() of a simulation of the same system and
+  /// options. Throws InputError when the sizes of Y or of the history do not match.
+  void setSteppingState(const SteppingState& s);
 
   /// One step of dt. Throws RunError from the tank (the state stays at the last good step).
   void step();
