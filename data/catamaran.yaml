@@ -23,7 +23,8 @@ mesh:
 time:
   dt: 0.01             # s (the seed's step)
   end: 20.0            # s
-  integrator: rk4      # ABM4 is unstable for the 40 Hz beam mode at this step (w dt = 2.5)
+  integrator: abm4     # 2 BEM solves a step (the seed's scheme)
+  structure_substeps: 4  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 2.5, beyond ABM4's limit
 gauges:
   - {name: g2, x: 2.0}   # between the flap and the hulls
   - {name: g3, x: 3.0}

@@ -24,7 +24,7 @@ mesh:
 time:
   dt: 0.01             # s (the seed's step)
   end: 20.0            # s
-  integrator: rk4      # ABM4 is unstable for the 40 Hz beam mode at this step (w dt = 2.5)
+  integrator: abm4     # 2 BEM solves a step (the seed's scheme); the welded beam has no fast modes
 gauges:
   - {name: g2, x: 2.0}   # between the flap and the hulls
   - {name: g3, x: 3.0}

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.3;
   o.time.dt = 0.01;
-  o.time.integrator = bem::Integrator::RK4;
+  o.time.integrator = bem::Integrator::ABM4;
+  o.time.structure_substeps = 4;  // RK4 sub-steps of the beam (its 40 Hz mode) per ABM4 step
   const auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
   const bem::Tank tank(o, {section, section});
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
     const SimTK::Mat33 R = b.getBodyRotation(s);
     return std::atan2(R(1, 0), R(0, 0));
   };
-  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator);
+  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
   sim.runTo(tEnd, [&](const SimTK::State& s) {
     std::vector<double> brow{s.getTime()}, jrow{s.getTime()};
     const Eigen::VectorXd& F = force.getLastAppliedLoads();  // F0 - Ma a at each hull [N/m, N m/m]

@@ -149,7 +149,8 @@ class CoupledRunner : public Runner {
     hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
     force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, hulls_);
     SimTK::State s = system_.realizeTopology();
-    sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator);
+    sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator, *force_,
+                                                         o.time.structure_substeps);
     E0_ = system_.calcEnergy(sim_->getState());
   }
   void step() override { sim_->step(); }

@@ -59,6 +59,7 @@ const std::vector<KeyInfo> kKeys = {
     {"time.end", "s", ""},
     {"time.integrator", "", "rk4 | abm4"},
     {"time.dphidt", "", "bvp | backward_difference"},
+    {"time.structure_substeps", "", "integer >= 1; > 1 needs abm4"},
     {"initial.type", "", "still | standing_wave | solitary_wave"},
     {"initial.amplitude", "m", ""},
     {"initial.mode", "-", ""},
@@ -459,6 +460,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["time"]["end"] = scalar(o.time.end);
   r["time"]["integrator"] = nameOf(kIntegrators, o.time.integrator);
   r["time"]["dphidt"] = nameOf(kDphiDt, o.time.dphidt);
+  r["time"]["structure_substeps"] = o.time.structure_substeps;
   r["initial"]["type"] = nameOf(kInitial, o.initial.type);
   r["initial"]["amplitude"] = scalar(o.initial.amplitude);
   r["initial"]["mode"] = o.initial.mode;
@@ -573,6 +575,11 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   o.time.dt = dt.v;
   o.time.integrator = r.choice(time, "time.integrator", kIntegrators, bem::Integrator::RK4);
   o.time.dphidt = r.choice(time, "time.dphidt", kDphiDt, bem::DphiDtMethod::BoundaryValueProblem);
+  const Num sub = r.integer(time, "time.structure_substeps", 1);
+  r.check(sub.v >= 1, sub, "must be an integer >= 1");
+  r.check(sub.v == 1 || o.time.integrator == bem::Integrator::ABM4, sub,
+          "needs time.integrator: abm4 (RK4 steps the structure with the fluid)");
+  o.time.structure_substeps = int(sub.v);
 
   auto& ini = o.initial;
   ini.type = r.choice(init, "initial.type", kInitial, bem::InitialSurface::Still);

@@ -1,6 +1,8 @@
 #include "nwt/bem/bem_solver.h"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "nwt/bem/error.h"
 #include "nwt/bem/quadrature.h"
@@ -8,7 +10,7 @@
 namespace nwt::bem {
 namespace {
 constexpr double kInv2Pi = 0.15915494309189533577;
-constexpr int kFarOrder = 4;      // Gauss points on well-separated elements
+constexpr int kFarOrder = 4;      // Gauss points on well-separated elements (the row pass assumes 4)
 constexpr int kNearOrder = 8;     // on sub-intervals of near-singular elements
 constexpr int kSingOrder = 10;    // on elements holding the collocation point
 constexpr double kFarRatio = 4.0; // distance / chord above which kFarOrder is used
@@ -21,12 +23,31 @@ double segmentDistance(const Eigen::Vector2d& x, const Eigen::Vector2d& a, const
 
 using RowMat = BemSolver::RowMatrix;
 
-// Gauss data of the far-field rule on one element, computed once per assembly.
-struct FarData {
-  double px[kFarOrder], py[kFarOrder];  // positions
-  double nx[kFarOrder], ny[kFarOrder];  // n |dp/ds| w h
-  double wj[kFarOrder];                 // |dp/ds| w h
-  double N[kFarOrder][4];
+// Gauss points of one rule on one element, computed once per assembly and reused by
+// every collocation row: positions, n |dp/ds| w h (for dG/dn), |dp/ds| w h (for G)
+// and the basis values of the element's interpolation nodes.
+struct PointSet {
+  std::vector<double> px, py, nx, ny, wj;
+  std::vector<std::array<double, 4>> N;
+  void add(const BoundaryMesh::Point& P, double wh) {
+    px.push_back(P.p.x());
+    py.push_back(P.p.y());
+    nx.push_back(P.dp.y() * wh);
+    ny.push_back(-P.dp.x() * wh);
+    wj.push_back(P.dp.norm() * wh);
+    N.push_back({P.N[0], P.N[1], P.N[2], P.N[3]});
+  }
+};
+
+// Regular rules of one element: the whole element with kNearOrder points, and its
+// two halves with kNearOrder points each (the first level of the adaptive rule).
+struct NearRules {
+  PointSet whole, halves[2];
+};
+
+// The singular rule at either end: the points of the log product rule.
+struct SingularRule {
+  BoundaryMesh::Point P[kSingOrder];
 };
 
 struct Accumulator {
@@ -35,6 +56,21 @@ struct Accumulator {
   RowMat& H;
   int row;
   const Eigen::Vector2d& x;
+
+  void add(int e, const PointSet& ps) {
+    const auto& E = mesh.element(e);
+    const int n = static_cast<int>(ps.px.size());
+    for (int g = 0; g < n; ++g) {
+      const double rx = ps.px[g] - x.x(), ry = ps.py[g] - x.y();
+      const double r2 = rx * rx + ry * ry;
+      const double gk = -0.5 * kInv2Pi * std::log(r2) * ps.wj[g];
+      const double hk = -kInv2Pi * (rx * ps.nx[g] + ry * ps.ny[g]) / r2;
+      for (int a = 0; a < E.np; ++a) {
+        G(row, E.first + a) += ps.N[g][a] * gk;
+        H(row, mesh.location(E.first + a)) += ps.N[g][a] * hk;
+      }
+    }
+  }
 
   // Regular Gauss over [sa, sb] of element e.
   void regular(int e, double sa, double sb, int order) {
@@ -55,6 +91,7 @@ struct Accumulator {
     }
   }
 
+  // Subdivides [sa, sb] until each piece is farther than 1.5 times its chord from x.
   void adaptive(int e, double sa, double sb, int depth) {
     const Eigen::Vector2d pa = mesh.evalElement(e, sa).p, pb = mesh.evalElement(e, sb).p;
     const double len = (pb - pa).norm();
@@ -67,32 +104,29 @@ struct Accumulator {
     adaptive(e, sm, sb, depth + 1);
   }
 
-  void far(int e, const FarData& f) {
+  // The adaptive rule with its first two levels precomputed (same points, same result).
+  void near(int e, const NearRules& r, const Eigen::Vector2d* ends) {
     const auto& E = mesh.element(e);
-    double* grow = &G(row, 0);
-    double* hrow = &H(row, 0);
-    for (int g = 0; g < kFarOrder; ++g) {
-      const double rx = f.px[g] - x.x(), ry = f.py[g] - x.y();
-      const double r2 = rx * rx + ry * ry;
-      const double gk = -0.5 * kInv2Pi * std::log(r2) * f.wj[g];
-      const double hk = -kInv2Pi * (rx * f.nx[g] + ry * f.ny[g]) / r2;
-      for (int a = 0; a < E.np; ++a) {
-        grow[E.first + a] += f.N[g][a] * gk;
-        hrow[mesh.location(E.first + a)] += f.N[g][a] * hk;
-      }
+    if (segmentDistance(x, ends[0], ends[2]) > 1.5 * (ends[2] - ends[0]).norm()) {
+      add(e, r.whole);
+      return;
+    }
+    const double sm = 0.5 * (E.s0 + E.s1);
+    for (int k = 0; k < 2; ++k) {
+      if (segmentDistance(x, ends[k], ends[k + 1]) > 1.5 * (ends[k + 1] - ends[k]).norm()) add(e, r.halves[k]);
+      else adaptive(e, k == 0 ? E.s0 : sm, k == 0 ? sm : E.s1, 1);
     }
   }
 
   // The collocation point is the element end at s0 (atStart) or s1.
-  void singular(int e, bool atStart) {
+  void singular(int e, bool atStart, const SingularRule& rule) {
     const auto& E = mesh.element(e);
     const QuadratureRule& q = gaussLegendre(kSingOrder);
     const std::vector<double>& wl = logWeights(kSingOrder);
     const double h = E.s1 - E.s0, lnh = std::log(h);
     for (int g = 0; g < kSingOrder; ++g) {
       const double sigma = q.x[g];
-      const double s = atStart ? E.s0 + sigma * h : E.s1 - sigma * h;
-      const auto P = mesh.evalElement(e, s);
+      const auto& P = rule.P[g];
       const Eigen::Vector2d r = P.p - x;
       const double r2 = r.squaredNorm(), J = P.dp.norm();
       // ln r = ln sigma + ln h + ln(r / (sigma h))
@@ -114,36 +148,99 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
   G_.setZero(nl, nn);
   Hloc_.setZero(nl, nl);
   const int ne = mesh.numElements();
-  std::vector<FarData> far(ne);
-  const QuadratureRule& q = gaussLegendre(kFarOrder);
-  for (int e = 0; e < ne; ++e) {
-    const auto& E = mesh.element(e);
-    const double h = E.s1 - E.s0;
-    for (int g = 0; g < kFarOrder; ++g) {
-      const auto P = mesh.evalElement(e, E.s0 + q.x[g] * h);
-      const double wh = q.w[g] * h;
-      far[e].px[g] = P.p.x();
-      far[e].py[g] = P.p.y();
-      far[e].nx[g] = P.dp.y() * wh;
-      far[e].ny[g] = -P.dp.x() * wh;
-      far[e].wj[g] = P.dp.norm() * wh;
-      for (int a = 0; a < 4; ++a) far[e].N[g][a] = P.N[a];
+  const int nf = kFarOrder * ne;
+
+  // Per element, once: the far rule (structure of arrays over all elements, for the
+  // vectorised row pass), the near rules, the singular rules at both ends, and the
+  // element's end and mid points (for the distance tests).
+  Eigen::ArrayXd fpx(nf), fpy(nf), fnx(nf), fny(nf), fwj(nf);
+  std::vector<Eigen::Matrix4d> fN(ne);  // fN[e](a, g) = N_a at far point g
+  std::vector<NearRules> nearRules(ne);
+  std::vector<SingularRule> sing0(ne), sing1(ne);
+  std::vector<std::array<Eigen::Vector2d, 3>> ends(ne);  // p(s0), p(sm), p(s1)
+  Eigen::ArrayXd midx(ne), midy(ne), reach2(ne);
+  std::vector<std::array<int, 4>> locs(ne);
+  {
+    const QuadratureRule& qf = gaussLegendre(kFarOrder);
+    const QuadratureRule& qn = gaussLegendre(kNearOrder);
+    const QuadratureRule& qs = gaussLegendre(kSingOrder);
+    for (int e = 0; e < ne; ++e) {
+      const auto& E = mesh.element(e);
+      const double h = E.s1 - E.s0, sm = 0.5 * (E.s0 + E.s1);
+      fN[e].setZero();
+      for (int g = 0; g < kFarOrder; ++g) {
+        const auto P = mesh.evalElement(e, E.s0 + qf.x[g] * h);
+        const double wh = qf.w[g] * h;
+        const int i = kFarOrder * e + g;
+        fpx[i] = P.p.x();
+        fpy[i] = P.p.y();
+        fnx[i] = P.dp.y() * wh;
+        fny[i] = -P.dp.x() * wh;
+        fwj[i] = P.dp.norm() * wh;
+        for (int a = 0; a < 4; ++a) fN[e](a, g) = P.N[a];
+      }
+      for (int g = 0; g < kNearOrder; ++g) {
+        nearRules[e].whole.add(mesh.evalElement(e, E.s0 + qn.x[g] * h), qn.w[g] * h);
+        nearRules[e].halves[0].add(mesh.evalElement(e, E.s0 + qn.x[g] * (sm - E.s0)), qn.w[g] * (sm - E.s0));
+        nearRules[e].halves[1].add(mesh.evalElement(e, sm + qn.x[g] * (E.s1 - sm)), qn.w[g] * (E.s1 - sm));
+      }
+      for (int g = 0; g < kSingOrder; ++g) {
+        sing0[e].P[g] = mesh.evalElement(e, E.s0 + qs.x[g] * h);
+        sing1[e].P[g] = mesh.evalElement(e, E.s1 - qs.x[g] * h);
+      }
+      ends[e] = {mesh.evalElement(e, E.s0).p, mesh.evalElement(e, sm).p, mesh.evalElement(e, E.s1).p};
+      const Eigen::Vector2d a = mesh.position(E.node0), b = mesh.position(E.node0 + 1);
+      midx[e] = 0.5 * (a.x() + b.x());
+      midy[e] = 0.5 * (a.y() + b.y());
+      // Beyond this distance from the chord's midpoint the chord is surely farther than
+      // kFarRatio chords (segment distance >= midpoint distance - chord / 2).
+      reach2[e] = std::pow((kFarRatio + 0.5) * E.chord * (1.0 + 1e-12), 2);
+      for (int a2 = 0; a2 < 4; ++a2) locs[e][a2] = a2 < E.np ? mesh.location(E.first + a2) : -1;
     }
   }
+
+  Eigen::ArrayXd rx(nf), ry(nf), r2(nf), gk(nf), hk(nf), d2(ne);
+  std::vector<int> special;
   for (int L = 0; L < nl; ++L) {
     const Eigen::Vector2d x = mesh.locationPosition(L);
     Accumulator acc{mesh, G_, Hloc_, L, x};
-    for (int e = 0; e < mesh.numElements(); ++e) {
+    // Far rule on every element, vectorised; the elements that need another rule are
+    // zeroed before the scatter and done one by one below.
+    rx = fpx - x.x();
+    ry = fpy - x.y();
+    r2 = rx * rx + ry * ry;
+    gk = (-0.5 * kInv2Pi) * r2.log() * fwj;
+    hk = (-kInv2Pi) * (rx * fnx + ry * fny) / r2;
+    d2 = (midx - x.x()).square() + (midy - x.y()).square();
+    special.clear();
+    for (int e = 0; e < ne; ++e) {
+      if (d2[e] > reach2[e]) continue;
       const auto& E = mesh.element(e);
-      if (E.loc0 == L) {
-        acc.singular(e, true);
-      } else if (E.loc1 == L) {
-        acc.singular(e, false);
+      if (E.loc0 != L && E.loc1 != L &&
+          segmentDistance(x, mesh.position(E.node0), mesh.position(E.node0 + 1)) > kFarRatio * E.chord)
+        continue;
+      special.push_back(e);
+      gk.segment<kFarOrder>(kFarOrder * e).setZero();
+      hk.segment<kFarOrder>(kFarOrder * e).setZero();
+    }
+    double* grow = &G_(L, 0);
+    double* hrow = &Hloc_(L, 0);
+    for (int e = 0; e < ne; ++e) {
+      const auto& E = mesh.element(e);
+      const Eigen::Vector4d g4 = fN[e] * Eigen::Map<const Eigen::Vector4d>(gk.data() + kFarOrder * e);
+      const Eigen::Vector4d h4 = fN[e] * Eigen::Map<const Eigen::Vector4d>(hk.data() + kFarOrder * e);
+      if (E.np == 4) {
+        Eigen::Map<Eigen::Vector4d>(grow + E.first) += g4;
       } else {
-        const double d = segmentDistance(x, mesh.position(E.node0), mesh.position(E.node0 + 1));
-        if (d > kFarRatio * E.chord) acc.far(e, far[e]);
-        else acc.adaptive(e, E.s0, E.s1, 0);
+        for (int a = 0; a < E.np; ++a) grow[E.first + a] += g4[a];
       }
+      for (int a = 0; a < E.np; ++a) hrow[locs[e][a]] += h4[a];
+    }
+    for (int e : special) {
+      const auto& E = mesh.element(e);
+      if (E.loc0 == L) acc.singular(e, true, sing0[e]);
+      else if (E.loc1 == L) acc.singular(e, false, sing1[e]);
+      else acc.near(e, nearRules[e], ends[e].data());
     }
   }
   // c(x_L) from the rigid mode: c_L + sum_M Hint(L, M) = 0.

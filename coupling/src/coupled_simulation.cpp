@@ -14,6 +14,128 @@ CoupledSimulation::CoupledSimulation(const SimTK::MultibodySystem& system, const
   y_ = Eigen::Map<const Eigen::VectorXd>(&Y[0], Y.size());
 }
 
+CoupledSimulation::CoupledSimulation(const SimTK::MultibodySystem& system, const SimTK::State& initial, double dt,
+                                     bem::Integrator method, HydroForce& hydro, int structureSubsteps)
+    : CoupledSimulation(system, initial, dt, method) {
+  if (structureSubsteps < 1) {
+    throw InputError("time.structure_substeps",
+                     "time.structure_substeps = " + std::to_string(structureSubsteps) + " (expected an integer >= 1)");
+  }
+  if (structureSubsteps > 1 && method != bem::Integrator::ABM4) {
+    throw InputError("time.structure_substeps",
+                     "time.structure_substeps = " + std::to_string(structureSubsteps) +
+                         " needs time.integrator: abm4 (RK4 steps the structure with the fluid)");
+  }
+  hydro_ = &hydro;
+  m_ = structureSubsteps;
+  z0_ = hydro.getFluidYIndex(state_);
+  nz_ = hydro.getFluidStateSize();
+  NWT_ASSERT(z0_ >= 0 && z0_ + nz_ <= y_.size(), "HydroForce's z outside Y");
+}
+
+void CoupledSimulation::fullEval(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, Eigen::VectorXd& loads) {
+  hydro_->setFrozenLoads(nullptr);
+  rhs(t, y, ydot);
+  ++evals_;
+  const bem::BodyLoads& L = hydro_->getLastLoads();
+  const int n3 = static_cast<int>(L.F0.size());
+  loads.resize(n3 + n3 * n3);
+  loads.head(n3) = L.F0;
+  loads.tail(n3 * n3) = Eigen::Map<const Eigen::VectorXd>(L.Ma.data(), n3 * n3);
+}
+
+// Lagrange weights at tau of the cubic through the nodes tn[0..3].
+static void lagrange(const double tn[4], double tau, double w[4]) {
+  for (int i = 0; i < 4; ++i) {
+    w[i] = 1.0;
+    for (int j = 0; j < 4; ++j)
+      if (j != i) w[i] *= (tau - tn[j]) / (tn[i] - tn[j]);
+  }
+}
+
+void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L,
+                                 const double tau[4]) {
+  const double H = stepper_.dt(), h = H / m_;
+  const int n3 = static_cast<int>(hydro_->getLastLoads().F0.size());
+  Eigen::VectorXd loads(L[0].size());
+  auto f = [&](double ts, const Eigen::VectorXd& ys, Eigen::VectorXd& d) {
+    double w[4];
+    lagrange(tau, (ts - t) / H, w);
+    loads = w[0] * L[0] + w[1] * L[1] + w[2] * L[2] + w[3] * L[3];
+    frozen_.F0 = loads.head(n3);
+    frozen_.Ma = Eigen::Map<const Eigen::MatrixXd>(loads.data() + n3, n3, n3);
+    frozen_.Ma = 0.5 * (frozen_.Ma + frozen_.Ma.transpose()).eval();
+    hydro_->setFrozenLoads(&frozen_);
+    rhs(ts, ys, d);
+  };
+  for (int k = 0; k < m_; ++k) {
+    const double ts = t + k * h;
+    f(ts, y, k1_);
+    tmp_ = y + 0.5 * h * k1_;
+    f(ts + 0.5 * h, tmp_, k2_);
+    tmp_ = y + 0.5 * h * k2_;
+    f(ts + 0.5 * h, tmp_, k3_);
+    tmp_ = y + h * k3_;
+    f(ts + h, tmp_, k4_);
+    y += h / 6.0 * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+  }
+  hydro_->setFrozenLoads(nullptr);
+  lastEvalTime_ = NAN;  // the state is no longer realised at a full evaluation
+}
+
+void CoupledSimulation::stepMultirate() {
+  const double H = stepper_.dt(), t = getTime();
+  if (nhist_ == 0) {
+    fullEval(t, y_, fh_[0], lh_[0]);
+    nhist_ = 1;
+  }
+  if (nhist_ < 4) {
+    // Start-up: RK4 of the whole system with step H/m, landing on t + H.
+    const double h = H / m_;
+    Eigen::VectorXd loads;
+    for (int k = 0; k < m_; ++k) {
+      const double ts = t + k * h;
+      if (k == 0) k1_ = fh_[0];
+      else fullEval(ts, y_, k1_, loads);
+      tmp_ = y_ + 0.5 * h * k1_;
+      fullEval(ts + 0.5 * h, tmp_, k2_, loads);
+      tmp_ = y_ + 0.5 * h * k2_;
+      fullEval(ts + 0.5 * h, tmp_, k3_, loads);
+      tmp_ = y_ + h * k3_;
+      fullEval(ts + h, tmp_, k4_, loads);
+      y_ += h / 6.0 * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+    }
+  } else {
+    const Eigen::VectorXd y0 = y_;
+    // P: fluid by AB4, structure sub-stepped under the extrapolated loads.
+    static constexpr double kPred[4] = {0.0, -1.0, -2.0, -3.0};
+    Eigen::VectorXd yp = y0;
+    subSteps(t, yp, lh_, kPred);
+    yp.segment(z0_, nz_) = y0.segment(z0_, nz_) + H / 24.0 *
+                           (55.0 * fh_[0] - 59.0 * fh_[1] + 37.0 * fh_[2] - 9.0 * fh_[3]).segment(z0_, nz_);
+    // E
+    Eigen::VectorXd fp, lp;
+    fullEval(t + H, yp, fp, lp);
+    // C: fluid by AM4, structure again from t_n under the interpolated loads.
+    static constexpr double kCorr[4] = {1.0, 0.0, -1.0, -2.0};
+    const std::array<Eigen::VectorXd, 4> Lc{lp, lh_[0], lh_[1], lh_[2]};
+    y_ = y0;
+    subSteps(t, y_, Lc, kCorr);
+    y_.segment(z0_, nz_) =
+        y0.segment(z0_, nz_) + H / 24.0 * (9.0 * fp + 19.0 * fh_[0] - 5.0 * fh_[1] + fh_[2]).segment(z0_, nz_);
+  }
+  // E: the derivative and loads at the new point.
+  Eigen::VectorXd fn, ln;
+  fullEval(t + H, y_, fn, ln);
+  for (int k = 3; k > 0; --k) {
+    fh_[k] = fh_[k - 1];
+    lh_[k] = lh_[k - 1];
+  }
+  fh_[0] = fn;
+  lh_[0] = ln;
+  nhist_ = std::min(nhist_ + 1, 4);
+}
+
 void CoupledSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
   state_.setTime(t);
   SimTK::Vector& Y = state_.updY();
@@ -30,9 +152,15 @@ SteppingState CoupledSimulation::getSteppingState() const {
   SteppingState s;
   s.t = getTime();
   s.steps = steps_;
-  s.evaluations = stepper_.evaluations();
+  s.evaluations = getNumEvaluations();
   s.y = y_;
-  if (stepper_.hasCurrent())
+  if (m_ > 1) {
+    for (int k = 0; k < nhist_; ++k) {
+      Eigen::VectorXd h(fh_[k].size() + lh_[k].size());
+      h << fh_[k], lh_[k];
+      s.history.push_back(h);
+    }
+  } else if (stepper_.hasCurrent())
     for (int k = 0; k < stepper_.historySize(); ++k) s.history.push_back(stepper_.history(k));
   return s;
 }
@@ -46,8 +174,10 @@ void CoupledSimulation::setSteppingState(const SteppingState& s) {
     throw InputError("restart", "the checkpoint's integrator history has " + std::to_string(s.history.size()) +
                                     " entries (at most 4)");
   }
+  const int nl = m_ > 1 ? static_cast<int>(hydro_->getLastLoads().F0.size()) : 0;
   for (const auto& h : s.history)
-    if (h.size() != y_.size()) throw InputError("restart", "the checkpoint's integrator history has the wrong size");
+    if (h.size() != y_.size() + nl + nl * nl)
+      throw InputError("restart", "the checkpoint's integrator history has the wrong size");
   y_ = s.y;
   steps_ = s.steps;
   state_.setTime(s.t);
@@ -55,8 +185,17 @@ void CoupledSimulation::setSteppingState(const SteppingState& s) {
   for (int i = 0; i < y_.size(); ++i) Y[i] = y_(i);
   lastEvalTime_ = NAN;
   stepper_.reset();
-  if (!s.history.empty()) stepper_.setHistory(s.history);
-  stepper_.setEvaluations(static_cast<int>(s.evaluations));
+  if (m_ > 1) {
+    nhist_ = static_cast<int>(s.history.size());
+    for (int k = 0; k < nhist_; ++k) {
+      fh_[k] = s.history[k].head(y_.size());
+      lh_[k] = s.history[k].tail(nl + nl * nl);
+    }
+    evals_ = s.evaluations;
+  } else {
+    if (!s.history.empty()) stepper_.setHistory(s.history);
+    stepper_.setEvaluations(static_cast<int>(s.evaluations));
+  }
   system_.realize(state_, SimTK::Stage::Position);
 }
 
@@ -64,11 +203,44 @@ void CoupledSimulation::realizeCurrent() {
   const double t = getTime();
   if (lastEvalTime_ == t && lastEvalY_.size() == y_.size() && lastEvalY_ == y_) return;
   Eigen::VectorXd d;
+  if (m_ > 1) {
+    Eigen::VectorXd loads;
+    fullEval(t, y_, d, loads);
+    --evals_;  // an output evaluation, not the integrator's
+    if (nhist_ == 0) {
+      fh_[0] = d;
+      lh_[0] = loads;
+      nhist_ = 1;
+      ++evals_;
+    }
+    return;
+  }
   rhs(t, y_, d);
   stepper_.provideCurrent(d);
 }
 
 void CoupledSimulation::step() {
+  if (m_ > 1) {
+    const double t0 = getTime();
+    const Eigen::VectorXd y0 = y_;
+    const auto fh0 = fh_;
+    const auto lh0 = lh_;
+    const int nh0 = nhist_;
+    try {
+      stepMultirate();
+    } catch (const RunError&) {
+      y_ = y0;
+      fh_ = fh0;
+      lh_ = lh0;
+      nhist_ = nh0;
+      hydro_->setFrozenLoads(nullptr);
+      Eigen::VectorXd d;
+      rhs(t0, y_, d);  // leave the state realised at the last good step
+      throw;
+    }
+    ++steps_;
+    return;
+  }
   auto f = [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); };
   double t = getTime();
   const double t0 = t;

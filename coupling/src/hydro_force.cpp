@@ -72,7 +72,6 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
 
   void calcForce(const State& s, SimTK::Vector_<SpatialVec>& bodyForces, SimTK::Vector_<Vec3>&,
                  SimTK::Vector&) const override {
-    ++evaluations_;
     const SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
     const int nb = static_cast<int>(bodies_.size());
     const int n = matter.getNumMobilities();
@@ -92,12 +91,18 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
       b.v_WB = {V[1][0], V[1][1]};
       b.omega = V[0][2];
     }
-    const SimTK::Vector& zs = subsystem().getZ(s);
     const int nz = model_.fluidStateSize();
-    Eigen::VectorXd z(nz), zdot(nz);
-    for (int i = 0; i < nz; ++i) z[i] = zs[z0_index_ + i];
-    zdot.setZero();
-    model_.evaluate(t, z, states_, zdot, loads_);
+    Eigen::VectorXd zdot = Eigen::VectorXd::Zero(nz);
+    if (frozen_) {
+      loads_.F0 = frozen_->F0;
+      loads_.Ma = frozen_->Ma;
+    } else {
+      ++evaluations_;
+      const SimTK::Vector& zs = subsystem().getZ(s);
+      Eigen::VectorXd z(nz);
+      for (int i = 0; i < nz; ++i) z[i] = zs[z0_index_ + i];
+      model_.evaluate(t, z, states_, zdot, loads_);
+    }
     if (zdot.size() != nz || loads_.F0.size() != 3 * nb || loads_.Ma.rows() != 3 * nb || loads_.Ma.cols() != 3 * nb) {
       throw RunError(t, "HydroForce: HydroModel::evaluate returned zdot of size " + std::to_string(zdot.size()) +
                             " (expected " + std::to_string(nz) + "), F0 of size " + std::to_string(loads_.F0.size()) +
@@ -174,7 +179,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     for (int k = 0; k < nb; ++k) {
       bodyForces[ids_[k]] += SpatialVec(Vec3(0, 0, applied_[3 * k + 2]), Vec3(applied_[3 * k], applied_[3 * k + 1], 0));
     }
-    model_.setAccelerations(accel_);
+    if (!frozen_) model_.setAccelerations(accel_);
   }
 
   const MultibodySystem& system_;
@@ -188,6 +193,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
   mutable std::vector<bem::BodyState> states_;
   mutable bem::BodyLoads loads_;
   mutable Eigen::VectorXd applied_, accel_;
+  const bem::BodyLoads* frozen_ = nullptr;
 };
 
 namespace {
@@ -239,6 +245,14 @@ const Eigen::VectorXd& HydroForce::getLastAppliedLoads() const { return impl_->a
 const Eigen::VectorXd& HydroForce::getLastAccelerations() const { return impl_->accel_; }
 const std::vector<bem::BodyState>& HydroForce::getLastBodyStates() const { return impl_->states_; }
 long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
+
+void HydroForce::setFrozenLoads(const bem::BodyLoads* loads) { impl_->frozen_ = loads; }
+
+int HydroForce::getFluidYIndex(const State& state) const {
+  return state.getNQ() + state.getNU() + state.getZStart(forces_->getMySubsystemIndex()) + impl_->z0_index_;
+}
+
+int HydroForce::getFluidStateSize() const { return impl_->model_.fluidStateSize(); }
 
 Eigen::VectorXd HydroForce::getFluidState(const State& state) const {
   const SimTK::Vector& z = forces_->getZ(state);

@@ -71,6 +71,9 @@ struct TimeOptions {
   double end = 10.0;  ///< [s] simulated end time
   Integrator integrator = Integrator::RK4;
   DphiDtMethod dphidt = DphiDtMethod::BoundaryValueProblem;
+  /// [-] RK4 sub-steps of the structure per ABM4 step (coupled runs; 1 = none).
+  /// Used by coupling::CoupledSimulation (multirate ABM4), not by the tank itself.
+  int structure_substeps = 1;
 };
 
 /// Initial free surface. Standing wave: eta = a cos(k x) (+ the Tadjbakhsh &

@@ -3,14 +3,29 @@
 // states), so that the fluid and the bodies advance as one system at fourth
 // order. Each evaluation is one realize(Stage::Acceleration), i.e. one BEM solve:
 // RK4 costs 4 a step, ABM4 2 (Simbody's RungeKuttaMerson would cost 5).
+//
+// Structure sub-stepping (multirate ABM4, docs/coupling.md). A stiff structure
+// (the catamaran's beam has dry modes up to 40 Hz: omega dt = 2.5 at dt = 0.01 s)
+// is beyond ABM4's stability limit. With m = structureSubsteps > 1 the fluid z
+// still takes ABM4 PECE steps of H = dt (two BEM evaluations a step), while q, u
+// (and any other Z states) take m RK4 sub-steps of H/m in each of the predictor and
+// corrector phases, under hydrodynamic loads F0(t), Ma(t) that are the cubic
+// through the BEM evaluations at t_n, t_{n-1}, t_{n-2} and t_{n-3} (predictor:
+// extrapolated) or t_{n+1}^P, t_n, t_{n-1}, t_{n-2} (corrector: interpolated).
+// The added mass stays implicit in every sub-step (HydroForce::setFrozenLoads),
+// the load interpolation is O(H^4), so the scheme stays fourth order; a sub-step
+// costs one Simbody realize and no BEM solve. The first three steps are RK4 steps
+// of the whole system with step H/m, landing on the macro points.
 #pragma once
 
 #include <Simbody.h>
 
+#include <array>
 #include <functional>
 #include <vector>
 
 #include "nwt/bem/time_stepper.h"
+#include "nwt/coupling/hydro_force.h"
 
 namespace nwt::coupling {
 
@@ -34,12 +49,19 @@ class CoupledSimulation {
   /// `system` must have realised its topology; `initial` is copied.
   CoupledSimulation(const SimTK::MultibodySystem& system, const SimTK::State& initial, double dt,
                     bem::Integrator method);
+  /// With structure sub-stepping: `hydro` is the system's HydroForce (it must
+  /// outlive this object), `structureSubsteps` >= 1 (1: the plain scheme). Throws
+  /// InputError when structureSubsteps < 1, or > 1 with an integrator other than ABM4.
+  CoupledSimulation(const SimTK::MultibodySystem& system, const SimTK::State& initial, double dt,
+                    bem::Integrator method, HydroForce& hydro, int structureSubsteps);
+  int getStructureSubsteps() const { return m_; }
 
   const SimTK::State& getState() const { return state_; }
   SimTK::State& updState() { return state_; }
   double getTime() const { return state_.getTime(); }
   long getNumSteps() const { return steps_; }
-  int getNumEvaluations() const { return stepper_.evaluations(); }
+  /// BEM (model) evaluations so far; structure sub-steps do not count.
+  int getNumEvaluations() const { return m_ > 1 ? static_cast<int>(evals_) : stepper_.evaluations(); }
   const bem::TimeStepper& stepper() const { return stepper_; }
   bem::TimeStepper& updStepper() { return stepper_; }
 
@@ -58,6 +80,19 @@ class CoupledSimulation {
 
  private:
   void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot);
+  // Multirate: a full evaluation (BEM) returning ydot and the loads [F0; vec(Ma)].
+  void fullEval(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, Eigen::VectorXd& loads);
+  // Multirate: m RK4 sub-steps of q, u from (t, y) over dt under loads(tau).
+  void subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L, const double tau[4]);
+  void stepMultirate();
+  HydroForce* hydro_ = nullptr;
+  int m_ = 1;
+  int z0_ = 0, nz_ = 0;  // the fluid's range in Y
+  long evals_ = 0;
+  int nhist_ = 0;        // multirate history: 0..4 entries, newest first
+  std::array<Eigen::VectorXd, 4> fh_, lh_;  // ydot and loads at t_n, t_{n-1}, ...
+  bem::BodyLoads frozen_;
+  Eigen::VectorXd k1_, k2_, k3_, k4_, tmp_;
   const SimTK::MultibodySystem& system_;
   SimTK::State state_;
   bem::TimeStepper stepper_;

@@ -76,6 +76,15 @@ class HydroForce {
   /// Number of calcForce calls (model evaluations) so far.
   long getNumEvaluations() const;
 
+  /// Multirate sub-stepping (CoupledSimulation): while `loads` is non-null, force
+  /// evaluations do not call the model; they apply F0 - Ma a with the given F0, Ma
+  /// (a still solved exactly) and set dz/dt = 0. Pass nullptr to go back. `loads`
+  /// must stay alive while set. Not counted in getNumEvaluations().
+  void setFrozenLoads(const bem::BodyLoads* loads);
+  /// First index of z in the system's Y vector, and its size.
+  int getFluidYIndex(const SimTK::State& state) const;
+  int getFluidStateSize() const;
+
   /// The fluid state z in `state` (a copy).
   Eigen::VectorXd getFluidState(const SimTK::State& state) const;
   /// Overwrite z in `state` (e.g. after initialising from a restart); size must match.
