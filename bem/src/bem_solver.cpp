@@ -27,15 +27,15 @@ using RowMat = BemSolver::RowMatrix;
 // every collocation row: positions, n |dp/ds| w h (for dG/dn), |dp/ds| w h (for G)
 // and the basis values of the element's interpolation nodes.
 struct PointSet {
-  std::vector<double> px, py, nx, ny, wj;
-  std::vector<std::array<double, 4>> N;
-  void add(const BoundaryMesh::Point& P, double wh) {
-    px.push_back(P.p.x());
-    py.push_back(P.p.y());
-    nx.push_back(P.dp.y() * wh);
-    ny.push_back(-P.dp.x() * wh);
-    wj.push_back(P.dp.norm() * wh);
-    N.push_back({P.N[0], P.N[1], P.N[2], P.N[3]});
+  double px[kNearOrder], py[kNearOrder], nx[kNearOrder], ny[kNearOrder], wj[kNearOrder];
+  double N[kNearOrder][4];
+  void set(int g, const BoundaryMesh::Point& P, double wh) {
+    px[g] = P.p.x();
+    py[g] = P.p.y();
+    nx[g] = P.dp.y() * wh;
+    ny[g] = -P.dp.x() * wh;
+    wj[g] = P.dp.norm() * wh;
+    for (int a = 0; a < 4; ++a) N[g][a] = P.N[a];
   }
 };
 
@@ -49,6 +49,7 @@ struct NearRules {
 struct SingularRule {
   BoundaryMesh::Point P[kSingOrder];
 };
+static_assert(kSingOrder <= 16, "singular rule buffer");
 
 struct Accumulator {
   const BoundaryMesh& mesh;
@@ -58,17 +59,20 @@ struct Accumulator {
   const Eigen::Vector2d& x;
 
   void add(int e, const PointSet& ps) {
+    using A8 = Eigen::Array<double, kNearOrder, 1>;
     const auto& E = mesh.element(e);
-    const int n = static_cast<int>(ps.px.size());
-    for (int g = 0; g < n; ++g) {
-      const double rx = ps.px[g] - x.x(), ry = ps.py[g] - x.y();
-      const double r2 = rx * rx + ry * ry;
-      const double gk = -0.5 * kInv2Pi * std::log(r2) * ps.wj[g];
-      const double hk = -kInv2Pi * (rx * ps.nx[g] + ry * ps.ny[g]) / r2;
-      for (int a = 0; a < E.np; ++a) {
-        G(row, E.first + a) += ps.N[g][a] * gk;
-        H(row, mesh.location(E.first + a)) += ps.N[g][a] * hk;
+    const A8 rx = Eigen::Map<const A8>(ps.px) - x.x(), ry = Eigen::Map<const A8>(ps.py) - x.y();
+    const A8 r2 = rx * rx + ry * ry;
+    const A8 gk = (-0.5 * kInv2Pi) * r2.log() * Eigen::Map<const A8>(ps.wj);
+    const A8 hk = (-kInv2Pi) * (rx * Eigen::Map<const A8>(ps.nx) + ry * Eigen::Map<const A8>(ps.ny)) / r2;
+    for (int a = 0; a < E.np; ++a) {
+      double gs = 0.0, hs = 0.0;
+      for (int g = 0; g < kNearOrder; ++g) {
+        gs += ps.N[g][a] * gk[g];
+        hs += ps.N[g][a] * hk[g];
       }
+      G(row, E.first + a) += gs;
+      H(row, mesh.location(E.first + a)) += hs;
     }
   }
 
@@ -118,8 +122,8 @@ struct Accumulator {
     }
   }
 
-  // The collocation point is the element end at s0 (atStart) or s1.
-  void singular(int e, bool atStart, const SingularRule& rule) {
+  // The collocation point is the element end at s0 (rule from sing0) or s1 (sing1).
+  void singular(int e, const SingularRule& rule) {
     const auto& E = mesh.element(e);
     const QuadratureRule& q = gaussLegendre(kSingOrder);
     const std::vector<double>& wl = logWeights(kSingOrder);
@@ -142,65 +146,135 @@ struct Accumulator {
 };
 }  // namespace
 
+struct BemSolver::Workspace {
+  Eigen::ArrayXd fpx, fpy, fnx, fny, fwj, midx, midy, reach2, rx, ry, r2, gk, hk, d2;
+  std::vector<Eigen::Matrix4d> fN;  // fN[e](a, g) = N_a at far point g
+  std::vector<NearRules> nearRules;
+  std::vector<SingularRule> sing0, sing1;
+  std::vector<std::array<Eigen::Vector2d, 3>> ends;  // p(s0), p(sm), p(s1)
+  // Far rule gathered per node: node i takes sum_k W(i, k) gk[start[i] + k], the
+  // window holding the far points of every element whose interpolation uses node i
+  // (at most kWindow / kFarOrder elements, consecutive in the piece).
+  static constexpr int kWindow = 24;
+  Eigen::Matrix<double, Eigen::Dynamic, kWindow, Eigen::RowMajor> W;
+  std::vector<int> start;
+  Eigen::VectorXd gn, hn;  // per node, the far part of one row
+  std::vector<int> special;
+  void resize(int ne, int nn) {
+    const int nf = kFarOrder * ne;
+    for (Eigen::ArrayXd* a : {&fpx, &fpy, &fnx, &fny, &fwj, &rx, &ry, &r2}) a->resize(nf);
+    gk.setZero(nf + kWindow);  // zero tail: windows may reach past the last element
+    hk.setZero(nf + kWindow);
+    W.setZero(nn, kWindow);
+    start.assign(nn, -1);
+    gn.resize(nn);
+    hn.resize(nn);
+    for (Eigen::ArrayXd* a : {&midx, &midy, &reach2, &d2}) a->resize(ne);
+    fN.resize(ne);
+    nearRules.resize(ne);
+    sing0.resize(ne);
+    sing1.resize(ne);
+    ends.resize(ne);
+    special.reserve(64);
+  }
+};
+
 void BemSolver::assemble(const BoundaryMesh& mesh) {
   mesh_ = &mesh;
   const int nl = mesh.numLocations(), nn = mesh.numNodes();
   G_.setZero(nl, nn);
   Hloc_.setZero(nl, nl);
   const int ne = mesh.numElements();
-  const int nf = kFarOrder * ne;
 
   // Per element, once: the far rule (structure of arrays over all elements, for the
   // vectorised row pass), the near rules, the singular rules at both ends, and the
-  // element's end and mid points (for the distance tests).
-  Eigen::ArrayXd fpx(nf), fpy(nf), fnx(nf), fny(nf), fwj(nf);
-  std::vector<Eigen::Matrix4d> fN(ne);  // fN[e](a, g) = N_a at far point g
-  std::vector<NearRules> nearRules(ne);
-  std::vector<SingularRule> sing0(ne), sing1(ne);
-  std::vector<std::array<Eigen::Vector2d, 3>> ends(ne);  // p(s0), p(sm), p(s1)
-  Eigen::ArrayXd midx(ne), midy(ne), reach2(ne);
-  std::vector<std::array<int, 4>> locs(ne);
+  // element's end and mid points (for the distance tests). Kept between assemblies
+  // (the mesh size rarely changes), so that no large block is allocated per call.
+  if (!work_) work_ = std::make_shared<Workspace>();
+  Workspace& w = *work_;
+  w.resize(ne, nn);
+  auto& fpx = w.fpx;
+  auto& fpy = w.fpy;
+  auto& fnx = w.fnx;
+  auto& fny = w.fny;
+  auto& fwj = w.fwj;
+  auto& fN = w.fN;
+  auto& nearRules = w.nearRules;
+  auto& sing0 = w.sing0;
+  auto& sing1 = w.sing1;
+  auto& ends = w.ends;
+  auto& midx = w.midx;
+  auto& midy = w.midy;
+  auto& reach2 = w.reach2;
   {
     const QuadratureRule& qf = gaussLegendre(kFarOrder);
     const QuadratureRule& qn = gaussLegendre(kNearOrder);
     const QuadratureRule& qs = gaussLegendre(kSingOrder);
+    constexpr int kPts = kFarOrder + 3 * kNearOrder + 2 * kSingOrder + 3;
+    double sp[kPts];
+    BoundaryMesh::Point P[kPts];
     for (int e = 0; e < ne; ++e) {
       const auto& E = mesh.element(e);
       const double h = E.s1 - E.s0, sm = 0.5 * (E.s0 + E.s1);
+      // Parameters of every point of every rule: far, near (whole, halves), singular
+      // (from s0, from s1), and the ends and middle.
+      int j = 0;
+      for (int g = 0; g < kFarOrder; ++g) sp[j++] = E.s0 + qf.x[g] * h;
+      for (int g = 0; g < kNearOrder; ++g) sp[j++] = E.s0 + qn.x[g] * h;
+      for (int g = 0; g < kNearOrder; ++g) sp[j++] = E.s0 + qn.x[g] * (sm - E.s0);
+      for (int g = 0; g < kNearOrder; ++g) sp[j++] = sm + qn.x[g] * (E.s1 - sm);
+      for (int g = 0; g < kSingOrder; ++g) sp[j++] = E.s0 + qs.x[g] * h;
+      for (int g = 0; g < kSingOrder; ++g) sp[j++] = E.s1 - qs.x[g] * h;
+      sp[j++] = E.s0;
+      sp[j++] = sm;
+      sp[j++] = E.s1;
+      mesh.evalElement(e, sp, kPts, P);
+      j = 0;
       fN[e].setZero();
-      for (int g = 0; g < kFarOrder; ++g) {
-        const auto P = mesh.evalElement(e, E.s0 + qf.x[g] * h);
+      for (int g = 0; g < kFarOrder; ++g, ++j) {
         const double wh = qf.w[g] * h;
         const int i = kFarOrder * e + g;
-        fpx[i] = P.p.x();
-        fpy[i] = P.p.y();
-        fnx[i] = P.dp.y() * wh;
-        fny[i] = -P.dp.x() * wh;
-        fwj[i] = P.dp.norm() * wh;
-        for (int a = 0; a < 4; ++a) fN[e](a, g) = P.N[a];
+        fpx[i] = P[j].p.x();
+        fpy[i] = P[j].p.y();
+        fnx[i] = P[j].dp.y() * wh;
+        fny[i] = -P[j].dp.x() * wh;
+        fwj[i] = P[j].dp.norm() * wh;
+        for (int a = 0; a < 4; ++a) fN[e](a, g) = P[j].N[a];
       }
-      for (int g = 0; g < kNearOrder; ++g) {
-        nearRules[e].whole.add(mesh.evalElement(e, E.s0 + qn.x[g] * h), qn.w[g] * h);
-        nearRules[e].halves[0].add(mesh.evalElement(e, E.s0 + qn.x[g] * (sm - E.s0)), qn.w[g] * (sm - E.s0));
-        nearRules[e].halves[1].add(mesh.evalElement(e, sm + qn.x[g] * (E.s1 - sm)), qn.w[g] * (E.s1 - sm));
-      }
-      for (int g = 0; g < kSingOrder; ++g) {
-        sing0[e].P[g] = mesh.evalElement(e, E.s0 + qs.x[g] * h);
-        sing1[e].P[g] = mesh.evalElement(e, E.s1 - qs.x[g] * h);
-      }
-      ends[e] = {mesh.evalElement(e, E.s0).p, mesh.evalElement(e, sm).p, mesh.evalElement(e, E.s1).p};
+      for (int g = 0; g < kNearOrder; ++g, ++j) nearRules[e].whole.set(g, P[j], qn.w[g] * h);
+      for (int g = 0; g < kNearOrder; ++g, ++j) nearRules[e].halves[0].set(g, P[j], qn.w[g] * (sm - E.s0));
+      for (int g = 0; g < kNearOrder; ++g, ++j) nearRules[e].halves[1].set(g, P[j], qn.w[g] * (E.s1 - sm));
+      for (int g = 0; g < kSingOrder; ++g, ++j) sing0[e].P[g] = P[j];
+      for (int g = 0; g < kSingOrder; ++g, ++j) sing1[e].P[g] = P[j];
+      ends[e] = {P[j].p, P[j + 1].p, P[j + 2].p};
       const Eigen::Vector2d a = mesh.position(E.node0), b = mesh.position(E.node0 + 1);
       midx[e] = 0.5 * (a.x() + b.x());
       midy[e] = 0.5 * (a.y() + b.y());
       // Beyond this distance from the chord's midpoint the chord is surely farther than
       // kFarRatio chords (segment distance >= midpoint distance - chord / 2).
       reach2[e] = std::pow((kFarRatio + 0.5) * E.chord * (1.0 + 1e-12), 2);
-      for (int a2 = 0; a2 < 4; ++a2) locs[e][a2] = a2 < E.np ? mesh.location(E.first + a2) : -1;
     }
   }
 
-  Eigen::ArrayXd rx(nf), ry(nf), r2(nf), gk(nf), hk(nf), d2(ne);
-  std::vector<int> special;
+  const int nf = kFarOrder * ne;
+  // The per-node windows of the far rule.
+  for (int e = 0; e < ne; ++e) {
+    const auto& E = mesh.element(e);
+    for (int a = 0; a < E.np; ++a) {
+      const int i = E.first + a;
+      if (w.start[i] < 0) w.start[i] = kFarOrder * e;  // elements come in order along each piece
+      const int k0 = kFarOrder * e - w.start[i];
+      NWT_ASSERT(k0 + kFarOrder <= Workspace::kWindow, "far-rule window of a node overflows");
+      for (int g = 0; g < kFarOrder; ++g) w.W(i, k0 + g) = fN[e](a, g);
+    }
+  }
+  auto& rx = w.rx;
+  auto& ry = w.ry;
+  auto& r2 = w.r2;
+  auto& gk = w.gk;
+  auto& hk = w.hk;
+  auto& d2 = w.d2;
+  auto& special = w.special;
   for (int L = 0; L < nl; ++L) {
     const Eigen::Vector2d x = mesh.locationPosition(L);
     Accumulator acc{mesh, G_, Hloc_, L, x};
@@ -209,8 +283,8 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
     rx = fpx - x.x();
     ry = fpy - x.y();
     r2 = rx * rx + ry * ry;
-    gk = (-0.5 * kInv2Pi) * r2.log() * fwj;
-    hk = (-kInv2Pi) * (rx * fnx + ry * fny) / r2;
+    gk.head(nf) = (-0.5 * kInv2Pi) * r2.log() * fwj;
+    hk.head(nf) = (-kInv2Pi) * (rx * fnx + ry * fny) / r2;
     d2 = (midx - x.x()).square() + (midy - x.y()).square();
     special.clear();
     for (int e = 0; e < ne; ++e) {
@@ -223,23 +297,24 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
       gk.segment<kFarOrder>(kFarOrder * e).setZero();
       hk.segment<kFarOrder>(kFarOrder * e).setZero();
     }
+    // Far-point values -> nodal coefficients: one contiguous window per node (a
+    // gather: no scatter, no store-to-load aliasing between overlapping elements).
+    using Win = Eigen::Matrix<double, Workspace::kWindow, 1>;
+    for (int i = 0; i < nn; ++i) {
+      const int k = w.start[i];
+      w.gn[i] = w.W.row(i).dot(Eigen::Map<const Win>(gk.data() + k));
+      w.hn[i] = w.W.row(i).dot(Eigen::Map<const Win>(hk.data() + k));
+    }
     double* grow = &G_(L, 0);
     double* hrow = &Hloc_(L, 0);
-    for (int e = 0; e < ne; ++e) {
-      const auto& E = mesh.element(e);
-      const Eigen::Vector4d g4 = fN[e] * Eigen::Map<const Eigen::Vector4d>(gk.data() + kFarOrder * e);
-      const Eigen::Vector4d h4 = fN[e] * Eigen::Map<const Eigen::Vector4d>(hk.data() + kFarOrder * e);
-      if (E.np == 4) {
-        Eigen::Map<Eigen::Vector4d>(grow + E.first) += g4;
-      } else {
-        for (int a = 0; a < E.np; ++a) grow[E.first + a] += g4[a];
-      }
-      for (int a = 0; a < E.np; ++a) hrow[locs[e][a]] += h4[a];
+    for (int i = 0; i < nn; ++i) {
+      grow[i] += w.gn[i];
+      hrow[mesh.location(i)] += w.hn[i];
     }
     for (int e : special) {
       const auto& E = mesh.element(e);
-      if (E.loc0 == L) acc.singular(e, true, sing0[e]);
-      else if (E.loc1 == L) acc.singular(e, false, sing1[e]);
+      if (E.loc0 == L) acc.singular(e, sing0[e]);
+      else if (E.loc1 == L) acc.singular(e, sing1[e]);
       else acc.near(e, nearRules[e], ends[e].data());
     }
   }
@@ -258,12 +333,12 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
         NWT_ASSERT(dirNode_(L) < 0, "two Dirichlet nodes share a location");
         dirNode_(L) = i;
       }
-  Eigen::MatrixXd A(nl, nl);
+  A_.resize(nl, nl);
   for (int M = 0; M < nl; ++M) {
-    if (dirNode_(M) >= 0) A.col(M) = -G_.col(dirNode_(M));
-    else A.col(M) = Hloc_.col(M);
+    if (dirNode_(M) >= 0) A_.col(M) = -G_.col(dirNode_(M));
+    else A_.col(M) = Hloc_.col(M);
   }
-  lu_.compute(A);
+  lu_.compute(A_);
 }
 
 void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) const {

@@ -137,6 +137,41 @@ BoundaryMesh::Point BoundaryMesh::evalElement(int e, double s) const {
   return out;
 }
 
+void BoundaryMesh::evalElement(int e, const double* s, int n, Point* out) const {
+  const Element& E = elems_[e];
+  const int k = E.piece;
+  double inv[4], sn[4];
+  for (int a = 0; a < E.np; ++a) {
+    sn[a] = s_[E.first + a];
+    double d = 1.0;
+    for (int b = 0; b < E.np; ++b)
+      if (b != a) d *= sn[a] - s_[E.first + b];
+    inv[a] = 1.0 / d;
+  }
+  const Eigen::Vector2d& pa = pos_[E.node0];
+  const Eigen::Vector2d& pb = pos_[E.node0 + 1];
+  const Eigen::Vector2d dpLin = (pb - pa) / (E.s1 - E.s0);
+  const int iv = E.node0 - offset_[k];
+  for (int j = 0; j < n; ++j) {
+    Point& P = out[j];
+    const double sj = s[j];
+    if (pieces_[k].curved) {
+      P.p = {sx_[k].eval(iv, sj, 0), sy_[k].eval(iv, sj, 0)};
+      P.dp = {sx_[k].eval(iv, sj, 1), sy_[k].eval(iv, sj, 1)};
+    } else {
+      P.dp = dpLin;
+      P.p = pa + (sj - E.s0) * dpLin;
+    }
+    for (int a = 0; a < E.np; ++a) {
+      double v = inv[a];
+      for (int b = 0; b < E.np; ++b)
+        if (b != a) v *= sj - sn[b];
+      P.N[a] = v;
+    }
+    for (int a = E.np; a < 4; ++a) P.N[a] = 0.0;
+  }
+}
+
 void BoundaryMesh::tangentialDerivatives(const Eigen::VectorXd& f, Eigen::VectorXd* fs,
                                          Eigen::VectorXd* fss) const {
   NWT_ASSERT(f.size() == numNodes(), "nodal vector size");

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <memory>
 
 #include "nwt/bem/boundary.h"
 
@@ -36,6 +37,9 @@ class BemSolver {
   const Eigen::VectorXd& c() const { return c_; }
 
  private:
+  struct Workspace;  // per-element rules and row buffers, kept between assemblies
+  std::shared_ptr<Workspace> work_;  // scratch only: copies may share it
+  Eigen::MatrixXd A_;                 // the mixed matrix (kept: no reallocation per assembly)
   const BoundaryMesh* mesh_ = nullptr;
   RowMatrix G_, Hloc_;
   Eigen::VectorXd c_;

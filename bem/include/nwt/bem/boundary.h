@@ -80,6 +80,9 @@ class BoundaryMesh {
   const Element& element(int e) const { return elems_[e]; }
   /// Geometry and basis at parameter s of element e.
   Point evalElement(int e, double s) const;
+  /// The same at n parameters s[0..n-1] of element e (one set-up for all: the
+  /// assembly's per-element rules).
+  void evalElement(int e, const double* s, int n, Point* out) const;
 
   /// Derivatives of nodal values f along each piece with respect to arc length:
   /// f_s and (optionally) f_ss at every node, from a not-a-knot spline per piece.
