@@ -2,6 +2,7 @@
 //   nwt run SCENARIO.yaml [--out DIR] [--set KEY=VALUE]... [--quiet] [--force]
 //   nwt check SCENARIO.yaml [--set KEY=VALUE]...
 //   nwt modes SCENARIO.yaml [--set KEY=VALUE]...   dry natural frequencies [Hz]
+//   nwt sweep SWEEP.yaml [--jobs N] [--out DIR] [--case-index K] [--list] [--force] [--quiet]
 // Exit codes: 0 ok, 1 internal error, 2 bad input (nothing written), 3 the run went bad.
 #include <CLI/CLI.hpp>
 
@@ -11,6 +12,7 @@
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/run.h"
 #include "nwt/structure.h"
+#include "nwt/sweep.h"
 #include "scenario/scenario.h"
 
 int main(int argc, char** argv) {
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
       "modes", "print the natural frequencies [Hz] of the dry structure (no water, no gravity), lowest first, "
                "rigid-body modes as 0");
   add_common(modes);
+  nwt::app::SweepOptions sweep_options;
+  CLI::App* sweep = nwt::app::addSweepCommand(app, sweep_options);
 
   try {
     app.parse(argc, argv);
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (sweep->parsed()) return nwt::app::runSweep(sweep_options);
     const nwt::app::Scenario scenario = nwt::app::loadScenario(file, sets);
     if (check->parsed() || !run_options.quiet)
       for (const auto& w : scenario.warnings) std::cerr << "nwt: warning: " << w << "\n";
