@@ -37,7 +37,7 @@ if(NWT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installation: libraries, public headers, the nwt binary, the plot script and a
+# Installation: libraries, public headers, the nwt binary, the plot scripts and a
 # CMake package (find_package(multihull_nwt)); see docs/api.md.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -48,7 +48,7 @@ install(TARGETS nwt_bem nwt_bodies nwt_coupling EXPORT multihull_nwtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS nwt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY bem/include/ bodies/include/ coupling/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES apps/plots/nwt_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
+install(FILES apps/plots/nwt_plot.py apps/plots/nwt_compare.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
 install(EXPORT multihull_nwtTargets NAMESPACE nwt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multihull_nwt)
 configure_package_config_file(cmake/multihull_nwtConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/multihull_nwtConfig.cmake

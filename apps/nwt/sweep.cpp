@@ -422,10 +422,10 @@ std::string plotScript(const std::string& name) {
 }
 
 /// OUT/compare.png over the cases that completed: nwt_compare.py, its printout in
-/// OUT/compare.txt. Returns false when it could not be drawn.
-bool drawComparison(const fs::path& out, const Sweep& sw, const std::vector<CaseState>& st) {
+/// OUT/compare.txt. Returns "" when drawn (or fewer than two cases to draw), else why not.
+std::string drawComparison(const fs::path& out, const Sweep& sw, const std::vector<CaseState>& st) {
   const std::string script = plotScript("nwt_compare.py");
-  if (script.empty()) return false;
+  if (script.empty()) return "nwt_compare.py not found";
   std::vector<std::string> args{fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3", script};
   std::vector<std::string> labels;
   for (std::size_t i = 0; i < sw.cases.size(); ++i)
@@ -433,16 +433,18 @@ bool drawComparison(const fs::path& out, const Sweep& sw, const std::vector<Case
       args.push_back((out / sw.cases[i].folder).string());
       labels.push_back(sw.cases[i].folder);
     }
-  if (labels.size() < 2) return true;
+  if (labels.size() < 2) return "";
   args.push_back("--labels");
   args.insert(args.end(), labels.begin(), labels.end());
   args.insert(args.end(), {"--out", (out / "compare.png").string()});
   try {
     spawn(args, out / "compare.txt", true);
-  } catch (const std::runtime_error&) {
-    return false;
+  } catch (const std::runtime_error& e) {
+    return e.what();
   }
-  return waitChild().second == 0;
+  const int code = waitChild().second;
+  return code == 0 ? "" : fmt::format("{} exited with {} (python3 with matplotlib needed); see {}", script, code,
+                                      (out / "compare.txt").string());
 }
 
 }  // namespace
@@ -556,9 +558,10 @@ int runSweep(const SweepOptions& o) {
     finish(i, code, wall, code == 0 ? "" : firstErrorLine(out / "logs" / (sw.cases[i].folder + ".log")));
   }
 
-  if (o.case_index < 0 && sw.plots && sw.bodies && !drawComparison(out, sw, st) && !o.quiet)
-    fmt::print(stderr, "nwt sweep: warning: compare.png not written (python3 with matplotlib needed; see {})\n",
-               (out / "compare.txt").string());
+  if (o.case_index < 0 && sw.plots && sw.bodies) {
+    const std::string why = drawComparison(out, sw, st);
+    if (!why.empty() && !o.quiet) fmt::print(stderr, "nwt sweep: warning: compare.png not written: {}\n", why);
+  }
   if (!o.quiet)
     fmt::print(stderr, "nwt sweep: {} ran, {} failed, in {:.1f} s wall; manifest {}\n", done, failed,
                std::chrono::duration<double>(Clock::now() - wall0).count(), (out / "manifest.json").string());

@@ -1,21 +1,34 @@
 #!/usr/bin/env python3
 """Plot the time series of an nwt run folder.
 
-Usage: python3 apps/plots/nwt_plot.py RUN_DIR
+Usage: python3 apps/plots/nwt_plot.py RUN_DIR [--times T [T ...]] [--exaggerate F]
 
 Reads (CSV, first column t [s]):
   RUN_DIR/gauges.csv  one column per gauge, free-surface elevation [m]
-  RUN_DIR/bodies.csv  optional: <body>.x, .y [m], .roll [rad], .fx, .fy [N/m], .mz [N m/m]
-  RUN_DIR/joints.csv  optional: <joint>.angle, .moment, .rx, .ry, .rmz
-Writes RUN_DIR/plots/{gauges,bodies,joints}.png for the files present and prints
-their paths. A file with a header but no rows is reported and skipped. Rows of the
-wrong length (a run killed mid-write) are skipped.
-Exit status: 0 ok; 1 no input file at all, or a malformed CSV.
+  RUN_DIR/bodies.csv  optional: <body>.x, .y [m], .roll [rad], .fx, .fy [N/m], .mz [N m/m];
+                      the links of a beam are the bodies <beam>.link1 ... <beam>.linkN
+  RUN_DIR/joints.csv  optional: <joint>.angle [rad], .moment [N m], .rx, .ry [N], .rmz [N m]
+                      per beam: <beam>.root, <beam>.j1 ... <beam>.j(N-1), <beam>.end
+  RUN_DIR/tank.pvd + snapshots/*.vtp  optional: the free surface and the wetted hulls
+Writes RUN_DIR/plots/ for the files present and prints their paths:
+  gauges.png, bodies.png, joints.png  every column against time
+  roll.png     the roll angles of the hulls [deg] (the seed's phi1, phi7: its Figs. 7-10)
+  beam.png     the beams at 6 times spread over the run (or --times T... [s]) over the
+               tank section, the deflection from the chord exaggerated by F (default:
+               chosen so that the largest is about 0.15 m; stated in the title) (Figs. 13, 14)
+  moments.png  the bending moment at the joints against the distance from the beam's
+               centre [m], at those times, and its envelope max |M| over the run (Fig. 15)
+A file with a header but no rows is reported and skipped. Rows of the wrong length (a
+run killed mid-write) are skipped.
+Exit status: 0 ok; 1 no input file at all, or a malformed CSV; 2 bad usage.
 """
+import argparse
 import csv
 import math
 import os
+import re
 import sys
+import xml.etree.ElementTree as ET
 
 DPI = 120
 
@@ -111,6 +124,214 @@ def plot_joints(plt, header, rows, out):
     save(plt, fig, out)
 
 
+def hulls_of(header):
+    """Names of the bodies of bodies.csv that are not beam links, with their fields."""
+    return {n: f for n, f in grouped(header).items()
+            if "roll" in f and not re.search(r"\.link\d+$", n)}
+
+
+def plot_roll(plt, header, rows, out):
+    """The roll angles of the hulls [deg] against time (the seed's Figs. 7-10)."""
+    t = column(rows, 0)
+    hulls = hulls_of(header)
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    phi = phi_names(header, list(hulls))
+    for name, fields in hulls.items():
+        ax.plot(t, [math.degrees(v) for v in column(rows, fields["roll"])], lw=1,
+                label=f"{phi[name]} ({name})" if phi[name] else name)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("roll angle [deg]")
+    ax.set_title("Roll of the hulls (positive anticlockwise)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    save(plt, fig, out)
+
+
+def phi_names(header, hulls):
+    """The seed's names of the hull rolls, phi1 and phi(N) for two hulls on one beam of
+    N links (its Eq. 8), else none."""
+    beams = beams_of(header)
+    if len(hulls) == 2 and len(beams) == 1:
+        n = len(next(iter(beams.values())))
+        return {hulls[0]: "phi1", hulls[1]: f"phi{n}"}
+    return {h: "" for h in hulls}
+
+
+def beams_of(header):
+    """{beam: [(x, y, roll) column indices of link 1..N]} from bodies.csv."""
+    links = {}
+    for name, f in grouped(header).items():
+        m = re.match(r"^(.*)\.link(\d+)$", name)
+        if m and {"x", "y", "roll"} <= f.keys():
+            links.setdefault(m.group(1), {})[int(m.group(2))] = (f["x"], f["y"], f["roll"])
+    return {b: [ls[k] for k in sorted(ls)] for b, ls in links.items()}
+
+
+def chain(row, links):
+    """Joint points [(x, y)] of a beam at one row: the link origins (each at its inboard
+    joint) and the tip of the last link; link length [m] from the first two origins."""
+    pts = [(row[ix], row[iy]) for ix, iy, _ in links]
+    if len(links) == 1:
+        return pts, float("nan")
+    length = math.dist(pts[0], pts[1])
+    ix, iy, ir = links[-1]
+    pts.append((row[ix] + length * math.cos(row[ir]), row[iy] + length * math.sin(row[ir])))
+    return pts, length
+
+
+def deflection(pts):
+    """Signed distances [m] of the points from the chord first-last, and its unit normal."""
+    (x0, y0), (x1, y1) = pts[0], pts[-1]
+    c = math.hypot(x1 - x0, y1 - y0)
+    nx, ny = -(y1 - y0) / c, (x1 - x0) / c
+    return [(x - x0) * nx + (y - y0) * ny for x, y in pts], (nx, ny)
+
+
+def pick_times(t, times, count=6):
+    """Row indices nearest to `times` [s], or `count` rows spread over the run."""
+    if times:
+        return [min(range(len(t)), key=lambda i: abs(t[i] - tt)) for tt in times]
+    n = len(t)
+    return sorted({round(k * (n - 1) / (count - 1)) for k in range(count)}) if n > 1 else [0]
+
+
+def read_snapshots(run_dir):
+    """[(time [s], file)] of RUN_DIR/tank.pvd, or []."""
+    path = os.path.join(run_dir, "tank.pvd")
+    if not os.path.isfile(path):
+        return []
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError:
+        return []
+    return [(float(d.get("timestep")), os.path.join(run_dir, d.get("file")))
+            for d in root.iter("DataSet")]
+
+
+def read_vtp_pieces(path):
+    """[(piece_kind, [(x, y)])] of one snapshot (kinds: 0 free surface, 4 body)."""
+    root = ET.parse(path).getroot()
+    piece = root.find("./PolyData/Piece")
+    arrays = {a.get("Name"): a.text.split() for a in piece.iter("DataArray") if a.get("Name")}
+    xyz = [float(v) for v in piece.find("./Points/DataArray").text.split()]
+    kind = [int(v) for v in arrays["piece_kind"]]
+    conn = [int(v) for v in arrays["connectivity"]]
+    offsets = [int(v) for v in arrays["offsets"]]
+    pieces, start = [], 0
+    for end in offsets:
+        idx = conn[start:end]
+        pieces.append((kind[idx[0]], [(xyz[3 * i], xyz[3 * i + 1]) for i in idx]))
+        start = end
+    return pieces
+
+
+def plot_beam(plt, header, rows, out, run_dir, times, exaggerate):
+    """The beams at a few times over the tank section, their deflection from the chord
+    exaggerated (the seed's Figs. 13, 14)."""
+    t = column(rows, 0)
+    beams = beams_of(header)
+    hulls = hulls_of(header)
+    picks = pick_times(t, times)
+    wmax = 0.0
+    for i in picks:
+        for links in beams.values():
+            pts, _ = chain(rows[i], links)
+            wmax = max(wmax, max(abs(w) for w in deflection(pts)[0]))
+    if exaggerate is None:
+        exaggerate = 1.0
+        if wmax > 1e-6:
+            for f in (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000):
+                if f * wmax <= 0.15:
+                    exaggerate = f
+    snaps = read_snapshots(run_dir)
+    xs = [rows[0][f["x"]] for f in hulls.values()] + [rows[0][l[0][0]] for l in beams.values()]
+    x0, x1 = min(xs) - 0.8, max(xs) + 0.8
+    ys = [rows[0][f["y"]] for f in hulls.values()] + [rows[0][l[0][1]] for l in beams.values()]
+    y0, y1 = min(ys) - 0.65, max(ys) + 0.4
+    ncol = min(2, len(picks))
+    nrow = (len(picks) + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, squeeze=False, sharex=True, sharey=True,
+                             figsize=(6.5 * ncol, 1.0 + 6.5 * (y1 - y0) / (x1 - x0) * nrow))
+    for k, i in enumerate(picks):
+        ax = axes[k // ncol][k % ncol]
+        note = ""
+        if snaps:
+            ts, path = min(snaps, key=lambda s: abs(s[0] - t[i]))
+            try:
+                for kind, pts in read_vtp_pieces(path):
+                    if kind in (0, 4):
+                        ax.plot([p[0] for p in pts], [p[1] for p in pts],
+                                color="tab:blue" if kind == 0 else "k", lw=0.8)
+                if abs(ts - t[i]) > 1e-6:
+                    note = f" (surface at {ts:.2f} s)"
+            except (ET.ParseError, KeyError, AttributeError, ValueError, IndexError):
+                note = " (snapshot unreadable)"
+        else:
+            ax.axhline(0.0, color="tab:blue", lw=0.5, ls=":")
+        for name, f in hulls.items():
+            ax.plot(rows[i][f["x"]], rows[i][f["y"]], "k+", ms=6)
+        for b, links in beams.items():
+            pts, _ = chain(rows[i], links)
+            w, (nx, ny) = deflection(pts)
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], color="0.6", lw=0.8)
+            ex = [(x + (exaggerate - 1) * wi * nx, y + (exaggerate - 1) * wi * ny)
+                  for (x, y), wi in zip(pts, w)]
+            ax.plot([p[0] for p in ex], [p[1] for p in ex], "o-", color="tab:red", lw=1.6, ms=2.5)
+        ax.set_title(f"t = {t[i]:.2f} s{note}", fontsize=9)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect("equal", adjustable="box")
+        ax.grid(True, alpha=0.3)
+    for k in range(len(picks), nrow * ncol):
+        axes[k // ncol][k % ncol].set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("x [m]")
+    for row in axes:
+        row[0].set_ylabel("y [m]")
+    fig.suptitle(f"Beam deflection from its chord exaggerated x{exaggerate:g} (red; grey: true); "
+                 f"largest shown {1000 * wmax:.1f} mm", fontsize=10)
+    save(plt, fig, out)
+
+
+def plot_moments(plt, header, rows, out, bodies, times):
+    """Bending moment at the joints against the distance from the beam centre, at a few
+    times, and its envelope max |M| over the run (the seed's Fig. 15)."""
+    t = column(rows, 0)
+    joints = {}
+    for name, f in grouped(header).items():
+        m = re.match(r"^(.*)\.(root|end|j(\d+))$", name)
+        if m and "moment" in f:
+            order = 0 if m.group(2) == "root" else 10 ** 9 if m.group(2) == "end" else int(m.group(3))
+            joints.setdefault(m.group(1), []).append((order, f["moment"]))
+    if not joints:
+        raise ValueError("joints.csv: no <beam>.root/.jK/.end .moment columns")
+    lengths = {}
+    if bodies:
+        for b, links in beams_of(bodies[0]).items():
+            lengths[b] = chain(bodies[1][0], links)[1] if bodies[1] else float("nan")
+    picks = pick_times(t, times)
+    fig, axes = plt.subplots(len(joints), 1, squeeze=False, figsize=(8, 1.0 + 3.2 * len(joints)))
+    for k, (beam, cols) in enumerate(joints.items()):
+        cols = [c for _, c in sorted(cols)]
+        n = len(cols) - 1  # links
+        step = lengths.get(beam, float("nan"))
+        known = not math.isnan(step)
+        pos = [(j - n / 2) * step if known else j for j in range(n + 1)]
+        ax = axes[k][0]
+        for i in picks:
+            ax.plot(pos, [rows[i][c] for c in cols], "o-", lw=1, ms=3, label=f"t = {t[i]:.2f} s")
+        env = [max(abs(r[c]) for r in rows) for c in cols]
+        ax.plot(pos, env, "k--", lw=1, label="max |M| over the run")
+        ax.plot(pos, [-v for v in env], "k--", lw=1)
+        ax.axhline(0.0, color="0.5", lw=0.5)
+        ax.set_title(f"{beam}: bending moment at the joints (root, j1 ... j{n - 1}, end)")
+        ax.set_xlabel("distance from the beam centre [m]" if known else "joint (0 = root)")
+        ax.set_ylabel("moment [N m/m]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+    save(plt, fig, out)
+
+
 def save(plt, fig, out):
     fig.tight_layout()
     fig.savefig(out, dpi=DPI)
@@ -118,10 +339,14 @@ def save(plt, fig, out):
 
 
 def main(argv):
-    if len(argv) != 2:
-        print("usage: nwt_plot.py RUN_DIR", file=sys.stderr)
-        return 1
-    run_dir = argv[1]
+    parser = argparse.ArgumentParser(prog="nwt_plot.py", description="Plot an nwt run folder.")
+    parser.add_argument("run_dir", help="the output folder of nwt run")
+    parser.add_argument("--times", type=float, nargs="+", metavar="T",
+                        help="times [s] of beam.png and moments.png (default: 6 spread over the run)")
+    parser.add_argument("--exaggerate", type=float, metavar="F",
+                        help="factor on the beam deflection in beam.png (default: automatic)")
+    args = parser.parse_args(argv[1:])
+    run_dir = args.run_dir
     jobs = [("gauges", plot_gauges), ("bodies", plot_bodies), ("joints", plot_joints)]
     try:
         data = {name: read_csv(os.path.join(run_dir, name + ".csv")) for name, _ in jobs}
@@ -136,6 +361,21 @@ def main(argv):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    bodies = data["bodies"] if data["bodies"] and data["bodies"][1] else None
+    joints = data["joints"] if data["joints"] and data["joints"][1] else None
+    # The seed's figures, from the same files.
+    if bodies and hulls_of(bodies[0]):
+        jobs.append(("roll", lambda plt, h, r, out: plot_roll(plt, h, r, out)))
+        data["roll"] = bodies
+    if bodies and beams_of(bodies[0]):
+        jobs.append(("beam", lambda plt, h, r, out: plot_beam(plt, h, r, out, run_dir, args.times,
+                                                             args.exaggerate)))
+        data["beam"] = bodies
+    if joints:
+        jobs.append(("moments", lambda plt, h, r, out: plot_moments(plt, h, r, out, bodies,
+                                                                   args.times)))
+        data["moments"] = joints
 
     plots_dir = os.path.join(run_dir, "plots")
     written = []

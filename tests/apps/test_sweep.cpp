@@ -20,11 +20,13 @@ fs::path work() {
   return fs::path(NWT_BINARY_DIR) / "test_sweep" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
 }
 
-int nwt(const std::string& args) {
-  const std::string cmd = "cd '" + work().string() + "' && '" NWT_EXE "' " + args + " > out.txt 2> err.txt";
+// Runs `command` in the test's folder, stdout to out.txt, stderr to err.txt; its exit code.
+int sh(const std::string& command) {
+  const std::string cmd = "cd '" + work().string() + "' && " + command + " > out.txt 2> err.txt";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+int nwt(const std::string& args) { return sh("'" NWT_EXE "' " + args); }
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -207,4 +209,67 @@ TEST(Sweep, BadSweepFilesExitTwoAndWriteNothing) {
   EXPECT_NE(err().find("holds no sweep"), std::string::npos) << err();
   EXPECT_FALSE(fs::exists(work() / "taken" / "manifest.json"));
   EXPECT_EQ(nwt("sweep strokes4.yaml --jobs 0"), 2);  // CLI check: jobs >= 1
+}
+
+namespace {
+// Two box hulls of the seed's mass and inertia on the seed's 7-link beam (as in
+// test_run.cpp), with plots and snapshots: every plot of nwt_plot.py applies.
+const std::string kCatamaran = R"(name: cat
+tank: {length: 12.0, depth: 1.0}
+wavemaker: {type: flap, hinge_height: 0, frequency: 1.0, amplitude: 0.01, wave_height: 0, ramp: 2, stop: .inf}
+beach: {enabled: true, length: 4.0}
+mesh: {free_surface_spacing: 0.08, wall_spacing: 0.1, bottom_spacing: 0.3}
+time: {dt: 0.01, end: 0.1, integrator: rk4}
+gauges: [{name: g2, x: 2.0}]
+output: {plots: true, snapshot_every: 0.05}
+bodies:
+  - {name: hull1, shape: polygon, vertices: [[-0.3, -0.4], [0.3, -0.4], [0.3, 0.2], [-0.3, 0.2]], mass: 237.3, inertia: 20.0, position: [5.3, 0.0]}
+  - {name: hull2, shape: polygon, vertices: [[-0.3, -0.4], [0.3, -0.4], [0.3, 0.2], [-0.3, 0.2]], mass: 237.3, inertia: 20.0, position: [6.7, 0.0]}
+beams:
+  - {name: beam, from: hull1, to: hull2, links: 7, link_mass: 0.9, stiffness: 67.71, damping: 0.1}
+)";
+
+bool matplotlibAvailable() { return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0; }
+
+// A non-empty PNG file (its signature and more than a header).
+::testing::AssertionResult isPng(const fs::path& p) {
+  const std::string s = slurp(p);
+  if (s.size() < 1000 || s.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) != 0)
+    return ::testing::AssertionFailure() << p << ": not a PNG of more than 1000 bytes (" << s.size() << " bytes)";
+  return ::testing::AssertionSuccess();
+}
+}  // namespace
+
+// The seed-like plots on real runs: nwt run draws roll, beam and moments (and the
+// time series) per case; nwt sweep overlays the cases with nwt_compare.py.
+TEST(Sweep, PlotsOfTheSeedOnAShortCatamaranSweep) {
+  if (!matplotlibAvailable()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib";
+  fs::create_directories(work());
+  std::ofstream(work() / "cat.yaml") << kCatamaran;
+  std::ofstream(work() / "rigid.yaml") << "scenario: cat.yaml\ngrid: {beams.0.rigid: [false, true]}\n";
+  fs::remove_all(work() / "r");
+  ASSERT_EQ(nwt("sweep rigid.yaml --out r --jobs 2 --quiet"), 0) << err();
+  for (const char* c : {"000_rigid-false", "001_rigid-true"})
+    for (const char* png : {"gauges", "bodies", "joints", "roll", "beam", "moments"})
+      EXPECT_TRUE(isPng(work() / "r" / c / "plots" / (std::string(png) + ".png")));
+  EXPECT_TRUE(isPng(work() / "r" / "compare.png"));
+  const std::string printout = slurp(work() / "r" / "compare.txt");
+  EXPECT_NE(printout.find("001_rigid-true vs 000_rigid-false, hull1: max |dx| = "), std::string::npos) << printout;
+  EXPECT_NE(printout.find("largest sway difference between two runs: "), std::string::npos) << printout;
+
+  // The comparison script by hand: differences from the reference, given labels.
+  const std::string compare = "/usr/bin/python3 '" NWT_SOURCE_DIR "/apps/plots/nwt_compare.py' ";
+  EXPECT_EQ(sh(compare + "r/001_rigid-true r/000_rigid-false --labels rigid elastic --diff --out diff/fig.png"), 0)
+      << err();
+  EXPECT_TRUE(isPng(work() / "diff" / "fig.png"));
+  EXPECT_NE(slurp(work() / "out.txt").find("elastic vs rigid, hull2: max |dx| = "), std::string::npos)
+      << slurp(work() / "out.txt");
+  // And nwt_plot.py with chosen times and factor.
+  EXPECT_EQ(sh("/usr/bin/python3 '" NWT_SOURCE_DIR "/apps/plots/nwt_plot.py' r/000_rigid-false --times 0.02 0.08 "
+               "--exaggerate 20"),
+            0)
+      << err();
+  EXPECT_TRUE(isPng(work() / "r" / "000_rigid-false" / "plots" / "beam.png"));
+  EXPECT_EQ(sh(compare + "r/000_rigid-false r/nothere"), 1);
+  EXPECT_NE(err().find("r/nothere: no bodies.csv"), std::string::npos) << err();
 }
