@@ -481,23 +481,31 @@ int runSweep(const SweepOptions& o) {
   // What each case is: complete already (skipped), to run, or (another array task's) as recorded.
   std::vector<CaseState> st(n);
   std::vector<int> todo;
-  for (int i = 0; i < n; ++i) {
-    const SweepCase& c = sw.cases[i];
-    const nlohmann::json rec = matchingRecord(out, sw, c);
-    const bool selected = o.case_index < 0 || o.case_index == i;
-    if (selected && !o.force && isComplete(out, rec, c)) {
-      st[i].status = "skipped";
-      st[i].exit_code = 0;
-      st[i].wall_time_s = rec["wall_time_s"];
-    } else if (selected) {
-      todo.push_back(i);
-    } else if (!rec.is_null()) {
+  // The cases this call does not run (other array tasks'): as their records say now.
+  auto readOthers = [&] {
+    for (int i = 0; i < n; ++i) {
+      if (o.case_index < 0 || o.case_index == i) continue;
+      const nlohmann::json rec = matchingRecord(out, sw, sw.cases[i]);
+      if (rec.is_null()) continue;
       st[i].status = rec.value("status", "pending");
       st[i].exit_code = rec.value("exit_code", nlohmann::json());
       st[i].wall_time_s = rec.value("wall_time_s", nlohmann::json());
       st[i].error = rec.value("error", "");
     }
+  };
+  for (int i = 0; i < n; ++i) {
+    const SweepCase& c = sw.cases[i];
+    if (o.case_index >= 0 && o.case_index != i) continue;
+    const nlohmann::json rec = matchingRecord(out, sw, c);
+    if (!o.force && isComplete(out, rec, c)) {
+      st[i].status = "skipped";
+      st[i].exit_code = 0;
+      st[i].wall_time_s = rec["wall_time_s"];
+    } else {
+      todo.push_back(i);
+    }
   }
+  readOthers();
   const int jobs = o.case_index >= 0 ? 1 : o.jobs > 0 ? o.jobs : coresAvailable();
   if (!o.quiet)
     fmt::print(stderr, "nwt sweep: {} cases, {} to run, {} at once; results in {}/\n", n, todo.size(),
@@ -521,6 +529,7 @@ int runSweep(const SweepOptions& o) {
                        {"wall_time_s", wall}};
     if (code != 0) rec["error"] = st[i].error;
     writeFileAtomic((out / "cases" / (c.folder + ".json")).string(), rec.dump(2) + "\n");
+    readOthers();
     writeManifest(out, sw, st);
     ++done;
     if (code != 0) {

@@ -251,7 +251,7 @@ def plot_beam(plt, header, rows, out, run_dir, times, exaggerate):
     ncol = min(2, len(picks))
     nrow = (len(picks) + ncol - 1) // ncol
     fig, axes = plt.subplots(nrow, ncol, squeeze=False, sharex=True, sharey=True,
-                             figsize=(6.5 * ncol, 1.0 + 6.5 * (y1 - y0) / (x1 - x0) * nrow))
+                             figsize=(6.5 * ncol, 1.0 + (6.5 * (y1 - y0) / (x1 - x0) + 0.35) * nrow))
     for k, i in enumerate(picks):
         ax = axes[k // ncol][k % ncol]
         note = ""

@@ -112,8 +112,8 @@ TEST(Scenario, EveryDataFileLoadsHasTheRequiredKeysAndRoundTrips) {
   const fs::path dir = fs::path(NWT_SOURCE_DIR) / "data";
   std::vector<fs::path> files;
   if (fs::is_directory(dir))
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().extension() == ".yaml") files.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(dir))  // sweep files (key `scenario`): test_sweep
+      if (e.path().extension() == ".yaml" && !YAML::LoadFile(e.path().string())["scenario"]) files.push_back(e.path());
   if (files.empty()) GTEST_SKIP() << "no data/*.yaml yet";
   for (const auto& f : files) {
     SCOPED_TRACE(f.string());

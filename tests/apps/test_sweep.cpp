@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -272,4 +273,18 @@ TEST(Sweep, PlotsOfTheSeedOnAShortCatamaranSweep) {
   EXPECT_TRUE(isPng(work() / "r" / "000_rigid-false" / "plots" / "beam.png"));
   EXPECT_EQ(sh(compare + "r/000_rigid-false r/nothere"), 1);
   EXPECT_NE(err().find("r/nothere: no bodies.csv"), std::string::npos) << err();
+}
+
+// The sweeps of data/ (the seed's figures) check: every case of each loads.
+TEST(Sweep, EveryDataSweepFileChecks) {
+  fs::create_directories(work());
+  int sweeps = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(NWT_SOURCE_DIR) / "data"))
+    if (e.path().extension() == ".yaml" && slurp(e.path()).find("\nscenario: ") != std::string::npos) {
+      ++sweeps;
+      EXPECT_EQ(nwt("sweep '" + e.path().string() + "' --list"), 0) << e.path() << "\n" << err();
+      const std::string cases = slurp(work() / "out.txt");
+      EXPECT_GE(std::count(cases.begin(), cases.end(), '\n'), 2) << cases;
+    }
+  EXPECT_EQ(sweeps, 3);
 }
