@@ -20,7 +20,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "nwt/bem/error.h"
@@ -215,7 +214,7 @@ Sweep loadSweep(const std::string& path) {
   std::size_t count = std::max<std::size_t>(caseMaps.size(), 1);
   for (const auto& [axis, values] : axes) {
     count *= values.size();
-    if (count > 100000) fail(path, axis.at, "grid", fmt::format("the grid has more than 100000 cases"));
+    if (count > 100000) fail(path, axis.at, "grid", "the grid has more than 100000 cases");
   }
   if (caseMaps.empty()) caseMaps.emplace_back();
 

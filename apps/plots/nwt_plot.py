@@ -158,21 +158,20 @@ def phi_names(header, hulls):
 
 
 def beams_of(header):
-    """{beam: [(x, y, roll) column indices of link 1..N]} from bodies.csv."""
+    """{beam: [(x, y, roll) column indices of link 1..N]} from bodies.csv, for the beams of
+    two links or more (the link length is the distance between the first two origins)."""
     links = {}
     for name, f in grouped(header).items():
         m = re.match(r"^(.*)\.link(\d+)$", name)
         if m and {"x", "y", "roll"} <= f.keys():
             links.setdefault(m.group(1), {})[int(m.group(2))] = (f["x"], f["y"], f["roll"])
-    return {b: [ls[k] for k in sorted(ls)] for b, ls in links.items()}
+    return {b: [ls[k] for k in sorted(ls)] for b, ls in links.items() if len(ls) >= 2}
 
 
 def chain(row, links):
     """Joint points [(x, y)] of a beam at one row: the link origins (each at its inboard
     joint) and the tip of the last link; link length [m] from the first two origins."""
     pts = [(row[ix], row[iy]) for ix, iy, _ in links]
-    if len(links) == 1:
-        return pts, float("nan")
     length = math.dist(pts[0], pts[1])
     ix, iy, ir = links[-1]
     pts.append((row[ix] + length * math.cos(row[ir]), row[iy] + length * math.sin(row[ir])))
