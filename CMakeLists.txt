@@ -11,18 +11,17 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(NWT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NWT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-# -march=native: AVX2/FMA (or AVX-512) kernels for the BEM assembly and Eigen's LU,
-# about twice the speed of the SSE2 default (docs/benchmarks.md). The binaries then
-# run on machines with the build machine's instruction set. Eigen's alignment is
-# pinned to 16 bytes on nwt::bem (PUBLIC), so code built without the flag (a user's
-# project against the installed package) sees the same Eigen object layout.
+# -march=native: AVX2/FMA or AVX-512 kernels for the BEM assembly and Eigen's LU,
+# about 1.6 times the speed of the SSE2 default (docs/benchmarks.md). Applied
+# PUBLIC on nwt::bem (bem/CMakeLists.txt): everything that links it, including a
+# user's project against the installed package, then compiles for the build
+# machine's instruction set, which Eigen's ABI requires. -DNWT_NATIVE=OFF builds
+# portable SSE2 binaries.
 option(NWT_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 if(NWT_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native NWT_HAS_MARCH_NATIVE)
-  if(NWT_HAS_MARCH_NATIVE)
-    add_compile_options(-march=native)
-  endif()
+endif()
 endif()
 if(NWT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

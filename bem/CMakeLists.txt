@@ -19,8 +19,13 @@ target_include_directories(nwt_bem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nwt_bem PUBLIC Eigen3::Eigen)
-# One Eigen object layout for every translation unit, whatever its -m flags
-# (NWT_NATIVE in the top-level CMakeLists.txt): 16-byte alignment at most.
-target_compile_definitions(nwt_bem PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+# NWT_NATIVE (top-level CMakeLists.txt): -march=native is PUBLIC here, so that every
+# translation unit that uses nwt::bem, in this project or in a user's project against
+# the installed package, compiles Eigen for the same instruction set. Mixed flags
+# break Eigen's ABI: its kernels are templates instantiated in both, the linker keeps
+# one, and blocking sizes and heap alignment then disagree (a crash, not a slowdown).
+if(NWT_NATIVE AND NWT_HAS_MARCH_NATIVE)
+  target_compile_options(nwt_bem PUBLIC -march=native)
+endif()
 target_compile_options(nwt_bem PRIVATE -Wall -Wextra)
 target_sources(nwt_bem PRIVATE src/analytic/ursell_heave.cpp)

@@ -26,7 +26,7 @@ time:
   dt: 0.01             # s (the seed's step)
   end: 20.0            # s
   integrator: abm4     # 2 BEM solves a step (the seed's scheme)
-  structure_substeps: 4  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 2.5, beyond ABM4's limit
+  structure_substeps: 3  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 2.5, beyond ABM4's limit (w dt / 3 = 0.84)
 gauges:
   - {name: g2, x: 2.0}   # between the flap and the hulls
   - {name: g3, x: 3.0}

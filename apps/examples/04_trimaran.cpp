@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   o.mesh.bottom_spacing = 0.3;
   o.time.dt = 0.01;
   o.time.integrator = bem::Integrator::ABM4;
-  o.time.structure_substeps = 4;  // RK4 sub-steps of the beam (its 40 Hz mode) per ABM4 step
+  o.time.structure_substeps = 3;  // RK4 sub-steps of the beam (its 40 Hz mode) per ABM4 step
   const auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
   const bem::Tank tank(o, {section, section, section});

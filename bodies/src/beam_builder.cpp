@@ -94,8 +94,10 @@ Beam addBeam(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem
   }
 
   if (massB) {
-    const Transform X_LF = X_endB ? X_end * (*X_endB) : X_end;
-    beam.endBody = MobilizedBody::Weld(beam.links.back(), X_LF, SimTK::Body::Rigid(*massB), Transform());
+    // F on link n at its end, M on B at the same point (X_BM = X_EB^-1): the weld's
+    // reaction (calcMobilizerReactionForces, at M) is then at the joint, not at B's origin.
+    const Transform X_BM = X_endB ? ~(*X_endB) : Transform();
+    beam.endBody = MobilizedBody::Weld(beam.links.back(), X_end, SimTK::Body::Rigid(*massB), X_BM);
   }
   return beam;
 }

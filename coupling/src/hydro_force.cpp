@@ -129,45 +129,61 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     }
     const SimTK::Vector& otherMobility = system_.getMobilityForces(s, SimTK::Stage::Dynamics);
     const SimTK::Vector_<SpatialVec>& otherBody = system_.getRigidBodyForces(s, SimTK::Stage::Dynamics);
-    SimTK::Vector r;
+    SimTK::Vector& r = r_;
     matter.calcResidualForceIgnoringConstraints(s, otherMobility, otherBody, udot0, r);
 
-    // 3. M, planar Jacobian rows [vx, vy, wz] of each origin and the bias.
-    SimTK::Matrix M, JF;
-    matter.calcM(s, M);
-    matter.calcFrameJacobian(s, ids_, stations_, JF);  // 6 nb x n, rows [w; v] per body
-    SimTK::Vector JFdotu;
-    matter.calcBiasForFrameJacobian(s, ids_, stations_, JFdotu);
+    // 3. M, planar Jacobian rows [vx, vy, wz] of each origin and the bias. (Persistent
+    //    buffers: this runs at every force evaluation, many times per step when the
+    //    structure is sub-stepped.)
+    matter.calcM(s, M_);
+    matter.calcFrameJacobian(s, ids_, stations_, JF_);  // 6 nb x n, rows [w; v] per body
+    matter.calcBiasForFrameJacobian(s, ids_, stations_, JFdotu_);
     static constexpr int kRow[3] = {3, 4, 2};  // vx, vy, wz
-    Eigen::MatrixXd J(3 * nb, n);
-    Eigen::VectorXd bias(3 * nb);
+    Eigen::MatrixXd& J = J_;
+    Eigen::VectorXd& bias = bias_;
+    J.resize(3 * nb, n);
+    bias.resize(3 * nb);
+    const Eigen::Map<const Eigen::MatrixXd> JFm(&JF_(0, 0), JF_.nrow(), JF_.ncol());
+    NWT_ASSERT(JF_.hasContiguousData() && M_.hasContiguousData(), "Simbody matrices not contiguous");
     for (int k = 0; k < nb; ++k)
       for (int i = 0; i < 3; ++i) {
-        bias[3 * k + i] = JFdotu[6 * k + kRow[i]];
-        for (int j = 0; j < n; ++j) J(3 * k + i, j) = JF(6 * k + kRow[i], j);
+        bias[3 * k + i] = JFdotu_[6 * k + kRow[i]];
+        J.row(3 * k + i) = JFm.row(6 * k + kRow[i]);
       }
     for (UIndex u : known) bias += J.col(u) * udot0[u];
 
     // 4. (M_FF + J_F^T Ma J_F) udot_F = -r_F + J_F^T (F0 - Ma b').
+    const Eigen::Map<const Eigen::MatrixXd> Mm(&M_(0, 0), n, n);
     const int nf = static_cast<int>(freeU.size());
-    Eigen::MatrixXd JFree(3 * nb, nf), A(nf, nf);
-    Eigen::VectorXd rhs(nf);
-    for (int i = 0; i < nf; ++i) {
-      JFree.col(i) = J.col(freeU[i]);
-      rhs[i] = -r[freeU[i]];
-      for (int j = 0; j < nf; ++j) A(i, j) = M(freeU[i], freeU[j]);
+    Eigen::MatrixXd& JFree = JFree_;
+    Eigen::MatrixXd& A = A_;
+    Eigen::VectorXd& rhs = rhs_;
+    if (nf == n) {  // no prescribed motion: the free set is every u, in order
+      JFree = J;
+      A = Mm;
+      rhs.resize(n);
+      for (int i = 0; i < n; ++i) rhs[i] = -r[i];
+    } else {
+      JFree.resize(3 * nb, nf);
+      A.resize(nf, nf);
+      rhs.resize(nf);
+      for (int i = 0; i < nf; ++i) {
+        JFree.col(i) = J.col(freeU[i]);
+        rhs[i] = -r[freeU[i]];
+        for (int j = 0; j < nf; ++j) A(i, j) = Mm(int(freeU[i]), int(freeU[j]));
+      }
     }
     const Eigen::MatrixXd& Ma = loads_.Ma;
     A.noalias() += JFree.transpose() * Ma * JFree;
     rhs.noalias() += JFree.transpose() * (loads_.F0 - Ma * bias);
     Eigen::VectorXd udotF = Eigen::VectorXd::Zero(nf);
     if (nf > 0) {
-      Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
-      if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
+      ldlt_.compute(A);
+      if (ldlt_.info() != Eigen::Success || !ldlt_.isPositive()) {
         throw RunError(t, "HydroForce: M + J^T Ma J is not positive definite (is the added-mass matrix Ma symmetric "
                           "positive semi-definite?)");
       }
-      udotF = ldlt.solve(rhs);
+      udotF = ldlt_.solve(rhs);
     }
 
     // 5. a = J_F udot_F + b', and F = F0 - Ma a applied at each origin, in Ground.
@@ -194,6 +210,12 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
   mutable bem::BodyLoads loads_;
   mutable Eigen::VectorXd applied_, accel_;
   const bem::BodyLoads* frozen_ = nullptr;
+  // Work buffers of calcForce.
+  mutable SimTK::Vector r_, JFdotu_;
+  mutable SimTK::Matrix M_, JF_;
+  mutable Eigen::MatrixXd J_, JFree_, A_;
+  mutable Eigen::VectorXd bias_, rhs_;
+  mutable Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };
 
 namespace {

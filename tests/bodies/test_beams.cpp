@@ -193,6 +193,36 @@ TEST(BeamJoints, ReactionsBalanceNewtonEuler) {
   EXPECT_NEAR(-R[1][2], nb::jointMoment(s, beam, 1), 1e-9);
 }
 
+// The end weld's reaction is at the joint (link n's end), not at B's origin: on B, the
+// weld's force and moment about the joint, with gravity, give B's Newton-Euler equations.
+TEST(BeamJoints, EndWeldReactionIsAtTheJoint) {
+  Model m;
+  SimTK::Force::Gravity(m.forces, m.matter, -SimTK::YAxis, 9.81);
+  nb::BeamOptions o;
+  o.links = 3;
+  o.root = nb::BeamRoot::Pin;
+  const double mB = 237.3, IB = 20.0, g = 9.81;
+  const Vec3 comB(0.006, -0.304, 0);  // in B
+  const SimTK::MassProperties massB = nb::planarMassProperties(mB, IB, Vec2(comB[0], comB[1]));
+  const SimTK::Transform X_EB(Vec3(0.225, -0.2, 0));
+  nb::Beam beam = nb::addBeam(m.matter, m.forces, m.matter.updGround(), Vec2(0.0, 0.0), 0.0, o, &massB, &X_EB);
+  SimTK::State s = m.system.realizeTopology();
+  beam.links[0].setOneQ(s, 0, 0.3);
+  beam.links[1].setOneQ(s, 0, -0.2);
+  beam.links[2].setOneU(s, 0, 0.8);
+  m.system.realize(s, SimTK::Stage::Acceleration);
+  const std::vector<Vec3> R = nb::beamReactions(s, beam);
+  ASSERT_EQ(R.size(), 4u);
+  const SimTK::MobilizedBody& B = beam.endBody;
+  const Vec3 pJ = beam.links[2].findStationLocationInGround(s, Vec3(o.link_length, 0, 0));
+  EXPECT_NEAR((B.findStationLocationInGround(s, Vec3(-0.225, 0.2, 0)) - pJ).norm(), 0.0, 1e-12);
+  const Vec3 pG = B.findStationLocationInGround(s, comB), aG = B.findStationAccelerationInGround(s, comB);
+  auto cross = [](const Vec3& r, const Vec3& F) { return r[0] * F[1] - r[1] * F[0]; };
+  EXPECT_NEAR(mB * aG[0], R[3][0], 1e-8);
+  EXPECT_NEAR(mB * aG[1], R[3][1] - mB * g, 1e-8);
+  EXPECT_NEAR(IB * B.getBodyAngularAcceleration(s)[2], R[3][2] + cross(pJ - pG, Vec3(R[3][0], R[3][1], 0)), 1e-8);
+}
+
 // (e) The rigid switch: no pin mobilities, only rigid modes; weld moments from reactions.
 TEST(BeamRigid, NoPinsAndOnlyRigidModes) {
   Model m;

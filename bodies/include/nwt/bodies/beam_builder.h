@@ -97,7 +97,8 @@ double jointMoment(const SimTK::State& s, const Beam& beam, int i);
 SimTK::Vec3 jointReaction(const SimTK::State& s, const Beam& beam, int i);
 
 /// The same for every mobilized body of the beam at once (one reaction solve): index 0 is
-/// the root mobilizer (A -> link 1), index i joint i, and index n the B weld if present.
+/// the root mobilizer (A -> link 1), index i joint i, and index n the B weld if present; each
+/// at its joint point (the B weld: link n's end, not B's origin), on the outboard body, in Ground.
 std::vector<SimTK::Vec3> beamReactions(const SimTK::State& s, const Beam& beam);
 
 }  // namespace nwt::bodies
