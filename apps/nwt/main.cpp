@@ -1,8 +1,11 @@
 // The `nwt` command line tool (docs/scenario.md):
 //   nwt run SCENARIO.yaml [--out DIR] [--set KEY=VALUE]... [--quiet] [--force]
+//           [--checkpoint-every SECONDS] [--initial-state CHECKPOINT]
+//   nwt run --restart CHECKPOINT [SCENARIO.yaml] [--set time.end=...]   (docs/restart.md)
 //   nwt check SCENARIO.yaml [--set KEY=VALUE]...
 //   nwt modes SCENARIO.yaml [--set KEY=VALUE]...   dry natural frequencies [Hz]
-// Exit codes: 0 ok, 1 internal error, 2 bad input (nothing written), 3 the run went bad.
+// Exit codes: 0 ok, 1 internal error, 2 bad input (nothing written), 3 the run went bad,
+// 130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -29,6 +32,15 @@ int main(int argc, char** argv) {
   };
   CLI::App* run = app.add_subcommand("run", "run a scenario and write its outputs");
   add_common(run);
+  run->get_option("scenario")->required(false)->description(
+      "scenario file (YAML, see docs/scenario.md); with --restart optional (default: the checkpoint's)");
+  run->add_option("--checkpoint-every", run_options.checkpoint_every,
+                  "write a checkpoint to OUT/checkpoint/ every SECONDS of simulated time (default 0: only at the "
+                  "end and on SIGINT/SIGTERM)");
+  run->add_option("--restart", run_options.restart,
+                  "continue the run of a checkpoint (OUT/checkpoint/LATEST, a ckpt_*.bin, or OUT) in its folder");
+  run->add_option("--initial-state", run_options.initial_state,
+                  "start this scenario (at t = 0) from the fluid and bodies of another run's checkpoint");
   run->add_option("--out", run_options.out_dir, "output folder (default: runs/<scenario name>)");
   run->add_flag("--quiet,-q", run_options.quiet, "no progress output and no warnings");
   run->add_flag("--force,-f", run_options.force, "overwrite an existing output folder");
@@ -46,7 +58,12 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const nwt::app::Scenario scenario = nwt::app::loadScenario(file, sets);
+    run_options.checkpoint_every_set = run->count("--checkpoint-every") > 0;
+    if (run->parsed() && file.empty() && run_options.restart.empty())
+      throw nwt::InputError("scenario", "nwt run: a scenario file is required (or --restart CHECKPOINT)");
+    const nwt::app::Scenario scenario = run->parsed() && file.empty()
+                                            ? nwt::app::checkpointScenario(run_options.restart, sets)
+                                            : nwt::app::loadScenario(file, sets);
     if (check->parsed() || !run_options.quiet)
       for (const auto& w : scenario.warnings) std::cerr << "nwt: warning: " << w << "\n";
     if (check->parsed()) {

@@ -1,95 +1,81 @@
-// nwt run: drives a TankSimulation and writes gauges.csv, tank.csv,
-// snapshots/*.vtp + tank.pvd, summary.json and plots/.
+// nwt run: drives a TankSimulation (or a CoupledSimulation with bodies) and writes
+// its outputs through a RunRecorder (gauges.csv, tank.csv, bodies.csv, joints.csv,
+// snapshots/*.vtp + tank.pvd, summary.json), plots/, and checkpoints for restarts
+// (docs/restart.md): periodically with --checkpoint-every, at the end, and on
+// SIGINT / SIGTERM (then exit 130 / 143).
 #include "nwt/run.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
-#include "nwt/bem/analytic/harmonic_fit.h"
-#include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/simulation.h"
+#include "nwt/bem/wavemaker.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
 #include "nwt/structure.h"
-#include "output/csv_writer.h"
-#include "output/json_writer.h"
-#include "output/vtk_writer.h"
+#include "output/atomic_file.h"
+#include "output/checkpoint_file.h"
+#include "output/run_recorder.h"
 
 namespace fs = std::filesystem;
 
 namespace nwt::app {
 namespace {
 
-Snapshot makeSnapshot(const bem::TankEvaluation& ev) {
-  Snapshot s;
-  s.time = ev.t;
-  const auto& m = ev.mesh;
-  std::vector<double> phi, phin, p;
-  std::vector<int> kind;
-  for (int k = 0; k < m.numPieces(); ++k) {
-    std::vector<int> line;
-    for (int j = 0; j < m.pieceSize(k); ++j) {
-      const int i = m.node(k, j);
-      line.push_back(static_cast<int>(s.points.size()));
-      s.points.push_back({m.position(i).x(), m.position(i).y()});
-      phi.push_back(ev.phi(i));
-      phin.push_back(ev.phin(i));
-      p.push_back(ev.hasPressure ? ev.pressure(i) : 0.0);
-      kind.push_back(static_cast<int>(m.piece(k).kind));
-    }
-    s.lines.push_back(std::move(line));
-  }
-  s.point_data = {{"phi", phi}, {"phi_n", phin}, {"pressure", p}};
-  s.point_ints = {{"piece_kind", kind}};
-  return s;
-}
+// --- signals: the handler only sets a flag; the step loop acts on it -------------
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void onSignal(int sig) { g_signal = sig; }
 
-// First-harmonic wave height at a gauge over the window between the arrival of
-// the steady train and the first reflection (or the end of the record).
-nlohmann::json gaugeHeight(const bem::TankOptions& o, double xg, const std::vector<double>& t,
-                           const std::vector<double>& eta) {
-  nlohmann::json j;
-  const auto& w = o.wavemaker;
-  if (w.type == bem::WavemakerType::None || w.amplitude <= 0.0) return nullptr;
-  const double omega = 2.0 * M_PI * w.frequency, h = o.tank.depth, g = o.fluid.gravity;
-  const double k = bem::analytic::waveNumber(omega, h, g), cg = bem::analytic::groupSpeed(omega, h, g);
-  const double T = 1.0 / w.frequency;
-  const double t0 = w.ramp + xg / cg + T;
-  double t1 = std::min(t.empty() ? 0.0 : t.back(), w.stop + xg / cg);
-  if (!o.beach.enabled) t1 = std::min(t1, (2.0 * o.tank.length - xg) / cg);
-  const double hs = w.type == bem::WavemakerType::Flap ? bem::analytic::bieselFlap(k, h, w.hinge_height)
-                                                       : bem::analytic::bieselPiston(k, h);
-  j["linear_height_m"] = hs * 2.0 * w.amplitude;
-  j["window_s"] = {t0, t1};
-  if (t1 - t0 < 2.0 * T) {
-    j["height_m"] = nullptr;
-    j["note"] = "record too short between the arrival of the train and its reflection";
-    return j;
+/// Catches SIGINT and SIGTERM while it lives (once each: SA_RESETHAND, so a second
+/// Ctrl-C kills at once), restoring the previous handlers afterwards.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &oldInt_);
+    sigaction(SIGTERM, &sa, &oldTerm_);
   }
-  const auto fit = bem::analytic::fitFirstHarmonic(t, eta, omega, t0, t1);
-  j["height_m"] = 2.0 * fit.amplitude;
-  j["mean_m"] = fit.mean;
-  return j;
-}
+  ~SignalGuard() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction oldInt_ {}, oldTerm_ {};
+};
 
 class Progress {
  public:
-  Progress(bool quiet, double end) : quiet_(quiet), tty_(isatty(STDERR_FILENO)), end_(end) {}
+  Progress(bool quiet, double start, double end)
+      : quiet_(quiet), tty_(isatty(STDERR_FILENO)), start_(start), end_(end) {}
   void update(double t, long steps, double wall, double volErr) {
     if (quiet_) return;
-    const double frac = t / end_, eta = frac > 0 ? wall * (1.0 - frac) / frac : 0.0;
+    const double frac = end_ > start_ ? (t - start_) / (end_ - start_) : 1.0;
+    const double eta = frac > 0 ? std::max(0.0, wall * (1.0 - frac) / frac) : 0.0;
     const std::string line = fmt::format("t = {:.2f}/{:.2f} s  steps {}  wall {:.1f} s  ETA {:.0f} s  "
                                          "{:.2f}x real time  volume error {:.1e}",
-                                         t, end_, steps, wall, eta, wall > 0 ? t / wall : 0.0, volErr);
+                                         t, end_, steps, wall, eta, wall > 0 ? (t - start_) / wall : 0.0, volErr);
     if (tty_) {
       fmt::print(stderr, "\r{}", line);
     } else if (frac >= nextLog_ - 1e-12) {
@@ -103,24 +89,56 @@ class Progress {
 
  private:
   bool quiet_, tty_;
-  double end_, nextLog_ = 0.0;
+  double start_, end_, nextLog_ = 0.0;
+};
+
+// --- the integrator state of either runner, as checkpoint records "sim.*" --------
+struct Stepping {
+  std::string kind;  // "tank" or "coupled"
+  double t = 0.0;
+  long steps = 0, evaluations = 0;
+  Eigen::VectorXd y;
+  std::vector<Eigen::VectorXd> history;  // newest first
+  std::vector<int> segments;             // free-surface node count per segment
+
+  static std::vector<double> vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+  static Eigen::VectorXd eig(const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+  void save(CheckpointFile& c) const {
+    c.putString("sim.kind", kind);
+    c.putDouble("sim.t", t);
+    c.putInts("sim.counts", {steps, evaluations});
+    c.putDoubles("sim.y", vec(y));
+    c.putInt("sim.history", static_cast<long long>(history.size()));
+    for (size_t k = 0; k < history.size(); ++k) c.putDoubles(fmt::format("sim.history.{}", k), vec(history[k]));
+    c.putInts("sim.segments", {segments.begin(), segments.end()});
+  }
+  static Stepping load(const CheckpointFile& c) {
+    Stepping s;
+    s.kind = c.getString("sim.kind");
+    s.t = c.getDouble("sim.t");
+    const auto& n = c.getInts("sim.counts");
+    if (n.size() != 2) throw InputError("restart", "checkpoint record `sim.counts` is damaged");
+    s.steps = static_cast<long>(n[0]);
+    s.evaluations = static_cast<long>(n[1]);
+    s.y = eig(c.getDoubles("sim.y"));
+    for (long long k = 0; k < c.getInt("sim.history"); ++k)
+      s.history.push_back(eig(c.getDoubles(fmt::format("sim.history.{}", k))));
+    for (long long g : c.getInts("sim.segments")) s.segments.push_back(static_cast<int>(g));
+    return s;
+  }
 };
 
 // One simulated system: the tank alone, or the tank with bodies through Simbody.
-class Runner {
+class Runner : public RecordedSystem {
  public:
-  virtual ~Runner() = default;
   virtual void step() = 0;
-  virtual double time() const = 0;
   virtual long steps() const = 0;
   virtual long evaluations() const = 0;
-  /// The evaluation at the current state, with the pressure.
-  virtual const bem::TankEvaluation& evaluation() = 0;
-  virtual bem::FreeSurfaceState surface() const = 0;
-  /// Per body: x, y [m], roll [rad] of the body frame origin, fx, fy [N/m], mz [N m/m].
-  virtual std::vector<double> bodyRow() { return {}; }
-  /// Kinetic + potential energy of the bodies relative to the start [J/m].
-  virtual double bodyEnergy() { return 0.0; }
+  virtual Stepping stepping() const = 0;
+  /// Throws InputError when `s` is not of this system.
+  virtual void setStepping(const Stepping& s) = 0;
 };
 
 class TankRunner : public Runner {
@@ -132,6 +150,13 @@ class TankRunner : public Runner {
   long evaluations() const override { return sim_.stepper().evaluations(); }
   const bem::TankEvaluation& evaluation() override { return sim_.current(true); }
   bem::FreeSurfaceState surface() const override { return sim_.state(); }
+  Stepping stepping() const override {
+    const bem::TankSteppingState s = sim_.getSteppingState();
+    return {"tank", s.t, s.steps, s.evaluations, s.y, s.history, s.segments};
+  }
+  void setStepping(const Stepping& s) override {
+    sim_.setSteppingState({s.t, s.steps, s.evaluations, s.y, s.segments, s.history});
+  }
 
  private:
   bem::TankSimulation sim_;
@@ -143,6 +168,7 @@ class CoupledRunner : public Runner {
       : matter_(system_), forces_(system_) {
     structure_ = buildStructure(sc, matter_, forces_);
     hulls_ = structure_.hulls;
+    for (const auto& b : sc.beams) linkLength_.push_back(b.link_length);
     std::vector<bem::BodyState> initial;
     for (const auto& b : sc.bodies) initial.push_back(b.initialState());
     SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, o.fluid.gravity);
@@ -163,6 +189,17 @@ class CoupledRunner : public Runner {
   bem::FreeSurfaceState surface() const override {
     return hydro_->surface(force_->getFluidState(sim_->getState()));
   }
+  Stepping stepping() const override {
+    const coupling::SteppingState s = sim_->getSteppingState();
+    return {"coupled", s.t, s.steps, s.evaluations, s.y, s.history, surface().segments};
+  }
+  void setStepping(const Stepping& s) override {
+    const std::vector<int> segments = surface().segments;
+    if (s.segments != segments)
+      throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
+                                              "tank [{}]", fmt::join(s.segments, ", "), fmt::join(segments, ", ")));
+    sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
+  }
   std::vector<double> bodyRow() override {
     sim_->realizeCurrent();
     const SimTK::State& s = sim_->getState();
@@ -170,26 +207,19 @@ class CoupledRunner : public Runner {
     std::vector<double> row;
     for (size_t k = 0; k < hulls_.size(); ++k) {
       const SimTK::Vec3 p = hulls_[k].getBodyOriginLocation(s);
-      const SimTK::Mat33 R = hulls_[k].getBodyRotation(s);
-      row.insert(row.end(), {p[0], p[1], std::atan2(R(1, 0), R(0, 0)), F(3 * k), F(3 * k + 1), F(3 * k + 2)});
+      row.insert(row.end(), {p[0], p[1], roll(hulls_[k]), F(3 * k), F(3 * k + 1), F(3 * k + 2)});
     }
-    linkRows(row);
-    return row;
-  }
-  /// Links of every beam: x, y, roll (and zero loads) in bodies.csv.
-  void linkRows(std::vector<double>& row) {
-    const SimTK::State& s = sim_->getState();
-    for (const auto& beam : structure_.beams)
+    for (const auto& beam : structure_.beams)  // the links: x, y, roll, zero loads
       for (const auto& L : beam.links) {
         const SimTK::Vec3 p = L.getBodyOriginLocation(s);
-        const SimTK::Mat33 R = L.getBodyRotation(s);
-        row.insert(row.end(), {p[0], p[1], std::atan2(R(1, 0), R(0, 0)), 0.0, 0.0, 0.0});
+        row.insert(row.end(), {p[0], p[1], roll(L), 0.0, 0.0, 0.0});
       }
+    return row;
   }
   /// Per joint of every beam (root weld, pins, end weld): angle [rad], moment [N m]
   /// (Eq. 16 on pins, the weld's reaction moment on welds), and Simbody's reaction
   /// rx, ry [N], rmz [N m] on the outboard body at the joint, in the tank frame.
-  std::vector<double> jointRows() {
+  std::vector<double> jointRow() override {
     sim_->realizeCurrent();
     const SimTK::State& s = sim_->getState();
     std::vector<double> row;
@@ -204,16 +234,34 @@ class CoupledRunner : public Runner {
     }
     return row;
   }
+  /// Each beam link from its inboard end (its frame origin) to its outboard end (l, 0).
+  std::vector<SnapshotPolyline> structureLines() override {
+    const SimTK::State& s = sim_->getState();
+    std::vector<SnapshotPolyline> lines;
+    int index = 0;
+    for (size_t b = 0; b < structure_.beams.size(); ++b)
+      for (const auto& L : structure_.beams[b].links) {
+        const SimTK::Vec3 p0 = L.getBodyOriginLocation(s);
+        const SimTK::Vec3 p1 = L.findStationLocationInGround(s, SimTK::Vec3(linkLength_[b], 0, 0));
+        lines.push_back({{{p0[0], p0[1]}, {p1[0], p1[1]}}, kBeamLink, index++});
+      }
+    return lines;
+  }
   double bodyEnergy() override {
     sim_->realizeCurrent();
     return system_.calcEnergy(sim_->getState()) - E0_;
   }
 
  private:
+  double roll(const SimTK::MobilizedBody& b) const {
+    const SimTK::Mat33 R = b.getBodyRotation(sim_->getState());
+    return std::atan2(R(1, 0), R(0, 0));
+  }
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   std::vector<SimTK::MobilizedBody> hulls_;
+  std::vector<double> linkLength_;
   Structure structure_;
   std::unique_ptr<coupling::TankHydro> hydro_;
   std::unique_ptr<coupling::HydroForce> force_;
@@ -221,10 +269,121 @@ class CoupledRunner : public Runner {
   double E0_ = 0.0;
 };
 
+// --- checkpoint files and scenario comparison ------------------------------------
+
+/// The checkpoint file a --restart / --initial-state argument names: a checkpoint
+/// file, a LATEST pointer, a checkpoint/ folder or a run folder.
+fs::path resolveCheckpoint(const std::string& arg, const char* option) {
+  fs::path p(arg);
+  if (fs::is_directory(p / "checkpoint")) p /= "checkpoint";
+  if (fs::is_directory(p)) p /= "LATEST";
+  if (p.filename() == "LATEST") {
+    std::ifstream in(p);
+    std::string name;
+    if (!(in >> name))
+      throw InputError(option, fmt::format("{} {}: no checkpoint pointer `{}` (a run writes "
+                                           "OUT/checkpoint/LATEST)", option, arg, p.string()));
+    p = p.parent_path() / name;
+  }
+  if (!fs::is_regular_file(p))
+    throw InputError(option, fmt::format("{} {}: checkpoint file `{}` not found", option, arg, p.string()));
+  return p;
+}
+
+void flatten(const YAML::Node& n, const std::string& key, std::map<std::string, std::string>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) flatten(kv.second, (key.empty() ? "" : key + ".") + kv.first.Scalar(), out);
+  } else if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i) flatten(n[i], key + "." + std::to_string(i), out);
+  } else {
+    out[key] = n.IsScalar() ? n.Scalar() : "~";
+  }
+}
+
+/// The first key (in sorted order) whose value differs between `a` (the checkpoint's
+/// scenario) and `b`, among those `use` accepts, as "key = A in the checkpoint, B
+/// here"; "" when none does.
+template <class Pred>
+std::string firstDifference(const Scenario& a, const Scenario& b, Pred use) {
+  std::map<std::string, std::string> fa, fb;
+  flatten(a.resolved, "", fa);
+  flatten(b.resolved, "", fb);
+  for (const auto& [k, v] : fa)
+    if (use(k) && (!fb.count(k) || fb.at(k) != v))
+      return fmt::format("{} = {} in the checkpoint, {} here", k, v, fb.count(k) ? fb.at(k) : "(absent)");
+  for (const auto& [k, v] : fb)
+    if (use(k) && !fa.count(k)) return fmt::format("{} = (absent) in the checkpoint, {} here", k, v);
+  return "";
+}
+
+bool startsWith(const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; }
+
+Scenario scenarioOf(const CheckpointFile& c) {
+  return loadScenarioFromString(c.getString("scenario.yaml"), c.getString("scenario.path"));
+}
+
+/// Removes checkpoint files beyond the latest two, and (restart) those after `after` steps.
+void pruneCheckpoints(const fs::path& dir, long after) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (startsWith(n, "ckpt_") && e.path().extension() == ".bin") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());  // zero-padded step numbers
+  for (size_t i = 0; i < files.size(); ++i) {
+    const long step = std::atol(files[i].stem().string().substr(5).c_str());
+    if (i + 2 < files.size() || step > after) fs::remove(files[i]);
+  }
+}
+
+std::string signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : std::to_string(sig); }
+
 }  // namespace
+
+Scenario checkpointScenario(const std::string& path, const std::vector<std::string>& sets) {
+  const CheckpointFile c = CheckpointFile::read(resolveCheckpoint(path, "--restart").string());
+  return loadScenarioFromString(c.getString("scenario.yaml"), c.getString("scenario.path"), sets);
+}
 
 int runScenario(const Scenario& sc, const RunOptions& ro) {
   const bem::TankOptions& o = sc.tank;
+  if (!ro.restart.empty() && !ro.initial_state.empty())
+    throw InputError("--initial-state", "--restart continues a run, --initial-state starts a new one: give one");
+  if (!(ro.checkpoint_every >= 0.0) || !std::isfinite(ro.checkpoint_every))
+    throw InputError("--checkpoint-every",
+                     fmt::format("--checkpoint-every = {} s: must be >= 0 (0 = only at the end)", ro.checkpoint_every));
+  // Checkpoints to read, checked against this scenario before anything is written.
+  std::optional<CheckpointFile> resume, initial;
+  fs::path resumePath, initialPath;
+  if (!ro.restart.empty()) {
+    resumePath = resolveCheckpoint(ro.restart, "--restart");
+    resume = CheckpointFile::read(resumePath.string());
+    const std::string d = firstDifference(scenarioOf(*resume), sc, [](const std::string& k) {
+      return k != "time.end" && !startsWith(k, "output.plots");
+    });
+    if (!d.empty())
+      throw InputError("--restart", fmt::format("--restart {}: the scenario differs from the checkpoint's ({}); "
+                                                "only time.end and output.plots may change",
+                                                ro.restart, d));
+    if (!ro.out_dir.empty())
+      throw InputError("--out", "--out with --restart: a restart continues in its run folder (the checkpoint's)");
+  }
+  if (!ro.initial_state.empty()) {
+    initialPath = resolveCheckpoint(ro.initial_state, "--initial-state");
+    initial = CheckpointFile::read(initialPath.string());
+    // The state fits the same tank, fluid and structure; the rest (wavemaker, time,
+    // mesh smoothing, beach, gauges, outputs) is the new scenario's.
+    const std::string d = firstDifference(scenarioOf(*initial), sc, [](const std::string& k) {
+      if (startsWith(k, "bodies.") && k.find(".release") != std::string::npos) return false;
+      return startsWith(k, "tank.") || startsWith(k, "fluid.") || startsWith(k, "bodies") ||
+             startsWith(k, "beams") || k == "mesh.free_surface_spacing";
+    });
+    if (!d.empty())
+      throw InputError("--initial-state",
+                       fmt::format("--initial-state {}: the checkpoint is of another tank or structure ({})",
+                                   ro.initial_state, d));
+  }
+
   std::vector<bem::HullSection> sections;
   for (const auto& b : sc.bodies) sections.push_back(b.section);
   const bem::Tank tank(o, sections);  // validates before anything is written
@@ -232,137 +391,129 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   if (sc.bodies.empty()) runner = std::make_unique<TankRunner>(tank);
   else runner = std::make_unique<CoupledRunner>(tank, sc, o);
   Runner& sim = *runner;
-  const fs::path out = ro.out_dir.empty() ? fs::path("runs") / sc.name : fs::path(ro.out_dir);
-  if (fs::exists(out)) {
-    if (!ro.force)
-      throw InputError("--out", fmt::format("output folder `{}` exists; use --force to overwrite it", out.string()));
-    fs::remove_all(out);
+  if (resume) sim.setStepping(Stepping::load(*resume));
+  if (initial) {
+    Stepping s = Stepping::load(*initial);
+    const Stepping mine = sim.stepping();
+    if (s.kind != mine.kind || s.y.size() != mine.y.size() || s.segments != mine.segments)
+      throw InputError("--initial-state",
+                       fmt::format("--initial-state {}: the checkpoint's state ({}, {} values, free-surface segments "
+                                   "[{}]) does not fit this scenario's ({}, {} values, [{}])",
+                                   ro.initial_state, s.kind, s.y.size(), fmt::join(s.segments, ", "), mine.kind,
+                                   mine.y.size(), fmt::join(mine.segments, ", ")));
+    // The wavemaker restarts from rest at t = 0: the checkpoint's must be at rest too.
+    const Scenario old = scenarioOf(*initial);
+    double Xold, Xnew, v, a;
+    bem::Wavemaker(old.tank.wavemaker, old.tank.tank.depth).displacement(s.t, Xold, v, a);
+    bem::Wavemaker(o.wavemaker, o.tank.depth).displacement(0.0, Xnew, v, a);
+    if (std::abs(Xold - Xnew) > 1e-6)
+      throw InputError("--initial-state",
+                       fmt::format("--initial-state {}: the checkpoint's wavemaker is displaced by {:.6g} m at its "
+                                   "t = {} s, this scenario's starts at {:.6g} m; take a checkpoint after "
+                                   "wavemaker.stop + wavemaker.ramp = {} s",
+                                   ro.initial_state, Xold, s.t, Xnew,
+                                   old.tank.wavemaker.stop + old.tank.wavemaker.ramp));
+    s.t = 0.0;
+    s.steps = s.evaluations = 0;
+    s.history.clear();  // a fresh start of the integrator
+    sim.setStepping(s);
   }
-  fs::create_directories(out / "snapshots");
 
-  std::vector<std::string> gcols{"t"};
-  for (const auto& g : o.gauges) gcols.push_back(g.name);
-  CsvWriter gauges((out / "gauges.csv").string(), gcols);
-  CsvWriter tankCsv((out / "tank.csv").string(),
-                    {"t", "volume", "volume_error", "kinetic", "potential", "energy", "wavemaker_work",
-                     "wavemaker_x", "wavemaker_fx", "wavemaker_fy", "wavemaker_moment"});
-  PvdIndex pvd((out / "tank.pvd").string());
-  std::unique_ptr<CsvWriter> bodiesCsv;
-  if (!sc.bodies.empty()) {
-    std::vector<std::string> cols{"t"};
-    std::vector<std::string> names;
-    for (const auto& b : sc.bodies) names.push_back(b.name);
-    for (const auto& b : sc.beams)
-      for (int l = 1; l <= b.links; ++l) names.push_back(fmt::format("{}.link{}", b.name, l));
-    for (const auto& n : names)
-      for (const char* c : {".x", ".y", ".roll", ".fx", ".fy", ".mz"}) cols.push_back(n + c);
-    bodiesCsv = std::make_unique<CsvWriter>((out / "bodies.csv").string(), cols);
-  }
-  std::unique_ptr<CsvWriter> jointsCsv;
-  if (!sc.beams.empty()) {
-    std::vector<std::string> cols{"t"};
-    for (const auto& b : sc.beams) {
-      std::vector<std::string> joints{b.name + ".root"};
-      for (int i = 1; i < b.links; ++i) joints.push_back(fmt::format("{}.j{}", b.name, i));
-      joints.push_back(b.name + ".end");
-      for (const auto& j : joints)
-        for (const char* c : {".angle", ".moment", ".rx", ".ry", ".rmz"}) cols.push_back(j + c);
+  // The output folder: the checkpoint's run folder for a restart, else new.
+  fs::path out;
+  if (resume) {
+    out = resumePath.parent_path().parent_path();
+    if (out.empty()) out = ".";
+    pruneCheckpoints(resumePath.parent_path(), sim.steps());  // the killed run's later checkpoints
+  } else {
+    out = ro.out_dir.empty() ? fs::path("runs") / sc.name : fs::path(ro.out_dir);
+    if (fs::exists(out)) {
+      if (!ro.force)
+        throw InputError("--out", fmt::format("output folder `{}` exists; use --force to overwrite it", out.string()));
+      fs::remove_all(out);
     }
-    jointsCsv = std::make_unique<CsvWriter>((out / "joints.csv").string(), cols);
   }
+  RecorderOptions ropt;
+  ropt.scenario_name = sc.name;
+  ropt.scenario_file = sc.path;
+  ropt.output_every = sc.output.output_every;
+  ropt.snapshot_every = sc.output.snapshot_every;
+  for (const auto& b : sc.bodies) ropt.bodies.push_back(b.name);
+  for (const auto& b : sc.beams) {
+    const auto links = beamLinkNames(b.name, b.links), joints = beamJointNames(b.name, b.links);
+    ropt.bodies.insert(ropt.bodies.end(), links.begin(), links.end());
+    ropt.joints.insert(ropt.joints.end(), joints.begin(), joints.end());
+  }
+  RunRecorder rec(tank, out, ropt, resume ? &*resume : nullptr);
+  const fs::path ckptDir = out / "checkpoint";
+  fs::create_directories(ckptDir);
 
   const double dt = o.time.dt;
   const long nsteps = std::lround(o.time.end / dt);
-  const long outEvery = std::max(1L, std::lround(sc.output.output_every / dt));
-  const long snapEvery = sc.output.snapshot_every > 0 ? std::max(1L, std::lround(sc.output.snapshot_every / dt)) : 0;
-  std::vector<double> tRec;
-  std::vector<std::vector<double>> etaRec(o.gauges.size());
-  double V0 = 0, maxVolErr = 0, work = 0, lastPower = 0, maxE = 0, maxBalanceErr = 0;
-  double E0 = 0, Estop = NAN, maxStopDrift = 0;
-  const bool moving = o.wavemaker.type != bem::WavemakerType::None && o.wavemaker.amplitude > 0.0;
-  const double tQuiet = moving ? o.wavemaker.stop + o.wavemaker.ramp : 0.0;
-  int snapCount = 0;
-  Progress progress(ro.quiet, o.time.end);
+  const double ckEverySeconds = ro.checkpoint_every_set || !resume ? ro.checkpoint_every
+                                                                   : resume->getDouble("run.checkpoint_every");
+  const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
+  const double wallBefore = resume ? resume->getDouble("run.wall_s") : 0.0;
+  Progress progress(ro.quiet, sim.time(), o.time.end);
   const auto wall0 = std::chrono::steady_clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
-  std::string status = "completed", failure;
+  auto wall = [&] {
+    return wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  std::string status = "completed", failure, lastCheckpoint;
   int code = 0;
+  long checkpointStep = resume ? sim.steps() : -1;
 
-  auto record = [&](long step) {
-    const bem::TankEvaluation& ev = sim.evaluation();
-    const bem::TankMeasurements m = tank.measure(ev);
-    const bem::FreeSurfaceState s = sim.surface();
-    if (step == 0) V0 = m.volume;
-    else work += 0.5 * dt * (lastPower + m.wavemakerPower);  // trapezoid, every step
-    lastPower = m.wavemakerPower;
-    const double volErr = (m.volume - V0) / V0, E = m.kinetic + m.potential + sim.bodyEnergy();
-    if (step == 0) E0 = E;
-    maxVolErr = std::max(maxVolErr, std::abs(volErr));
-    maxE = std::max(maxE, std::abs(E));
-    maxBalanceErr = std::max(maxBalanceErr, std::abs(E - E0 - work));
-    if (sim.time() >= tQuiet - 1e-9) {
-      if (std::isnan(Estop)) Estop = E;
-      maxStopDrift = std::max(maxStopDrift, std::abs(E - Estop));
-    }
-    if (step % outEvery == 0) {
-      std::vector<double> row{sim.time()};
-      for (size_t g = 0; g < o.gauges.size(); ++g) {
-        const double eta = tank.elevation(s, o.gauges[g].x);
-        row.push_back(eta);
-        etaRec[g].push_back(eta);
-      }
-      tRec.push_back(sim.time());
-      gauges.writeRow(row);
-      if (bodiesCsv) {
-        std::vector<double> brow{sim.time()};
-        const std::vector<double> b = sim.bodyRow();
-        brow.insert(brow.end(), b.begin(), b.end());
-        bodiesCsv->writeRow(brow);
-      }
-      if (jointsCsv) {
-        std::vector<double> jrow{sim.time()};
-        const std::vector<double> j = static_cast<CoupledRunner&>(sim).jointRows();
-        jrow.insert(jrow.end(), j.begin(), j.end());
-        jointsCsv->writeRow(jrow);
-      }
-      tankCsv.writeRow({sim.time(), m.volume, volErr, m.kinetic, m.potential, E, work, s.x(0),
-                        m.wavemakerForce.x(), m.wavemakerForce.y(), m.wavemakerMoment});
-    }
-    if (snapEvery > 0 && step % snapEvery == 0) {
-      const std::string file = fmt::format("snapshots/tank_{:06d}.vtp", snapCount++);
-      writeVtp((out / file).string(), makeSnapshot(ev));
-      pvd.add(sim.time(), file);
-    }
-    progress.update(sim.time(), step, wall(), volErr);
+  auto writeCheckpoint = [&] {
+    CheckpointFile c;
+    c.putString("format", "nwt checkpoint 1");
+    c.putString("scenario.yaml", resolvedYaml(sc));
+    c.putString("scenario.path", sc.path);
+    sim.stepping().save(c);
+    rec.save(c);
+    c.putDouble("run.checkpoint_every", ckEverySeconds);
+    c.putDouble("run.wall_s", wall());
+    const std::string name = fmt::format("ckpt_{:08d}.bin", sim.steps());
+    c.write((ckptDir / name).string());
+    writeFileAtomic((ckptDir / "LATEST").string(), name + "\n");
+    pruneCheckpoints(ckptDir, sim.steps());
+    lastCheckpoint = (ckptDir / name).string();
+    checkpointStep = sim.steps();
   };
 
-  try {
-    record(0);
-    for (long i = 1; i <= nsteps; ++i) {
-      sim.step();
-      record(i);
-    }
-  } catch (const RunError& e) {
-    status = "failed";
-    failure = fmt::format("run went bad at t = {:.4f} s: {}", std::isnan(e.time()) ? sim.time() : e.time(), e.what());
-    code = 3;
-    try {  // final snapshot of the last good state
-      const std::string file = fmt::format("snapshots/tank_{:06d}_last_good.vtp", snapCount++);
-      writeVtp((out / file).string(), makeSnapshot(sim.evaluation()));
-      pvd.add(sim.time(), file);
-    } catch (const std::exception&) {
+  {
+    SignalGuard signals;
+    try {
+      if (!resume) {
+        rec.record(0, sim);
+        progress.update(sim.time(), 0, wall(), rec.lastVolumeError());
+      }
+      for (long i = sim.steps() + 1; i <= nsteps && !g_signal; ++i) {
+        sim.step();
+        rec.record(i, sim);
+        progress.update(sim.time(), i, wall(), rec.lastVolumeError());
+        if (ckEvery > 0 && i % ckEvery == 0) writeCheckpoint();
+      }
+      if (g_signal) {
+        status = "interrupted";
+        code = 128 + g_signal;
+        failure = fmt::format("interrupted by {} at t = {:.4f} s", signalName(g_signal), sim.time());
+      }
+      if (checkpointStep != sim.steps()) writeCheckpoint();  // the end state (or where the signal stopped it)
+    } catch (const RunError& e) {
+      status = "failed";
+      failure = fmt::format("run went bad at t = {:.4f} s: {}", std::isnan(e.time()) ? sim.time() : e.time(), e.what());
+      code = 3;
+      try {  // final snapshot of the last good state
+        rec.recordLastGood(sim);
+      } catch (const std::exception&) {
+      }
     }
   }
   progress.done();
-  gauges.close();
-  tankCsv.close();
-  if (bodiesCsv) bodiesCsv->close();
-  if (jointsCsv) jointsCsv->close();
+  rec.close();
 
   const bem::TankEvaluation& ev = sim.evaluation();
-  nlohmann::json j;
-  j["scenario"] = sc.name;
-  j["scenario_file"] = sc.path;
+  nlohmann::json j = rec.summary();
   j["status"] = status;
   if (!failure.empty()) j["error"] = failure;
   j["exit_code"] = code;
@@ -372,22 +523,13 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   j["evaluations"] = sim.evaluations();
   j["simulated_time_s"] = sim.time();
   j["wall_time_s"] = wall();
-  j["volume_error_rel"] = maxVolErr;
-  j["energy_balance_error_rel"] = maxE > 0 ? maxBalanceErr / maxE : 0.0;
-  j["energy_drift_after_stop_rel"] = std::isnan(Estop) || Estop == 0 ? nlohmann::json(nullptr)
-                                                                     : nlohmann::json(maxStopDrift / std::abs(Estop));
-  j["wavemaker_amplitude_m"] = o.wavemaker.amplitude;
-  nlohmann::json gj = nlohmann::json::object();
-  for (size_t g = 0; g < o.gauges.size(); ++g) {
-    nlohmann::json e = gaugeHeight(o, o.gauges[g].x, tRec, etaRec[g]);
-    if (e.is_null()) e = nlohmann::json::object();
-    e["x_m"] = o.gauges[g].x;
-    gj[o.gauges[g].name] = e;
-  }
-  j["gauges"] = gj;
-  writeJsonAtomic((out / "summary.json").string(), j);
+  j["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
+  if (resume) j["restarted_from"] = resumePath.string();
+  if (initial) j["initial_state"] = initialPath.string();
+  rec.writeSummary(j);
 
-  if (sc.output.plots) {
+  const bool plotted = sc.output.plots && status == "completed";
+  if (plotted) {
     // Installed: <prefix>/share/multihull-nwt/nwt_plot.py beside <prefix>/bin/nwt; else the source tree.
     std::string script = (fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "share" /
                           "multihull-nwt" / "nwt_plot.py").string();
@@ -400,12 +542,40 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
         fmt::print(stderr, "nwt: warning: plots not written (python3 with matplotlib needed)\n");
     }
   }
-  if (code) fmt::print(stderr, "nwt: {}\n", failure);  // errors print even with --quiet
+  if (code) fmt::print(stderr, "nwt: {}\n", failure);  // errors (and interruptions) print even with --quiet
+  if (status == "interrupted")
+    fmt::print(stderr, "nwt: checkpoint {}; continue with: nwt run --restart {}\n", lastCheckpoint,
+               (ckptDir / "LATEST").string());
   if (!ro.quiet) {
-    fmt::print(stderr, "nwt: {} {} steps, {:.2f} s simulated in {:.1f} s wall; volume error {:.1e}\n", status,
-               sim.steps(), sim.time(), wall(), maxVolErr);
-    fmt::print(stderr, "nwt: results in {}/ (gauges.csv, tank.csv, summary.json, tank.pvd, plots/)\n",
-               out.string());
+    // The one-screen report.
+    std::string r = fmt::format("nwt: run {} (exit code {})\n", status, code);
+    r += fmt::format("  simulated  {:.3f} of {:.3f} s in {:.1f} s wall ({:.2f}x real time), {} steps, {} evaluations\n",
+                     sim.time(), o.time.end, wall(), wall() > 0 ? sim.time() / wall() : 0.0, sim.steps(),
+                     sim.evaluations());
+    r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
+    r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
+    if (!j["energy_drift_after_stop_rel"].is_null())
+      r += fmt::format(", drift after the wavemaker stopped {:.2e}", j["energy_drift_after_stop_rel"].get<double>());
+    r += "\n";
+    for (const auto& g : o.gauges) {
+      const nlohmann::json& e = j["gauges"][g.name];
+      r += fmt::format("  gauge {:<6} x = {:g} m: ", g.name, g.x);
+      if (!e.contains("linear_height_m")) r += "no wavemaker motion\n";
+      else if (e["height_m"].is_null())
+        r += fmt::format("H = -- (record too short), linear {:.4g} m\n", e["linear_height_m"].get<double>());
+      else {
+        const double H = e["height_m"].get<double>(), Hl = e["linear_height_m"].get<double>();
+        r += fmt::format("H = {:.4g} m, linear {:.4g} m ({:+.1f}%)\n", H, Hl, 100.0 * (H / Hl - 1.0));
+      }
+    }
+    r += fmt::format("  results in {}/\n", out.string());
+    for (const auto& f : rec.files()) r += fmt::format("    {}\n", (out / f).string());
+    r += fmt::format("    {}\n", (out / "summary.json").string());
+    r += fmt::format("    {}/ (ParaView snapshots, listed in tank.pvd)\n", (out / "snapshots").string());
+    if (plotted && fs::exists(out / "plots")) r += fmt::format("    {}/\n", (out / "plots").string());
+    if (!lastCheckpoint.empty())
+      r += fmt::format("    {} (restart: nwt run --restart {})\n", lastCheckpoint, (ckptDir / "LATEST").string());
+    fmt::print(stderr, "{}", r);
   }
   return code;
 }

@@ -1,20 +1,33 @@
-// Runs a loaded scenario and writes its outputs (implemented in run.cpp).
+// Runs a loaded scenario and writes its outputs (implemented in run.cpp);
+// checkpoints, restarts and initial states from a checkpoint: docs/restart.md.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
 
 namespace nwt::app {
 
 struct RunOptions {
-  std::string out_dir;  ///< output folder; "" = runs/<scenario name>
-  bool quiet = false;   ///< no progress output at all
-  bool force = false;   ///< overwrite an existing output folder
+  std::string out_dir;          ///< output folder; "" = runs/<scenario name> (a restart: the checkpoint's run folder)
+  bool quiet = false;           ///< no progress output, no warnings, no final report (errors still print)
+  bool force = false;           ///< overwrite an existing output folder
+  double checkpoint_every = 0;  ///< [s] simulated time between checkpoints; 0 = only at the end (and on a signal)
+  bool checkpoint_every_set = false;  ///< given on the command line (a restart keeps the checkpoint's value otherwise)
+  std::string restart;          ///< a checkpoint to continue (file, checkpoint/LATEST, its folder or the run folder)
+  std::string initial_state;    ///< a checkpoint whose fluid and bodies start this run (at t = 0)
 };
 
-/// Runs the scenario. Returns the process exit code: 0 ok, 3 the run went bad.
-/// Throws nwt::InputError for bad input (exit 2, no output folder created).
+/// The scenario saved in a checkpoint (`path` as for RunOptions::restart), with
+/// `sets` applied. Throws nwt::InputError for a missing or damaged checkpoint.
+Scenario checkpointScenario(const std::string& path, const std::vector<std::string>& sets = {});
+
+/// Runs the scenario. Returns the process exit code: 0 ok, 3 the run went bad,
+/// 130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written).
+/// Throws nwt::InputError for bad input (exit 2, no output folder created), among
+/// them a restart whose scenario differs from the checkpoint's (other than
+/// time.end and output.plots) or an initial state of another tank or structure.
 int runScenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace nwt::app

@@ -99,6 +99,11 @@ void writeVtp(const std::string& path, const Snapshot& s) {
 
 PvdIndex::PvdIndex(std::string pvd_path) : path_(std::move(pvd_path)) { write(); }
 
+PvdIndex::PvdIndex(std::string pvd_path, std::vector<std::pair<double, std::string>> entries)
+    : path_(std::move(pvd_path)), entries_(std::move(entries)) {
+  write();
+}
+
 void PvdIndex::add(double time, const std::string& relative_file) {
   entries_.emplace_back(time, relative_file);
   write();

@@ -35,11 +35,15 @@ class PvdIndex {
  public:
   /// Writes an empty collection to `pvd_path`. Throws std::runtime_error on I/O failure.
   explicit PvdIndex(std::string pvd_path);
+  /// Writes a collection of `entries` (a restart continuing an index). Throws
+  /// std::runtime_error on I/O failure.
+  PvdIndex(std::string pvd_path, std::vector<std::pair<double, std::string>> entries);
   /// Adds `relative_file` (relative to the .pvd's folder) at `time` [s] and rewrites
   /// the index. Throws std::runtime_error on I/O failure (the entry is kept in memory).
   void add(double time, const std::string& relative_file);
   const std::string& path() const { return path_; }
   std::size_t size() const { return entries_.size(); }
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
 
  private:
   void write() const;

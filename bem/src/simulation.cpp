@@ -1,6 +1,7 @@
 #include "nwt/bem/simulation.h"
 
 #include <cmath>
+#include <string>
 
 #include "nwt/bem/error.h"
 
@@ -95,6 +96,43 @@ void TankSimulation::step() {
       t_ = t0;
       throw RunError(t0 + tank_.options().time.dt, msg);
     }
+}
+
+TankSteppingState TankSimulation::getSteppingState() const {
+  TankSteppingState s;
+  s.t = t_;
+  s.steps = steps_;
+  s.evaluations = stepper_.evaluations();
+  s.y = y_;
+  s.segments = segments_;
+  if (stepper_.hasCurrent())
+    for (int k = 0; k < stepper_.historySize(); ++k) s.history.push_back(stepper_.history(k));
+  return s;
+}
+
+void TankSimulation::setSteppingState(const TankSteppingState& s) {
+  if (s.y.size() != y_.size() || s.segments != segments_) {
+    std::string seg;
+    for (int n : s.segments) seg += (seg.empty() ? "" : ", ") + std::to_string(n);
+    std::string mine;
+    for (int n : segments_) mine += (mine.empty() ? "" : ", ") + std::to_string(n);
+    throw InputError("restart", "the checkpoint's free surface has " + std::to_string(s.y.size() / 3) +
+                                    " nodes in segments [" + seg + "], this tank has " +
+                                    std::to_string(y_.size() / 3) + " in [" + mine + "]");
+  }
+  if (s.history.size() > 4)
+    throw InputError("restart", "the checkpoint's integrator history has " + std::to_string(s.history.size()) +
+                                    " entries (at most 4)");
+  for (const auto& h : s.history)
+    if (h.size() != y_.size()) throw InputError("restart", "the checkpoint's integrator history has the wrong size");
+  t_ = s.t;
+  steps_ = s.steps;
+  y_ = s.y;
+  stepper_.reset();
+  if (!s.history.empty()) stepper_.setHistory(s.history);
+  stepper_.setEvaluations(static_cast<int>(s.evaluations));
+  last_ = -1;
+  prevValid_ = false;
 }
 
 void TankSimulation::runTo(double t_end) {

@@ -15,6 +15,18 @@ namespace nwt::bem {
 /// Simbody (coupling/).
 using PrescribedBodies = std::function<void(double t, std::vector<BodyState>& bodies, Eigen::VectorXd& accel)>;
 
+/// Everything that determines the rest of a TankSimulation's run, for checkpoints:
+/// restoring it with setSteppingState() on a simulation of the same tank and
+/// stepping on gives bit-for-bit the states of the uninterrupted run.
+struct TankSteppingState {
+  double t = 0.0;                        ///< time [s]
+  long steps = 0;                        ///< steps taken so far
+  long evaluations = 0;                  ///< tank evaluations so far
+  Eigen::VectorXd y;                     ///< FreeSurfaceState::pack(): [x; y; phi] [m, m, m^2/s]
+  std::vector<int> segments;             ///< node count of each free-surface segment
+  std::vector<Eigen::VectorXd> history;  ///< integrator derivatives, newest first (empty when none is known)
+};
+
 class TankSimulation {
  public:
   explicit TankSimulation(const Tank& tank);
@@ -38,6 +50,15 @@ class TankSimulation {
 
   /// Advances to time `t_end` [s] in whole steps.
   void runTo(double t_end);
+
+  /// The stepping state (time, free surface, integrator history, counters).
+  TankSteppingState getSteppingState() const;
+  /// Restores a state from getSteppingState() of a simulation of the same tank and
+  /// options. The backward-difference pressure (time.dphidt) needs no more: the
+  /// next step keeps the evaluation at its start, as the uninterrupted run does.
+  /// Throws InputError (key "restart") when the node count, the segments or the
+  /// history do not fit this tank.
+  void setSteppingState(const TankSteppingState& s);
 
  private:
   void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt);

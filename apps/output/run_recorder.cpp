@@ -1,0 +1,300 @@
+#include "output/run_recorder.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "nwt/bem/analytic/harmonic_fit.h"
+#include "nwt/bem/analytic/linear_waves.h"
+#include "nwt/bem/error.h"
+#include "output/json_writer.h"
+
+namespace fs = std::filesystem;
+
+namespace nwt::app {
+namespace {
+
+// First-harmonic wave height at a gauge over the window between the arrival of
+// the steady train and the first reflection (or the end of the record).
+nlohmann::json gaugeHeight(const bem::TankOptions& o, double xg, const std::vector<double>& t,
+                           const std::vector<double>& eta) {
+  nlohmann::json j;
+  const auto& w = o.wavemaker;
+  if (w.type == bem::WavemakerType::None || w.amplitude <= 0.0) return nullptr;
+  const double omega = 2.0 * M_PI * w.frequency, h = o.tank.depth, g = o.fluid.gravity;
+  const double k = bem::analytic::waveNumber(omega, h, g), cg = bem::analytic::groupSpeed(omega, h, g);
+  const double T = 1.0 / w.frequency;
+  const double t0 = w.ramp + xg / cg + T;
+  double t1 = std::min(t.empty() ? 0.0 : t.back(), w.stop + xg / cg);
+  if (!o.beach.enabled) t1 = std::min(t1, (2.0 * o.tank.length - xg) / cg);
+  const double hs = w.type == bem::WavemakerType::Flap ? bem::analytic::bieselFlap(k, h, w.hinge_height)
+                                                       : bem::analytic::bieselPiston(k, h);
+  j["linear_height_m"] = hs * 2.0 * w.amplitude;
+  j["window_s"] = {t0, t1};
+  if (t1 - t0 < 2.0 * T) {
+    j["height_m"] = nullptr;
+    j["note"] = "record too short between the arrival of the train and its reflection";
+    return j;
+  }
+  const auto fit = bem::analytic::fitFirstHarmonic(t, eta, omega, t0, t1);
+  j["height_m"] = 2.0 * fit.amplitude;
+  j["mean_m"] = fit.mean;
+  return j;
+}
+
+// The boundary pieces of an evaluation, then the hull outlines at their poses and
+// the extra lines, with phi, phi_n and the pressure on the boundary (0 elsewhere).
+Snapshot makeSnapshot(const bem::Tank& tank, const bem::TankEvaluation& ev,
+                      const std::vector<SnapshotPolyline>& extra) {
+  Snapshot s;
+  s.time = ev.t;
+  const auto& m = ev.mesh;
+  std::vector<double> phi, phin, p;
+  std::vector<int> kind, body;
+  for (int k = 0; k < m.numPieces(); ++k) {
+    std::vector<int> line;
+    for (int j = 0; j < m.pieceSize(k); ++j) {
+      const int i = m.node(k, j);
+      line.push_back(static_cast<int>(s.points.size()));
+      s.points.push_back({m.position(i).x(), m.position(i).y()});
+      phi.push_back(ev.phi(i));
+      phin.push_back(ev.phin(i));
+      p.push_back(ev.hasPressure ? ev.pressure(i) : 0.0);
+      kind.push_back(static_cast<int>(m.piece(k).kind));
+      body.push_back(m.piece(k).kind == bem::PieceKind::Body ? m.piece(k).tag : -1);
+    }
+    s.lines.push_back(std::move(line));
+  }
+  std::vector<SnapshotPolyline> lines;
+  for (int k = 0; k < tank.numBodies() && k < static_cast<int>(ev.bodies.size()); ++k) {
+    const bem::HullSection& h = tank.hulls()[k];
+    SnapshotPolyline pl{{}, kHullOutline, k};
+    std::vector<Eigen::Vector2d> pts_B = h.vertices_B;
+    if (h.shape == bem::HullSection::Shape::Circle) {
+      pts_B.clear();
+      for (int j = 0; j < 64; ++j)
+        pts_B.push_back(h.center_B + h.radius * Eigen::Vector2d(std::cos(2 * M_PI * j / 64), std::sin(2 * M_PI * j / 64)));
+    }
+    if (!pts_B.empty()) pts_B.push_back(pts_B.front());  // closed
+    for (const auto& q : pts_B) {
+      const Eigen::Vector2d w = ev.bodies[k].toWorld(q);
+      pl.points.push_back({w.x(), w.y()});
+    }
+    lines.push_back(std::move(pl));
+  }
+  lines.insert(lines.end(), extra.begin(), extra.end());
+  for (const auto& pl : lines) {
+    if (pl.points.empty()) continue;
+    std::vector<int> line;
+    for (const auto& q : pl.points) {
+      line.push_back(static_cast<int>(s.points.size()));
+      s.points.push_back(q);
+      phi.push_back(0.0);
+      phin.push_back(0.0);
+      p.push_back(0.0);
+      kind.push_back(pl.kind);
+      body.push_back(pl.body);
+    }
+    s.lines.push_back(std::move(line));
+  }
+  s.point_data = {{"phi", phi}, {"phi_n", phin}, {"pressure", p}};
+  s.point_ints = {{"piece_kind", kind}, {"body", body}};
+  return s;
+}
+
+std::vector<std::string> withSuffixes(const std::vector<std::string>& names, std::initializer_list<const char*> sfx) {
+  std::vector<std::string> cols{"t"};
+  for (const auto& n : names)
+    for (const char* c : sfx) cols.push_back(n + c);
+  return cols;
+}
+
+// Opens a CSV file: fresh, or (resume) cut to its size at the checkpoint and appended to.
+std::unique_ptr<CsvWriter> openCsv(const fs::path& file, const std::vector<std::string>& cols,
+                                   const CheckpointFile* resume, const std::string& key) {
+  if (resume) {
+    const auto size = static_cast<std::uintmax_t>(resume->getInt("rec.size." + key));
+    std::error_code ec;
+    const std::uintmax_t now = fs::file_size(file, ec);
+    if (ec || now < size)
+      throw InputError("restart", fmt::format("`{}` is {} than at the checkpoint ({} bytes): cannot continue it",
+                                              file.string(), ec ? "missing, not longer" : "shorter", size));
+    fs::resize_file(file, size);  // drop the rows written after the checkpoint
+  }
+  return std::make_unique<CsvWriter>(file.string(), cols, resume != nullptr);
+}
+
+}  // namespace
+
+std::vector<std::string> beamLinkNames(const std::string& beam, int links) {
+  std::vector<std::string> v;
+  for (int l = 1; l <= links; ++l) v.push_back(fmt::format("{}.link{}", beam, l));
+  return v;
+}
+
+std::vector<std::string> beamJointNames(const std::string& beam, int links) {
+  std::vector<std::string> v{beam + ".root"};
+  for (int i = 1; i < links; ++i) v.push_back(fmt::format("{}.j{}", beam, i));
+  v.push_back(beam + ".end");
+  return v;
+}
+
+RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOptions options,
+                         const CheckpointFile* resume)
+    : tank_(tank), out_(out), opt_(std::move(options)) {
+  const bem::TankOptions& o = tank.options();
+  const double dt = o.time.dt;
+  outEvery_ = std::max(1L, std::lround(opt_.output_every / dt));
+  snapEvery_ = opt_.snapshot_every > 0 ? std::max(1L, std::lround(opt_.snapshot_every / dt)) : 0;
+  const bool moving = o.wavemaker.type != bem::WavemakerType::None && o.wavemaker.amplitude > 0.0;
+  tQuiet_ = moving ? o.wavemaker.stop + o.wavemaker.ramp : 0.0;
+  etaRec_.resize(o.gauges.size());
+  fs::create_directories(out_ / "snapshots");
+
+  std::vector<std::string> gcols{"t"};
+  for (const auto& g : o.gauges) gcols.push_back(g.name);
+  gauges_ = openCsv(out_ / "gauges.csv", gcols, resume, "gauges");
+  tankCsv_ = openCsv(out_ / "tank.csv",
+                     {"t", "volume", "volume_error", "kinetic", "potential", "energy", "wavemaker_work",
+                      "wavemaker_x", "wavemaker_fx", "wavemaker_fy", "wavemaker_moment"},
+                     resume, "tank");
+  if (!opt_.bodies.empty())
+    bodiesCsv_ = openCsv(out_ / "bodies.csv", withSuffixes(opt_.bodies, {".x", ".y", ".roll", ".fx", ".fy", ".mz"}),
+                         resume, "bodies");
+  if (!opt_.joints.empty())
+    jointsCsv_ = openCsv(out_ / "joints.csv",
+                         withSuffixes(opt_.joints, {".angle", ".moment", ".rx", ".ry", ".rmz"}), resume, "joints");
+  if (!resume) {
+    pvd_ = std::make_unique<PvdIndex>((out_ / "tank.pvd").string());
+    return;
+  }
+  const CheckpointFile& c = *resume;
+  const std::vector<double>& pt = c.getDoubles("rec.pvd_times");
+  std::string names = c.getString("rec.pvd_files");
+  std::vector<std::pair<double, std::string>> entries;
+  for (double t : pt) {
+    const auto nl = names.find('\n');
+    entries.emplace_back(t, names.substr(0, nl));
+    names = nl == std::string::npos ? "" : names.substr(nl + 1);
+  }
+  pvd_ = std::make_unique<PvdIndex>((out_ / "tank.pvd").string(), std::move(entries));
+  tRec_ = c.getDoubles("rec.t");
+  for (size_t g = 0; g < etaRec_.size(); ++g) etaRec_[g] = c.getDoubles(fmt::format("rec.eta.{}", g));
+  const std::vector<double>& b = c.getDoubles("rec.book");
+  NWT_ASSERT(b.size() == 11, "11 bookkeeping values");
+  V0_ = b[0], maxVolErr_ = b[1], lastVolErr_ = b[2], work_ = b[3], lastPower_ = b[4], maxE_ = b[5];
+  maxBalanceErr_ = b[6], E0_ = b[7], Estop_ = b[8], maxStopDrift_ = b[9];
+  snapCount_ = static_cast<long>(b[10]);
+}
+
+void RunRecorder::save(CheckpointFile& c) const {
+  auto size = [&](const std::unique_ptr<CsvWriter>& w, const std::string& key) {
+    if (w) c.putInt("rec.size." + key, static_cast<long long>(fs::file_size(w->path())));  // rows are flushed
+  };
+  size(gauges_, "gauges");
+  size(tankCsv_, "tank");
+  size(bodiesCsv_, "bodies");
+  size(jointsCsv_, "joints");
+  std::vector<double> pt;
+  std::string names;
+  for (const auto& [t, f] : pvd_->entries()) {
+    pt.push_back(t);
+    names += (names.empty() && pt.size() == 1 ? "" : "\n") + f;
+  }
+  c.putDoubles("rec.pvd_times", pt);
+  c.putString("rec.pvd_files", names);
+  c.putDoubles("rec.t", tRec_);
+  for (size_t g = 0; g < etaRec_.size(); ++g) c.putDoubles(fmt::format("rec.eta.{}", g), etaRec_[g]);
+  c.putDoubles("rec.book", {V0_, maxVolErr_, lastVolErr_, work_, lastPower_, maxE_, maxBalanceErr_, E0_, Estop_,
+                            maxStopDrift_, static_cast<double>(snapCount_)});
+}
+
+void RunRecorder::record(long step, RecordedSystem& sys) {
+  const bem::TankOptions& o = tank_.options();
+  const double dt = o.time.dt;
+  const bem::TankEvaluation& ev = sys.evaluation();
+  const bem::TankMeasurements m = tank_.measure(ev);
+  const bem::FreeSurfaceState s = sys.surface();
+  const double t = sys.time();
+  if (step == 0) V0_ = m.volume;
+  else work_ += 0.5 * dt * (lastPower_ + m.wavemakerPower);  // trapezoid, every step
+  lastPower_ = m.wavemakerPower;
+  const double volErr = (m.volume - V0_) / V0_, E = m.kinetic + m.potential + sys.bodyEnergy();
+  if (step == 0) E0_ = E;
+  lastVolErr_ = volErr;
+  maxVolErr_ = std::max(maxVolErr_, std::abs(volErr));
+  maxE_ = std::max(maxE_, std::abs(E));
+  maxBalanceErr_ = std::max(maxBalanceErr_, std::abs(E - E0_ - work_));
+  if (t >= tQuiet_ - 1e-9) {
+    if (std::isnan(Estop_)) Estop_ = E;
+    maxStopDrift_ = std::max(maxStopDrift_, std::abs(E - Estop_));
+  }
+  if (step % outEvery_ == 0) {
+    std::vector<double> row{t};
+    for (size_t g = 0; g < o.gauges.size(); ++g) {
+      const double eta = tank_.elevation(s, o.gauges[g].x);
+      row.push_back(eta);
+      etaRec_[g].push_back(eta);
+    }
+    tRec_.push_back(t);
+    gauges_->writeRow(row);
+    auto withTime = [t](std::vector<double> v) {
+      v.insert(v.begin(), t);
+      return v;
+    };
+    if (bodiesCsv_) bodiesCsv_->writeRow(withTime(sys.bodyRow()));
+    if (jointsCsv_) jointsCsv_->writeRow(withTime(sys.jointRow()));
+    tankCsv_->writeRow({t, m.volume, volErr, m.kinetic, m.potential, E, work_, s.x(0), m.wavemakerForce.x(),
+                        m.wavemakerForce.y(), m.wavemakerMoment});
+  }
+  if (snapEvery_ > 0 && step % snapEvery_ == 0) writeSnapshot(sys, fmt::format("snapshots/tank_{:06d}.vtp", snapCount_++));
+}
+
+void RunRecorder::writeSnapshot(RecordedSystem& sys, const std::string& file) {
+  const bem::TankEvaluation& ev = sys.evaluation();
+  writeVtp((out_ / file).string(), makeSnapshot(tank_, ev, sys.structureLines()));
+  pvd_->add(sys.time(), file);
+}
+
+void RunRecorder::recordLastGood(RecordedSystem& sys) {
+  writeSnapshot(sys, fmt::format("snapshots/tank_{:06d}_last_good.vtp", snapCount_++));
+}
+
+void RunRecorder::close() {
+  for (auto* w : {&gauges_, &tankCsv_, &bodiesCsv_, &jointsCsv_})
+    if (*w) (*w)->close();
+}
+
+std::vector<std::string> RunRecorder::files() const {
+  std::vector<std::string> f{"gauges.csv", "tank.csv"};
+  if (bodiesCsv_) f.push_back("bodies.csv");
+  if (jointsCsv_) f.push_back("joints.csv");
+  f.push_back("tank.pvd");
+  return f;
+}
+
+nlohmann::json RunRecorder::summary() const {
+  const bem::TankOptions& o = tank_.options();
+  nlohmann::json j;
+  j["scenario"] = opt_.scenario_name;
+  j["scenario_file"] = opt_.scenario_file;
+  j["volume_error_rel"] = maxVolErr_;
+  j["energy_balance_error_rel"] = maxE_ > 0 ? maxBalanceErr_ / maxE_ : 0.0;
+  j["energy_drift_after_stop_rel"] = std::isnan(Estop_) || Estop_ == 0
+                                         ? nlohmann::json(nullptr)
+                                         : nlohmann::json(maxStopDrift_ / std::abs(Estop_));
+  j["wavemaker_amplitude_m"] = o.wavemaker.amplitude;
+  nlohmann::json gj = nlohmann::json::object();
+  for (size_t g = 0; g < o.gauges.size(); ++g) {
+    nlohmann::json e = gaugeHeight(o, o.gauges[g].x, tRec_, etaRec_[g]);
+    if (e.is_null()) e = nlohmann::json::object();
+    e["x_m"] = o.gauges[g].x;
+    gj[o.gauges[g].name] = e;
+  }
+  j["gauges"] = gj;
+  return j;
+}
+
+void RunRecorder::writeSummary(const nlohmann::json& j) const { writeJsonAtomic((out_ / "summary.json").string(), j); }
+
+}  // namespace nwt::app

@@ -1,0 +1,121 @@
+// The outputs of a run, shared by `nwt run` and the API examples: gauges.csv,
+// tank.csv, bodies.csv, joints.csv, snapshots/*.vtp + tank.pvd and summary.json
+// (docs/scenario.md "Outputs"), with the bookkeeping behind summary.json (volume
+// error, energy balance, wavemaker work, gauge records for the wave-height fit),
+// which a checkpoint saves and a restart restores (docs/restart.md).
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "nwt/bem/tank.h"
+#include "output/checkpoint_file.h"
+#include "output/csv_writer.h"
+#include "output/vtk_writer.h"
+
+namespace nwt::app {
+
+/// An extra polyline of a snapshot (a hull outline, a beam link), tank frame [m].
+struct SnapshotPolyline {
+  std::vector<std::array<double, 2>> points;
+  int kind = 0;   ///< the snapshot's piece_kind value (kHullOutline, kBeamLink)
+  int body = -1;  ///< the snapshot's `body` value (body or link index)
+};
+
+/// piece_kind values of the snapshots: 0..4 the boundary pieces (bem::PieceKind:
+/// free surface, bottom, wall, wavemaker, wetted hull), then these.
+constexpr int kHullOutline = 5;  ///< a whole hull section at its pose (body = body index)
+constexpr int kBeamLink = 6;     ///< a beam link from its inboard to its outboard end (body = link index, over all beams)
+
+/// What the recorder reads from a running simulation at its current step.
+class RecordedSystem {
+ public:
+  virtual ~RecordedSystem() = default;
+  virtual double time() const = 0;  ///< [s]
+  /// The tank evaluation at the current state, with the pressure.
+  virtual const bem::TankEvaluation& evaluation() = 0;
+  virtual bem::FreeSurfaceState surface() const = 0;
+  /// Kinetic + potential energy of the bodies relative to the start [J/m]; 0 without bodies.
+  virtual double bodyEnergy() { return 0.0; }
+  /// A bodies.csv row without t: per body, then per beam link: x, y [m], roll [rad]
+  /// of the frame origin, fx, fy [N/m], mz [N m/m] (zero loads on links).
+  virtual std::vector<double> bodyRow() { return {}; }
+  /// A joints.csv row without t: per joint angle [rad], moment [N m], rx, ry [N], rmz [N m].
+  virtual std::vector<double> jointRow() { return {}; }
+  /// Extra snapshot polylines besides the boundary and the hull outlines (beam links).
+  virtual std::vector<SnapshotPolyline> structureLines() { return {}; }
+};
+
+struct RecorderOptions {
+  std::string scenario_name;   ///< summary.json "scenario"
+  std::string scenario_file;   ///< summary.json "scenario_file"
+  double output_every = 0.0;   ///< [s] CSV row interval; 0 = every step
+  double snapshot_every = 0.0; ///< [s] snapshot interval; 0 = none
+  /// bodies.csv column groups: the bodies, then the beam links (beamLinkNames); empty: no bodies.csv.
+  std::vector<std::string> bodies;
+  /// joints.csv column groups (beamJointNames); empty: no joints.csv.
+  std::vector<std::string> joints;
+};
+
+/// "beam.link1" .. "beam.linkN": the bodies.csv groups of a beam's links.
+std::vector<std::string> beamLinkNames(const std::string& beam, int links);
+/// "beam.root", "beam.j1" .. "beam.j(N-1)", "beam.end": the joints.csv groups of a beam.
+std::vector<std::string> beamJointNames(const std::string& beam, int links);
+
+class RunRecorder {
+ public:
+  /// Creates `out`/snapshots and opens the files with their headers. With `resume`
+  /// (a checkpoint written by save()), truncates every CSV file to the bytes it
+  /// had at the checkpoint, appends to it, and restores the bookkeeping and the
+  /// .pvd index. `tank` must outlive the recorder. Throws std::runtime_error on I/O
+  /// failure, InputError (key "restart") when a file of the checkpoint is missing
+  /// or shorter than recorded.
+  RunRecorder(const bem::Tank& tank, const std::filesystem::path& out, RecorderOptions options,
+              const CheckpointFile* resume = nullptr);
+
+  /// Records step `step` (0 = the initial state): the energy and volume bookkeeping
+  /// every step (the wavemaker work by the trapezoid rule), CSV rows every
+  /// output_every and a snapshot every snapshot_every.
+  void record(long step, RecordedSystem& system);
+  /// A final snapshot `tank_NNNNNN_last_good.vtp` of the current state (after a run went bad).
+  void recordLastGood(RecordedSystem& system);
+  /// Stores the bookkeeping and the size of every CSV file in `ckpt` (records "rec.*").
+  void save(CheckpointFile& ckpt) const;
+  /// Closes the CSV files (idempotent). Throws std::runtime_error if closing fails.
+  void close();
+
+  /// summary.json's fields from the bookkeeping: scenario, volume and energy errors,
+  /// gauge heights (first harmonic over the steady window vs linear theory). The
+  /// caller adds status, counts and times.
+  nlohmann::json summary() const;
+  /// Writes `j` to out/summary.json atomically.
+  void writeSummary(const nlohmann::json& j) const;
+
+  double lastVolumeError() const { return lastVolErr_; }  ///< (V - V0) / V0 of the last step
+  double maxVolumeError() const { return maxVolErr_; }    ///< max |V - V0| / V0
+  const std::filesystem::path& folder() const { return out_; }
+  /// The files written so far, relative to folder() (CSV files, tank.pvd).
+  std::vector<std::string> files() const;
+
+ private:
+  void writeSnapshot(RecordedSystem& system, const std::string& file);
+  const bem::Tank& tank_;
+  std::filesystem::path out_;
+  RecorderOptions opt_;
+  long outEvery_ = 1, snapEvery_ = 0;
+  double tQuiet_ = 0.0;
+  std::unique_ptr<CsvWriter> gauges_, tankCsv_, bodiesCsv_, jointsCsv_;
+  std::unique_ptr<PvdIndex> pvd_;
+  // bookkeeping (saved in checkpoints)
+  std::vector<double> tRec_;
+  std::vector<std::vector<double>> etaRec_;
+  double V0_ = 0, maxVolErr_ = 0, lastVolErr_ = 0, work_ = 0, lastPower_ = 0, maxE_ = 0, maxBalanceErr_ = 0;
+  double E0_ = 0, Estop_ = NAN, maxStopDrift_ = 0;
+  long snapCount_ = 0;
+};
+
+}  // namespace nwt::app
