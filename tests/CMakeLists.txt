@@ -36,6 +36,9 @@ target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
                            EXAMPLE_CATAMARAN="$<TARGET_FILE:example_catamaran>"
                            EXAMPLE_TRIMARAN="$<TARGET_FILE:example_trimaran>")
 add_dependencies(test_run nwt example_catamaran example_trimaran)
+nwt_add_test(test_restart SOURCES apps/test_restart.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_restart PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_restart nwt)
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
 
 # --- coupling (Simbody force element, synthetic hydro model) ---

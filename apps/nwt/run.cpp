@@ -374,7 +374,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     // The state fits the same tank, fluid and structure; the rest (wavemaker, time,
     // mesh smoothing, beach, gauges, outputs) is the new scenario's.
     const std::string d = firstDifference(scenarioOf(*initial), sc, [](const std::string& k) {
-      if (startsWith(k, "bodies.") && k.find(".release") != std::string::npos) return false;
+      if (startsWith(k, "bodies.") && k.find(".initial") != std::string::npos) return false;  // the release offsets
       return startsWith(k, "tank.") || startsWith(k, "fluid.") || startsWith(k, "bodies") ||
              startsWith(k, "beams") || k == "mesh.free_surface_spacing";
     });

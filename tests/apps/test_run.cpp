@@ -14,23 +14,15 @@
 #include <vector>
 #include <string>
 
+#include "nwt_cli_util.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_run";
 
-int nwt(const std::string& args) {
-  const std::string cmd = "'" NWT_EXE "' " + args + " > '" + (kWork / "out.txt").string() + "' 2> '" +
-                          (kWork / "err.txt").string() + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
+using nwt_test::slurp;
 const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml";
 const std::string kShort = " --set time.end=0.5 --set output.plots=false --set output.snapshot_every=0.25 --quiet";
 }  // namespace
