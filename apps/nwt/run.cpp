@@ -30,6 +30,7 @@
 #include "nwt/structure.h"
 #include "output/atomic_file.h"
 #include "output/checkpoint_file.h"
+#include "output/coupled_recording.h"
 #include "output/run_recorder.h"
 
 namespace fs = std::filesystem;
@@ -131,17 +132,20 @@ struct Stepping {
 };
 
 // One simulated system: the tank alone, or the tank with bodies through Simbody.
-class Runner : public RecordedSystem {
+class Runner {
  public:
+  virtual ~Runner() = default;
   virtual void step() = 0;
   virtual long steps() const = 0;
   virtual long evaluations() const = 0;
   virtual Stepping stepping() const = 0;
   /// Throws InputError when `s` is not of this system.
   virtual void setStepping(const Stepping& s) = 0;
+  /// What the recorder reads.
+  virtual RecordedSystem& view() = 0;
 };
 
-class TankRunner : public Runner {
+class TankRunner : public Runner, public RecordedSystem {
  public:
   explicit TankRunner(const bem::Tank& tank) : sim_(tank) {}
   void step() override { sim_.step(); }
@@ -150,6 +154,7 @@ class TankRunner : public Runner {
   long evaluations() const override { return sim_.stepper().evaluations(); }
   const bem::TankEvaluation& evaluation() override { return sim_.current(true); }
   bem::FreeSurfaceState surface() const override { return sim_.state(); }
+  RecordedSystem& view() override { return *this; }
   Stepping stepping() const override {
     const bem::TankSteppingState s = sim_.getSteppingState();
     return {"tank", s.t, s.steps, s.evaluations, s.y, s.history, s.segments};
@@ -166,107 +171,43 @@ class CoupledRunner : public Runner {
  public:
   CoupledRunner(const bem::Tank& tank, const Scenario& sc, const bem::TankOptions& o)
       : matter_(system_), forces_(system_) {
-    structure_ = buildStructure(sc, matter_, forces_);
-    hulls_ = structure_.hulls;
-    for (const auto& b : sc.beams) linkLength_.push_back(b.link_length);
+    const Structure structure = buildStructure(sc, matter_, forces_);
+    std::vector<double> linkLength;
+    for (const auto& b : sc.beams) linkLength.push_back(b.link_length);
     std::vector<bem::BodyState> initial;
     for (const auto& b : sc.bodies) initial.push_back(b.initialState());
     SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, o.fluid.gravity);
     hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
-    force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, hulls_);
+    force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, structure.hulls);
     SimTK::State s = system_.realizeTopology();
     sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator);
-    E0_ = system_.calcEnergy(sim_->getState());
+    view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,
+                                               linkLength);
   }
   void step() override { sim_->step(); }
-  double time() const override { return sim_->getTime(); }
   long steps() const override { return sim_->getNumSteps(); }
   long evaluations() const override { return sim_->getNumEvaluations(); }
-  const bem::TankEvaluation& evaluation() override {
-    sim_->realizeCurrent();
-    return hydro_->lastEvaluation();
-  }
-  bem::FreeSurfaceState surface() const override {
-    return hydro_->surface(force_->getFluidState(sim_->getState()));
-  }
+  RecordedSystem& view() override { return *view_; }
   Stepping stepping() const override {
     const coupling::SteppingState s = sim_->getSteppingState();
-    return {"coupled", s.t, s.steps, s.evaluations, s.y, s.history, surface().segments};
+    return {"coupled", s.t, s.steps, s.evaluations, s.y, s.history, view_->surface().segments};
   }
   void setStepping(const Stepping& s) override {
-    const std::vector<int> segments = surface().segments;
+    const std::vector<int> segments = view_->surface().segments;
     if (s.segments != segments)
       throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
                                               "tank [{}]", fmt::join(s.segments, ", "), fmt::join(segments, ", ")));
     sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
   }
-  std::vector<double> bodyRow() override {
-    sim_->realizeCurrent();
-    const SimTK::State& s = sim_->getState();
-    const Eigen::VectorXd& F = force_->getLastAppliedLoads();
-    std::vector<double> row;
-    for (size_t k = 0; k < hulls_.size(); ++k) {
-      const SimTK::Vec3 p = hulls_[k].getBodyOriginLocation(s);
-      row.insert(row.end(), {p[0], p[1], roll(hulls_[k]), F(3 * k), F(3 * k + 1), F(3 * k + 2)});
-    }
-    for (const auto& beam : structure_.beams)  // the links: x, y, roll, zero loads
-      for (const auto& L : beam.links) {
-        const SimTK::Vec3 p = L.getBodyOriginLocation(s);
-        row.insert(row.end(), {p[0], p[1], roll(L), 0.0, 0.0, 0.0});
-      }
-    return row;
-  }
-  /// Per joint of every beam (root weld, pins, end weld): angle [rad], moment [N m]
-  /// (Eq. 16 on pins, the weld's reaction moment on welds), and Simbody's reaction
-  /// rx, ry [N], rmz [N m] on the outboard body at the joint, in the tank frame.
-  std::vector<double> jointRow() override {
-    sim_->realizeCurrent();
-    const SimTK::State& s = sim_->getState();
-    std::vector<double> row;
-    for (const auto& beam : structure_.beams) {
-      const std::vector<SimTK::Vec3> R = bodies::beamReactions(s, beam);
-      for (size_t j = 0; j < R.size(); ++j) {
-        const int i = static_cast<int>(j);
-        const bool pin = i >= 1 && i < beam.size();
-        row.insert(row.end(), {pin ? bodies::jointAngle(s, beam, i) : 0.0,
-                               pin ? bodies::jointMoment(s, beam, i) : -R[j][2], R[j][0], R[j][1], R[j][2]});
-      }
-    }
-    return row;
-  }
-  /// Each beam link from its inboard end (its frame origin) to its outboard end (l, 0).
-  std::vector<SnapshotPolyline> structureLines() override {
-    const SimTK::State& s = sim_->getState();
-    std::vector<SnapshotPolyline> lines;
-    int index = 0;
-    for (size_t b = 0; b < structure_.beams.size(); ++b)
-      for (const auto& L : structure_.beams[b].links) {
-        const SimTK::Vec3 p0 = L.getBodyOriginLocation(s);
-        const SimTK::Vec3 p1 = L.findStationLocationInGround(s, SimTK::Vec3(linkLength_[b], 0, 0));
-        lines.push_back({{{p0[0], p0[1]}, {p1[0], p1[1]}}, kBeamLink, index++});
-      }
-    return lines;
-  }
-  double bodyEnergy() override {
-    sim_->realizeCurrent();
-    return system_.calcEnergy(sim_->getState()) - E0_;
-  }
 
  private:
-  double roll(const SimTK::MobilizedBody& b) const {
-    const SimTK::Mat33 R = b.getBodyRotation(sim_->getState());
-    return std::atan2(R(1, 0), R(0, 0));
-  }
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
-  std::vector<SimTK::MobilizedBody> hulls_;
-  std::vector<double> linkLength_;
-  Structure structure_;
   std::unique_ptr<coupling::TankHydro> hydro_;
   std::unique_ptr<coupling::HydroForce> force_;
   std::unique_ptr<coupling::CoupledSimulation> sim_;
-  double E0_ = 0.0;
+  std::unique_ptr<CoupledRecording> view_;
 };
 
 // --- checkpoint files and scenario comparison ------------------------------------
@@ -391,6 +332,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   if (sc.bodies.empty()) runner = std::make_unique<TankRunner>(tank);
   else runner = std::make_unique<CoupledRunner>(tank, sc, o);
   Runner& sim = *runner;
+  RecordedSystem& view = sim.view();
   if (resume) sim.setStepping(Stepping::load(*resume));
   if (initial) {
     Stepping s = Stepping::load(*initial);
@@ -454,7 +396,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                                                                    : resume->getDouble("run.checkpoint_every");
   const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
   const double wallBefore = resume ? resume->getDouble("run.wall_s") : 0.0;
-  Progress progress(ro.quiet, sim.time(), o.time.end);
+  Progress progress(ro.quiet, view.time(), o.time.end);
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] {
     return wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -484,27 +426,27 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     SignalGuard signals;
     try {
       if (!resume) {
-        rec.record(0, sim);
-        progress.update(sim.time(), 0, wall(), rec.lastVolumeError());
+        rec.record(0, view);
+        progress.update(view.time(), 0, wall(), rec.lastVolumeError());
       }
       for (long i = sim.steps() + 1; i <= nsteps && !g_signal; ++i) {
         sim.step();
-        rec.record(i, sim);
-        progress.update(sim.time(), i, wall(), rec.lastVolumeError());
+        rec.record(i, view);
+        progress.update(view.time(), i, wall(), rec.lastVolumeError());
         if (ckEvery > 0 && i % ckEvery == 0) writeCheckpoint();
       }
       if (g_signal) {
         status = "interrupted";
         code = 128 + g_signal;
-        failure = fmt::format("interrupted by {} at t = {:.4f} s", signalName(g_signal), sim.time());
+        failure = fmt::format("interrupted by {} at t = {:.4f} s", signalName(g_signal), view.time());
       }
       if (checkpointStep != sim.steps()) writeCheckpoint();  // the end state (or where the signal stopped it)
     } catch (const RunError& e) {
       status = "failed";
-      failure = fmt::format("run went bad at t = {:.4f} s: {}", std::isnan(e.time()) ? sim.time() : e.time(), e.what());
+      failure = fmt::format("run went bad at t = {:.4f} s: {}", std::isnan(e.time()) ? view.time() : e.time(), e.what());
       code = 3;
       try {  // final snapshot of the last good state
-        rec.recordLastGood(sim);
+        rec.recordLastGood(view);
       } catch (const std::exception&) {
       }
     }
@@ -512,16 +454,16 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   progress.done();
   rec.close();
 
-  const bem::TankEvaluation& ev = sim.evaluation();
+  const bem::TankEvaluation& ev = view.evaluation();
   nlohmann::json j = rec.summary();
   j["status"] = status;
   if (!failure.empty()) j["error"] = failure;
   j["exit_code"] = code;
-  j["nodes"] = {{"free_surface", sim.surface().size()}, {"total", ev.mesh.numNodes()},
+  j["nodes"] = {{"free_surface", view.surface().size()}, {"total", ev.mesh.numNodes()},
                 {"unknowns", ev.mesh.numLocations()}};
   j["steps"] = sim.steps();
   j["evaluations"] = sim.evaluations();
-  j["simulated_time_s"] = sim.time();
+  j["simulated_time_s"] = view.time();
   j["wall_time_s"] = wall();
   j["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
   if (resume) j["restarted_from"] = resumePath.string();
@@ -550,7 +492,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     // The one-screen report.
     std::string r = fmt::format("nwt: run {} (exit code {})\n", status, code);
     r += fmt::format("  simulated  {:.3f} of {:.3f} s in {:.1f} s wall ({:.2f}x real time), {} steps, {} evaluations\n",
-                     sim.time(), o.time.end, wall(), wall() > 0 ? sim.time() / wall() : 0.0, sim.steps(),
+                     view.time(), o.time.end, wall(), wall() > 0 ? view.time() / wall() : 0.0, sim.steps(),
                      sim.evaluations());
     r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
     r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
