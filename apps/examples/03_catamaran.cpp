@@ -3,8 +3,9 @@
 // docs/catamaran.md) joined by a beam of 7 links (0.9 kg, 0.2 m) with springs of
 // 67.71 N m/rad and dashpots of 0.1 N m s, in a 9 m x 1 m flap tank.
 // It prints the roll angles, the bending moments and Simbody's joint reactions as it
-// runs, and writes bodies.csv and joints.csv with the columns of `nwt run
-// data/catamaran.yaml` (a test compares the two).
+// runs, and writes the outputs of `nwt run data/catamaran.yaml` through the same
+// RunRecorder (gauges.csv, tank.csv, bodies.csv, joints.csv, snapshots/ + tank.pvd,
+// summary.json; a test compares the two).
 //   usage: example_catamaran [END_TIME_s [OUT_DIR]]
 #include <Simbody.h>
 
@@ -20,7 +21,8 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
-#include "output/csv_writer.h"
+#include "output/coupled_recording.h"
+#include "output/run_recorder.h"
 
 int main(int argc, char** argv) {
   using namespace nwt;
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
   o.mesh.bottom_spacing = 0.3;
   o.time.dt = 0.01;
   o.time.integrator = bem::Integrator::RK4;
+  o.gauges = {{"g2", 2.0}, {"g3", 3.0}};                                    // [m] from the flap
   const auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
   const bem::Tank tank(o, {section, section});
@@ -67,47 +70,33 @@ int main(int argc, char** argv) {
   coupling::HydroForce force(system, hydro, {hull1, hull2});
   const SimTK::State s0 = system.realizeTopology();
 
-  // --- outputs: the columns of nwt run ------------------------------------------------
-  std::filesystem::create_directories(out);
-  std::vector<std::string> bcols{"t"}, jcols{"t"}, names{"hull1", "hull2"};
-  for (int l = 1; l <= beam.size(); ++l) names.push_back("beam.link" + std::to_string(l));
-  for (const auto& n : names)
-    for (const char* c : {".x", ".y", ".roll", ".fx", ".fy", ".mz"}) bcols.push_back(n + c);
-  std::vector<std::string> joints{"beam.root"};
-  for (int i = 1; i < beam.size(); ++i) joints.push_back("beam.j" + std::to_string(i));
-  joints.push_back("beam.end");
-  for (const auto& j : joints)
-    for (const char* c : {".angle", ".moment", ".rx", ".ry", ".rmz"}) jcols.push_back(j + c);
-  app::CsvWriter bodiesCsv((out / "bodies.csv").string(), bcols), jointsCsv((out / "joints.csv").string(), jcols);
+  // --- outputs: those of nwt run, by the same recorder ---------------------------------
+  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator);
+  app::CoupledRecording view(system, sim, hydro, force, {hull1, hull2}, {beam}, {beamOptions.link_length});
+  app::RecorderOptions ro;
+  ro.scenario_name = "catamaran_app";
+  ro.snapshot_every = 0.1;                                                  // [s]
+  ro.bodies = {"hull1", "hull2"};
+  for (const auto& n : app::beamLinkNames("beam", beam.size())) ro.bodies.push_back(n);
+  ro.joints = app::beamJointNames("beam", beam.size());
+  app::RunRecorder recorder(tank, out, ro);
 
   auto roll = [](const SimTK::MobilizedBody& b, const SimTK::State& s) {
     const SimTK::Mat33 R = b.getBodyRotation(s);
     return std::atan2(R(1, 0), R(0, 0));
   };
-  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator);
   sim.runTo(tEnd, [&](const SimTK::State& s) {
-    std::vector<double> brow{s.getTime()}, jrow{s.getTime()};
-    const Eigen::VectorXd& F = force.getLastAppliedLoads();  // F0 - Ma a at each hull [N/m, N m/m]
-    std::vector<SimTK::MobilizedBody> all{hull1, hull2};
-    all.insert(all.end(), beam.links.begin(), beam.links.end());
-    for (size_t k = 0; k < all.size(); ++k) {
-      const SimTK::Vec3 p = all[k].getBodyOriginLocation(s);
-      const bool hull = k < 2;
-      brow.insert(brow.end(), {p[0], p[1], roll(all[k], s), hull ? F(3 * k) : 0.0, hull ? F(3 * k + 1) : 0.0,
-                               hull ? F(3 * k + 2) : 0.0});
-    }
-    const std::vector<SimTK::Vec3> R = bodies::beamReactions(s, beam);  // Simbody's reactions
-    for (size_t j = 0; j < R.size(); ++j) {
-      const int i = static_cast<int>(j);
-      const bool pin = i >= 1 && i < beam.size();
-      jrow.insert(jrow.end(), {pin ? bodies::jointAngle(s, beam, i) : 0.0,
-                               pin ? bodies::jointMoment(s, beam, i) : -R[j][2], R[j][0], R[j][1], R[j][2]});
-    }
-    bodiesCsv.writeRow(brow);
-    jointsCsv.writeRow(jrow);
-    if (sim.getNumSteps() % 50 == 0)
+    recorder.record(sim.getNumSteps(), view);
+    if (sim.getNumSteps() % 50 == 0) {
+      const std::vector<SimTK::Vec3> R = bodies::beamReactions(s, beam);  // Simbody's reactions
       std::printf("t = %5.2f s  roll1 = %+.4f  roll7 = %+.4f rad  M_j3 = %+7.3f N m  R_root = (%+8.2f, %+8.2f) N\n",
                   s.getTime(), roll(hull1, s), roll(hull2, s), bodies::jointMoment(s, beam, 3), R[0][0], R[0][1]);
+    }
   });
+  const nlohmann::json summary =
+      recorder.finish("completed", 0, sim.getNumSteps(), sim.getNumEvaluations(), sim.getTime());
+  std::printf("volume error %.1e, energy balance error %.1e; results in %s/\n",
+              summary["volume_error_rel"].get<double>(), summary["energy_balance_error_rel"].get<double>(),
+              out.string().c_str());
   return 0;
 }

@@ -6,8 +6,9 @@
 // docs/catamaran.md) joined by a beam of 7 links (0.9 kg, 0.2 m) with springs of
 // 67.71 N m/rad and dashpots of 0.1 N m s, in a 9 m x 1 m flap tank.
 // It prints the roll angles, the bending moments and Simbody's joint reactions as it
-// runs, and writes bodies.csv and joints.csv with the columns of `nwt run
-// data/catamaran.yaml` (a test compares the two).
+// runs, and writes the outputs of `nwt run data/catamaran.yaml` through the same
+// RunRecorder (gauges.csv, tank.csv, bodies.csv, joints.csv, snapshots/ + tank.pvd,
+// summary.json; a test compares the two).
 //   usage: example_trimaran [END_TIME_s [OUT_DIR]]
 #include <Simbody.h>
 
@@ -23,7 +24,8 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
-#include "output/csv_writer.h"
+#include "output/coupled_recording.h"
+#include "output/run_recorder.h"
 
 int main(int argc, char** argv) {
   using namespace nwt;
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
   o.mesh.bottom_spacing = 0.3;
   o.time.dt = 0.01;
   o.time.integrator = bem::Integrator::RK4;
+  o.gauges = {{"g2", 2.0}, {"g3", 3.0}};                                    // [m] from the flap
   const auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
   const bem::Tank tank(o, {section, section, section});
@@ -74,54 +77,34 @@ int main(int argc, char** argv) {
   coupling::HydroForce force(system, hydro, {hull1, hull2, hull3});
   const SimTK::State s0 = system.realizeTopology();
 
-  // --- outputs: the columns of nwt run ------------------------------------------------
-  std::filesystem::create_directories(out);
-  std::vector<std::string> bcols{"t"}, jcols{"t"}, names{"hull1", "hull2", "hull3"};
+  // --- outputs: those of nwt run, by the same recorder ---------------------------------
+  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator);
+  app::CoupledRecording view(system, sim, hydro, force, {hull1, hull2, hull3}, {beam, beam23},
+                             {beamOptions.link_length, beamOptions.link_length});
+  app::RecorderOptions ro;
+  ro.scenario_name = "trimaran_app";
+  ro.snapshot_every = 0.1;                                                  // [s]
+  ro.bodies = {"hull1", "hull2", "hull3"};
   for (const char* b : {"beam12", "beam23"})
-    for (int l = 1; l <= beam.size(); ++l) names.push_back(std::string(b) + ".link" + std::to_string(l));
-  for (const auto& n : names)
-    for (const char* c : {".x", ".y", ".roll", ".fx", ".fy", ".mz"}) bcols.push_back(n + c);
-  std::vector<std::string> joints;
-  for (const std::string b : {"beam12", "beam23"}) {
-    joints.push_back(b + ".root");
-    for (int i = 1; i < beam.size(); ++i) joints.push_back(b + ".j" + std::to_string(i));
-    joints.push_back(b + ".end");
-  }
-  for (const auto& j : joints)
-    for (const char* c : {".angle", ".moment", ".rx", ".ry", ".rmz"}) jcols.push_back(j + c);
-  app::CsvWriter bodiesCsv((out / "bodies.csv").string(), bcols), jointsCsv((out / "joints.csv").string(), jcols);
+    for (const auto& n : app::beamLinkNames(b, beam.size())) ro.bodies.push_back(n);
+  for (const char* b : {"beam12", "beam23"})
+    for (const auto& n : app::beamJointNames(b, beam.size())) ro.joints.push_back(n);
+  app::RunRecorder recorder(tank, out, ro);
 
   auto roll = [](const SimTK::MobilizedBody& b, const SimTK::State& s) {
     const SimTK::Mat33 R = b.getBodyRotation(s);
     return std::atan2(R(1, 0), R(0, 0));
   };
-  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator);
   sim.runTo(tEnd, [&](const SimTK::State& s) {
-    std::vector<double> brow{s.getTime()}, jrow{s.getTime()};
-    const Eigen::VectorXd& F = force.getLastAppliedLoads();  // F0 - Ma a at each hull [N/m, N m/m]
-    std::vector<SimTK::MobilizedBody> all{hull1, hull2, hull3};
-    all.insert(all.end(), beam.links.begin(), beam.links.end());
-    all.insert(all.end(), beam23.links.begin(), beam23.links.end());
-    for (size_t k = 0; k < all.size(); ++k) {
-      const SimTK::Vec3 p = all[k].getBodyOriginLocation(s);
-      const bool hull = k < 3;
-      brow.insert(brow.end(), {p[0], p[1], roll(all[k], s), hull ? F(3 * k) : 0.0, hull ? F(3 * k + 1) : 0.0,
-                               hull ? F(3 * k + 2) : 0.0});
-    }
-    for (const bodies::Beam* b : {&beam, &beam23}) {
-      const std::vector<SimTK::Vec3> R = bodies::beamReactions(s, *b);  // Simbody's reactions
-      for (size_t j = 0; j < R.size(); ++j) {
-        const int i = static_cast<int>(j);
-        const bool pin = i >= 1 && i < b->size();
-        jrow.insert(jrow.end(), {pin ? bodies::jointAngle(s, *b, i) : 0.0,
-                                 pin ? bodies::jointMoment(s, *b, i) : -R[j][2], R[j][0], R[j][1], R[j][2]});
-      }
-    }
-    bodiesCsv.writeRow(brow);
-    jointsCsv.writeRow(jrow);
+    recorder.record(sim.getNumSteps(), view);
     if (sim.getNumSteps() % 50 == 0)
       std::printf("t = %5.2f s  rolls = %+.4f %+.4f %+.4f rad  M_j3 = %+7.3f %+7.3f N m\n", s.getTime(), roll(hull1, s),
                   roll(hull2, s), roll(hull3, s), bodies::jointMoment(s, beam, 3), bodies::jointMoment(s, beam23, 3));
   });
+  const nlohmann::json summary =
+      recorder.finish("completed", 0, sim.getNumSteps(), sim.getNumEvaluations(), sim.getTime());
+  std::printf("volume error %.1e, energy balance error %.1e; results in %s/\n",
+              summary["volume_error_rel"].get<double>(), summary["energy_balance_error_rel"].get<double>(),
+              out.string().c_str());
   return 0;
 }

@@ -452,23 +452,16 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     }
   }
   progress.done();
-  rec.close();
-
   const bem::TankEvaluation& ev = view.evaluation();
-  nlohmann::json j = rec.summary();
-  j["status"] = status;
-  if (!failure.empty()) j["error"] = failure;
-  j["exit_code"] = code;
-  j["nodes"] = {{"free_surface", view.surface().size()}, {"total", ev.mesh.numNodes()},
-                {"unknowns", ev.mesh.numLocations()}};
-  j["steps"] = sim.steps();
-  j["evaluations"] = sim.evaluations();
-  j["simulated_time_s"] = view.time();
-  j["wall_time_s"] = wall();
-  j["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
-  if (resume) j["restarted_from"] = resumePath.string();
-  if (initial) j["initial_state"] = initialPath.string();
-  rec.writeSummary(j);
+  nlohmann::json extra;
+  if (!failure.empty()) extra["error"] = failure;
+  extra["nodes"] = {{"free_surface", view.surface().size()}, {"total", ev.mesh.numNodes()},
+                    {"unknowns", ev.mesh.numLocations()}};
+  extra["wall_time_s"] = wall();
+  extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
+  if (resume) extra["restarted_from"] = resumePath.string();
+  if (initial) extra["initial_state"] = initialPath.string();
+  const nlohmann::json j = rec.finish(status, code, sim.steps(), sim.evaluations(), view.time(), extra);
 
   const bool plotted = sc.output.plots && status == "completed";
   if (plotted) {

@@ -295,6 +295,18 @@ nlohmann::json RunRecorder::summary() const {
   return j;
 }
 
-void RunRecorder::writeSummary(const nlohmann::json& j) const { writeJsonAtomic((out_ / "summary.json").string(), j); }
+nlohmann::json RunRecorder::finish(const std::string& status, int exitCode, long steps, long evaluations,
+                                   double time, const nlohmann::json& extra) {
+  close();
+  nlohmann::json j = summary();
+  j["status"] = status;
+  j["exit_code"] = exitCode;
+  j["steps"] = steps;
+  j["evaluations"] = evaluations;
+  j["simulated_time_s"] = time;
+  for (const auto& [k, v] : extra.items()) j[k] = v;
+  writeJsonAtomic((out_ / "summary.json").string(), j);
+  return j;
+}
 
 }  // namespace nwt::app

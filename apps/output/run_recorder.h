@@ -92,8 +92,11 @@ class RunRecorder {
   /// gauge heights (first harmonic over the steady window vs linear theory). The
   /// caller adds status, counts and times.
   nlohmann::json summary() const;
-  /// Writes `j` to out/summary.json atomically.
-  void writeSummary(const nlohmann::json& j) const;
+  /// Closes the files and writes out/summary.json atomically: summary(), `status`
+  /// ("completed", "failed", "interrupted"), `exit_code`, `steps`, `evaluations`,
+  /// `simulated_time_s` [s], and the fields of `extra` (an object). Returns what it wrote.
+  nlohmann::json finish(const std::string& status, int exitCode, long steps, long evaluations, double time,
+                        const nlohmann::json& extra = nlohmann::json::object());
 
   double lastVolumeError() const { return lastVolErr_; }  ///< (V - V0) / V0 of the last step
   double maxVolumeError() const { return maxVolErr_; }    ///< max |V - V0| / V0

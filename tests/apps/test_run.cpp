@@ -224,7 +224,8 @@ double csvDifference(const fs::path& a, const fs::path& b) {
 
 // The catamaran and trimaran apps (apps/examples/03, 04: built with the C++ API, no
 // scenario file) give the results of `nwt run` on data/catamaran.yaml and
-// data/trimaran.yaml: the same model, so the same rows to round-off (1e-8).
+// data/trimaran.yaml: the same model and the same RunRecorder, so the same rows of
+// every CSV file to round-off (1e-8) and the same summary.
 TEST(Run, ExampleAppsMatchTheScenarioRuns) {
   fs::create_directories(kWork);
   for (const auto& [exe, scenario] : {std::pair<std::string, std::string>{EXAMPLE_CATAMARAN, "catamaran"},
@@ -237,7 +238,19 @@ TEST(Run, ExampleAppsMatchTheScenarioRuns) {
                   " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0 --quiet"),
               0)
         << slurp(kWork / "err.txt");
-    EXPECT_LT(csvDifference(app / "bodies.csv", cli / "bodies.csv"), 1e-8) << scenario;
-    EXPECT_LT(csvDifference(app / "joints.csv", cli / "joints.csv"), 1e-8) << scenario;
+    for (const char* f : {"gauges.csv", "tank.csv", "bodies.csv", "joints.csv"})
+      EXPECT_LT(csvDifference(app / f, cli / f), 1e-8) << scenario << " " << f;
+    const auto ja = nlohmann::json::parse(slurp(app / "summary.json"));
+    const auto jc = nlohmann::json::parse(slurp(cli / "summary.json"));
+    EXPECT_EQ(ja["steps"], jc["steps"]);
+    EXPECT_EQ(ja["evaluations"], jc["evaluations"]);
+    EXPECT_EQ(ja["status"], "completed");
+    EXPECT_NEAR(ja["energy_balance_error_rel"].get<double>(), jc["energy_balance_error_rel"].get<double>(), 1e-8);
+    EXPECT_NEAR(ja["volume_error_rel"].get<double>(), jc["volume_error_rel"].get<double>(), 1e-12);
+    EXPECT_EQ(ja["gauges"]["g2"]["linear_height_m"], jc["gauges"]["g2"]["linear_height_m"]);
+    // The snapshots hold the hulls' outlines (piece_kind 5) and the beam links (6).
+    const std::string vtp = slurp(app / "snapshots" / "tank_000001.vtp");
+    EXPECT_NE(vtp.find("Name=\"body\""), std::string::npos);
+    EXPECT_NE(slurp(app / "tank.pvd").find("snapshots/tank_000001.vtp"), std::string::npos);
   }
 }
