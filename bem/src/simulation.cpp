@@ -120,17 +120,10 @@ void TankSimulation::setSteppingState(const TankSteppingState& s) {
                                     " nodes in segments [" + seg + "], this tank has " +
                                     std::to_string(y_.size() / 3) + " in [" + mine + "]");
   }
-  if (s.history.size() > 4)
-    throw InputError("restart", "the checkpoint's integrator history has " + std::to_string(s.history.size()) +
-                                    " entries (at most 4)");
-  for (const auto& h : s.history)
-    if (h.size() != y_.size()) throw InputError("restart", "the checkpoint's integrator history has the wrong size");
+  stepper_.restore(s.history, s.evaluations, y_.size());
   t_ = s.t;
   steps_ = s.steps;
   y_ = s.y;
-  stepper_.reset();
-  if (!s.history.empty()) stepper_.setHistory(s.history);
-  stepper_.setEvaluations(static_cast<int>(s.evaluations));
   last_ = -1;
   prevValid_ = false;
 }

@@ -2,6 +2,8 @@
 
 #include "nwt/bem/error.h"
 
+#include <string>
+
 namespace nwt::bem {
 
 void TimeStepper::push(const Eigen::VectorXd& fn) {
@@ -16,6 +18,19 @@ void TimeStepper::setHistory(const std::vector<Eigen::VectorXd>& h) {
   nhist_ = static_cast<int>(h.size());
   for (int k = 0; k < nhist_; ++k) hist_[k] = h[k];
   have_ = nhist_ > 0;
+}
+
+void TimeStepper::restore(const std::vector<Eigen::VectorXd>& h, long evaluations, Eigen::Index size) {
+  if (h.size() > 4)
+    throw InputError("restart", "the checkpoint's integrator history has " + std::to_string(h.size()) +
+                                    " derivatives (at most 4)");
+  for (const auto& f : h)
+    if (f.size() != size)
+      throw InputError("restart", "the checkpoint's integrator history has a derivative of " +
+                                      std::to_string(f.size()) + " values, the state " + std::to_string(size));
+  reset();
+  if (!h.empty()) setHistory(h);
+  setEvaluations(static_cast<int>(evaluations));
 }
 
 void TimeStepper::prepare(double t, const Eigen::VectorXd& y, const Rhs& f) {

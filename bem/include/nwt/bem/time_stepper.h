@@ -45,6 +45,10 @@ class TimeStepper {
   int historySize() const { return nhist_; }
   const Eigen::VectorXd& history(int k) const { return hist_[k]; }
   void setHistory(const std::vector<Eigen::VectorXd>& h);
+  /// Restores a checkpoint: forgets the history, then sets `h` (newest first) and
+  /// the evaluation count. Throws InputError (key "restart") for more than 4
+  /// derivatives or one whose size is not `size`.
+  void restore(const std::vector<Eigen::VectorXd>& h, long evaluations, Eigen::Index size);
 
  private:
   void eval(const Rhs& f, double t, const Eigen::VectorXd& y, Eigen::VectorXd& out) {
