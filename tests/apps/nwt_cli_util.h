@@ -2,6 +2,7 @@
 // tests/apps/test_restart.cpp).
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -12,10 +13,20 @@
 
 namespace nwt_test {
 
-/// Runs `nwt ARGS` with stdout in work/out.txt and stderr in work/err.txt; returns its exit code (-1: killed).
+/// work/<suite.test>.<what>: a file of the current test, apart from those of tests running beside it.
+inline std::filesystem::path testFile(const std::filesystem::path& work, const std::string& what) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string tag = info ? std::string(info->test_suite_name()) + "." + info->name() : "main";
+  return work / (tag + "." + what);
+}
+inline std::filesystem::path outPath(const std::filesystem::path& work) { return testFile(work, "out.txt"); }
+inline std::filesystem::path errPath(const std::filesystem::path& work) { return testFile(work, "err.txt"); }
+
+/// Runs `nwt ARGS` with stdout in outPath(work) and stderr in errPath(work); returns its exit code (-1: killed).
 inline int runNwt(const std::filesystem::path& work, const std::string& args) {
-  const std::string cmd = "'" NWT_EXE "' " + args + " > '" + (work / "out.txt").string() + "' 2> '" +
-                          (work / "err.txt").string() + "'";
+  std::filesystem::create_directories(work);
+  const std::string cmd = "'" NWT_EXE "' " + args + " > '" + outPath(work).string() + "' 2> '" +
+                          errPath(work).string() + "'";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "nwt/bem/error.h"
 #include "output/atomic_file.h"
+#include "output/checkpoint_file.h"
 #include "output/csv_writer.h"
 #include "output/json_writer.h"
 #include "output/vtk_writer.h"
@@ -336,4 +339,39 @@ TEST(PlotScript, WritesGaugeAndBodyPngs) {
                            empty.string() + "\" > /dev/null 2>&1";
   const int rc = std::system(cmd2.c_str());
   EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 1) << rc;
+}
+
+// Checkpoint files hold doubles exactly (their 8 bytes: -0, denormals, NaN, inf), and a
+// damaged file is an InputError naming it, never a wrong state.
+TEST(CheckpointFile, RoundTripsExactlyAndRejectsDamage) {
+  const fs::path dir = testDir();
+  const std::string path = (dir / "c.bin").string();
+  const std::vector<double> d{0.1, -0.0, 5e-324, std::nan(""), -INFINITY, 1.0 / 3.0};
+  CheckpointFile c;
+  c.putDoubles("d", d);
+  c.putInts("i", {-1, 1LL << 62});
+  c.putString("s", std::string("a\0b\nc", 5));
+  c.putDouble("x", 2.5);
+  c.write(path);
+  const CheckpointFile r = CheckpointFile::read(path);
+  ASSERT_EQ(r.getDoubles("d").size(), d.size());
+  for (size_t k = 0; k < d.size(); ++k)
+    EXPECT_EQ(std::memcmp(&r.getDoubles("d")[k], &d[k], sizeof(double)), 0) << k;
+  EXPECT_EQ(r.getInts("i"), std::vector<long long>({-1, 1LL << 62}));
+  EXPECT_EQ(r.getString("s"), std::string("a\0b\nc", 5));
+  EXPECT_EQ(r.getDouble("x"), 2.5);
+  EXPECT_THROW(r.getDouble("d"), nwt::InputError);   // not one value
+  EXPECT_THROW(r.getString("x"), nwt::InputError);   // another type
+  EXPECT_THROW(r.getInt("missing"), nwt::InputError);
+  const std::string bytes = slurp(path);
+  for (size_t cut : {size_t(0), size_t(5), bytes.size() / 2, bytes.size() - 1}) {
+    std::ofstream(dir / "cut.bin", std::ios::binary) << bytes.substr(0, cut);
+    try {
+      CheckpointFile::read((dir / "cut.bin").string());
+      ADD_FAILURE() << "a file cut at " << cut << " bytes was read";
+    } catch (const nwt::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cut.bin"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(CheckpointFile::read((dir / "none.bin").string()), nwt::InputError);
 }

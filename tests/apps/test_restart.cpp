@@ -25,7 +25,7 @@ using nwt_test::slurp;
 namespace {
 const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_restart";
 int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
-std::string err() { return slurp(kWork / "err.txt"); }
+std::string err() { return slurp(nwt_test::errPath(kWork)); }
 
 const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml";
 const std::string kCatamaran = std::string(NWT_SOURCE_DIR) + "/data/catamaran.yaml";
@@ -119,7 +119,7 @@ TEST(Restart, RestartChecksTheScenario) {
 TEST(Restart, SigtermWritesACheckpointAndTheRestartFinishesTheRun) {
   const fs::path run = fresh("signalled"), ref = fresh("signalled_ref");
   const std::string cmd = "exec '" NWT_EXE "' run " + kFlap + kSmall + " --set time.end=20 --out " + run.string() +
-                          " 2> '" + (kWork / "sig_err.txt").string() + "'";
+                          " 2> '" + nwt_test::testFile(kWork, "sig_err.txt").string() + "'";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -134,7 +134,7 @@ TEST(Restart, SigtermWritesACheckpointAndTheRestartFinishesTheRun) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 143);
-  const std::string e = slurp(kWork / "sig_err.txt");
+  const std::string e = slurp(nwt_test::testFile(kWork, "sig_err.txt"));
   EXPECT_NE(e.find("interrupted by SIGTERM"), std::string::npos) << e;
   EXPECT_NE(e.find("nwt run --restart " + (run / "checkpoint" / "LATEST").string()), std::string::npos) << e;
   const auto j = nlohmann::json::parse(slurp(run / "summary.json"));

@@ -31,7 +31,7 @@ TEST(Run, ShortRunWritesEveryOutput) {
   fs::create_directories(kWork);
   const fs::path out = kWork / "short";
   fs::remove_all(out);
-  ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort), 0) << slurp(kWork / "err.txt");
+  ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort), 0) << slurp(nwt_test::errPath(kWork));
   const std::string g = slurp(out / "gauges.csv");
   EXPECT_EQ(g.substr(0, g.find('\n')), "t,g3,g6");
   EXPECT_EQ(std::count(g.begin(), g.end(), '\n'), 1 + 21);  // header + t = 0, 0.025, ..., 0.5
@@ -53,7 +53,7 @@ TEST(Run, RunThatGoesBadExitsThreeAndKeepsRows) {
                        " --set wavemaker.wave_height=0 --set wavemaker.amplitude=0.4"
                        " --set wavemaker.frequency=1.5 --set wavemaker.ramp=0.2");
   EXPECT_EQ(code, 3);
-  const std::string err = slurp(kWork / "err.txt");
+  const std::string err = slurp(nwt_test::errPath(kWork));
   EXPECT_NE(err.find("run went bad at t = "), std::string::npos) << err;
   EXPECT_NE(err.find("crossed"), std::string::npos) << err;
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
@@ -72,7 +72,7 @@ TEST(Run, ExistingOutputFolderIsNotOverwritten) {
   fs::create_directories(kWork / "taken");
   std::ofstream(kWork / "taken" / "mine.txt") << "keep";
   EXPECT_EQ(nwt("run " + kFlap + " --out " + (kWork / "taken").string() + kShort), 2);
-  EXPECT_NE(slurp(kWork / "err.txt").find("--force"), std::string::npos);
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("--force"), std::string::npos);
   EXPECT_EQ(slurp(kWork / "taken" / "mine.txt"), "keep");
 }
 
@@ -84,7 +84,7 @@ TEST(Run, BodiesWriteBodiesCsv) {
   ASSERT_EQ(nwt("run " + file + " --out " + out.string() +
                 " --set time.end=0.139 --set output.plots=false --set output.snapshot_every=0 --quiet"),
             0)
-      << slurp(kWork / "err.txt");
+      << slurp(nwt_test::errPath(kWork));
   const std::string b = slurp(out / "bodies.csv");
   EXPECT_EQ(b.substr(0, b.find('\n')), "t,cylinder.x,cylinder.y,cylinder.roll,cylinder.fx,cylinder.fy,cylinder.mz");
   EXPECT_EQ(std::count(b.begin(), b.end(), '\n'), 1 + 11);
@@ -100,7 +100,7 @@ TEST(Run, OverlappingBodiesAreRejected) {
   fs::create_directories(kWork);
   const std::string file = std::string(NWT_SOURCE_DIR) + "/data/floating_box.yaml";
   EXPECT_EQ(nwt("check " + file + " --set bodies.0.position.0=0.1"), 2);
-  EXPECT_NE(slurp(kWork / "err.txt").find("bodies.0"), std::string::npos) << slurp(kWork / "err.txt");
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("bodies.0"), std::string::npos) << slurp(nwt_test::errPath(kWork));
 }
 
 namespace {
@@ -134,14 +134,14 @@ TEST(Run, ModesOfTheCatamaranStructure) {
   fs::create_directories(kWork);
   const fs::path file = kWork / "cat.yaml";
   std::ofstream(file) << kCatamaran;
-  ASSERT_EQ(nwt("modes " + file.string()), 0) << slurp(kWork / "err.txt");
-  const std::vector<double> f = readNumbers(kWork / "out.txt");
+  ASSERT_EQ(nwt("modes " + file.string()), 0) << slurp(nwt_test::errPath(kWork));
+  const std::vector<double> f = readNumbers(nwt_test::outPath(kWork));
   ASSERT_EQ(f.size(), 9u);  // [x, y, phi1, ..., phi7] of the seed's Eq. 8
   for (int i = 0; i < 3; ++i) EXPECT_EQ(f[i], 0.0);
   EXPECT_NEAR(f[3], std::sqrt(2.0 * 67.71 / 6.0 / 20.0) / (2.0 * M_PI), 0.02 * f[3]);
   for (size_t i = 4; i < f.size(); ++i) EXPECT_GT(f[i], f[i - 1]);
   ASSERT_EQ(nwt("modes " + file.string() + " --set beams.0.rigid=true"), 0);
-  EXPECT_EQ(readNumbers(kWork / "out.txt"), std::vector<double>({0.0, 0.0, 0.0}));
+  EXPECT_EQ(readNumbers(nwt_test::outPath(kWork)), std::vector<double>({0.0, 0.0, 0.0}));
 }
 
 TEST(Run, CatamaranWritesJointsAndLinks) {
@@ -149,7 +149,7 @@ TEST(Run, CatamaranWritesJointsAndLinks) {
   const fs::path file = kWork / "cat.yaml", out = kWork / "cat";
   std::ofstream(file) << kCatamaran;
   fs::remove_all(out);
-  ASSERT_EQ(nwt("run " + file.string() + " --out " + out.string() + " --quiet"), 0) << slurp(kWork / "err.txt");
+  ASSERT_EQ(nwt("run " + file.string() + " --out " + out.string() + " --quiet"), 0) << slurp(nwt_test::errPath(kWork));
   const std::string j = slurp(out / "joints.csv");
   const std::string header = j.substr(0, j.find('\n'));
   EXPECT_EQ(header.substr(0, 60), "t,beam.root.angle,beam.root.moment,beam.root.rx,beam.root.ry");
@@ -168,7 +168,7 @@ TEST(Run, BeamEndsMustBeOnTheirHulls) {
   const fs::path file = kWork / "cat.yaml";
   std::ofstream(file) << kCatamaran;
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.link_length=0.25"), 2);
-  EXPECT_NE(slurp(kWork / "err.txt").find("not on their hulls"), std::string::npos) << slurp(kWork / "err.txt");
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("not on their hulls"), std::string::npos) << slurp(nwt_test::errPath(kWork));
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.to=hull1"), 2);
 }
 
@@ -182,7 +182,7 @@ TEST(Run, TrimaranRunsAndTheMiddleHullCarriesBothBeams) {
   ASSERT_EQ(nwt("run " + file + " --out " + out.string() +
                 " --set time.end=0.05 --set output.plots=false --set output.snapshot_every=0 --quiet"),
             0)
-      << slurp(kWork / "err.txt");
+      << slurp(nwt_test::errPath(kWork));
   std::ifstream in(out / "joints.csv");
   std::string header, row;
   std::getline(in, header);
@@ -237,7 +237,7 @@ TEST(Run, ExampleAppsMatchTheScenarioRuns) {
     ASSERT_EQ(nwt("run " + std::string(NWT_SOURCE_DIR) + "/data/" + scenario + ".yaml --out " + cli.string() +
                   " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0 --quiet"),
               0)
-        << slurp(kWork / "err.txt");
+        << slurp(nwt_test::errPath(kWork));
     for (const char* f : {"gauges.csv", "tank.csv", "bodies.csv", "joints.csv"})
       EXPECT_LT(csvDifference(app / f, cli / f), 1e-8) << scenario << " " << f;
     const auto ja = nlohmann::json::parse(slurp(app / "summary.json"));
