@@ -6,7 +6,6 @@
 #include "nwt/run.h"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -92,6 +91,13 @@ class Progress {
   bool quiet_, tty_;
   double start_, end_, nextLog_ = 0.0;
 };
+
+/// "1, 2, 3"
+std::string joined(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s;
+}
 
 // --- the integrator state of either runner, as checkpoint records "sim.*" --------
 struct Stepping {
@@ -196,7 +202,7 @@ class CoupledRunner : public Runner {
     const std::vector<int> segments = view_->surface().segments;
     if (s.segments != segments)
       throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
-                                              "tank [{}]", fmt::join(s.segments, ", "), fmt::join(segments, ", ")));
+                                              "tank [{}]", joined(s.segments), joined(segments)));
     sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
   }
 
@@ -341,8 +347,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
       throw InputError("--initial-state",
                        fmt::format("--initial-state {}: the checkpoint's state ({}, {} values, free-surface segments "
                                    "[{}]) does not fit this scenario's ({}, {} values, [{}])",
-                                   ro.initial_state, s.kind, s.y.size(), fmt::join(s.segments, ", "), mine.kind,
-                                   mine.y.size(), fmt::join(mine.segments, ", ")));
+                                   ro.initial_state, s.kind, s.y.size(), joined(s.segments), mine.kind,
+                                   mine.y.size(), joined(mine.segments)));
     // The wavemaker restarts from rest at t = 0: the checkpoint's must be at rest too.
     const Scenario old = scenarioOf(*initial);
     double Xold, Xnew, v, a;
