@@ -132,7 +132,7 @@ std::vector<double> readNumbers(const fs::path& p) {
 // (the hulls' inertia about the beam ends; the links add 0.7%), then the beam modes.
 TEST(Run, ModesOfTheCatamaranStructure) {
   fs::create_directories(kWork);
-  const fs::path file = kWork / "cat.yaml";
+  const fs::path file = nwt_test::testFile(kWork, "cat.yaml");  // one per test: ctest runs them side by side
   std::ofstream(file) << kCatamaran;
   ASSERT_EQ(nwt("modes " + file.string()), 0) << slurp(nwt_test::errPath(kWork));
   const std::vector<double> f = readNumbers(nwt_test::outPath(kWork));
@@ -146,7 +146,7 @@ TEST(Run, ModesOfTheCatamaranStructure) {
 
 TEST(Run, CatamaranWritesJointsAndLinks) {
   fs::create_directories(kWork);
-  const fs::path file = kWork / "cat.yaml", out = kWork / "cat";
+  const fs::path file = nwt_test::testFile(kWork, "cat.yaml"), out = kWork / "cat";
   std::ofstream(file) << kCatamaran;
   fs::remove_all(out);
   ASSERT_EQ(nwt("run " + file.string() + " --out " + out.string() + " --quiet"), 0) << slurp(nwt_test::errPath(kWork));
@@ -165,7 +165,7 @@ TEST(Run, CatamaranWritesJointsAndLinks) {
 
 TEST(Run, BeamEndsMustBeOnTheirHulls) {
   fs::create_directories(kWork);
-  const fs::path file = kWork / "cat.yaml";
+  const fs::path file = nwt_test::testFile(kWork, "cat.yaml");  // one per test: ctest runs them side by side
   std::ofstream(file) << kCatamaran;
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.link_length=0.25"), 2);
   EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("not on their hulls"), std::string::npos) << slurp(nwt_test::errPath(kWork));
