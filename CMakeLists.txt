@@ -11,6 +11,19 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(NWT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NWT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# -march=native: AVX2/FMA (or AVX-512) kernels for the BEM assembly and Eigen's LU,
+# about twice the speed of the SSE2 default (docs/benchmarks.md). The binaries then
+# run on machines with the build machine's instruction set. Eigen's alignment is
+# pinned to 16 bytes on nwt::bem (PUBLIC), so code built without the flag (a user's
+# project against the installed package) sees the same Eigen object layout.
+option(NWT_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+if(NWT_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native NWT_HAS_MARCH_NATIVE)
+  if(NWT_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 if(NWT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -37,7 +50,7 @@ if(NWT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installation: libraries, public headers, the nwt binary, the plot script and a
+# Installation: libraries, public headers, the nwt binary, the plot scripts and a
 # CMake package (find_package(multihull_nwt)); see docs/api.md.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -48,7 +61,7 @@ install(TARGETS nwt_bem nwt_bodies nwt_coupling EXPORT multihull_nwtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS nwt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY bem/include/ bodies/include/ coupling/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES apps/plots/nwt_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
+install(FILES apps/plots/nwt_plot.py apps/plots/nwt_compare.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
 install(EXPORT multihull_nwtTargets NAMESPACE nwt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multihull_nwt)
 configure_package_config_file(cmake/multihull_nwtConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/multihull_nwtConfig.cmake

@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.3;
   o.time.dt = 0.01;
-  o.time.integrator = bem::Integrator::RK4;
+  o.time.integrator = bem::Integrator::ABM4;
+  o.time.structure_substeps = 4;  // RK4 sub-steps of the beam (its 40 Hz mode) per ABM4 step
   o.gauges = {{"g2", 2.0}, {"g3", 3.0}};                                    // [m] from the flap
   const auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   const SimTK::State s0 = system.realizeTopology();
 
   // --- outputs: those of nwt run, by the same recorder ---------------------------------
-  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator);
+  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
   app::CoupledRecording view(system, sim, hydro, force, {hull1, hull2, hull3}, {beam, beam23},
                              {beamOptions.link_length, beamOptions.link_length});
   app::RecorderOptions ro;

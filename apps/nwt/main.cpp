@@ -4,6 +4,7 @@
 //   nwt run --restart CHECKPOINT [SCENARIO.yaml] [--set time.end=...]   (docs/restart.md)
 //   nwt check SCENARIO.yaml [--set KEY=VALUE]...
 //   nwt modes SCENARIO.yaml [--set KEY=VALUE]...   dry natural frequencies [Hz]
+//   nwt sweep SWEEP.yaml [--jobs N] [--out DIR] [--case-index K] [--list] [--force] [--quiet]
 // Exit codes: 0 ok, 1 internal error, 2 bad input (nothing written), 3 the run went bad,
 // 130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written).
 #include <CLI/CLI.hpp>
@@ -14,6 +15,7 @@
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/run.h"
 #include "nwt/structure.h"
+#include "nwt/sweep.h"
 #include "scenario/scenario.h"
 
 int main(int argc, char** argv) {
@@ -50,6 +52,8 @@ int main(int argc, char** argv) {
       "modes", "print the natural frequencies [Hz] of the dry structure (no water, no gravity), lowest first, "
                "rigid-body modes as 0");
   add_common(modes);
+  nwt::app::SweepOptions sweep_options;
+  CLI::App* sweep = nwt::app::addSweepCommand(app, sweep_options);
 
   try {
     app.parse(argc, argv);
@@ -58,6 +62,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (sweep->parsed()) return nwt::app::runSweep(sweep_options);
     run_options.checkpoint_every_set = run->count("--checkpoint-every") > 0;
     if (run->parsed() && file.empty() && run_options.restart.empty())
       throw nwt::InputError("scenario", "nwt run: a scenario file is required (or --restart CHECKPOINT)");

@@ -186,7 +186,8 @@ class CoupledRunner : public Runner {
     hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
     force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, structure.hulls);
     SimTK::State s = system_.realizeTopology();
-    sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator);
+    sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator, *force_,
+                                                         o.time.structure_substeps);
     view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,
                                                linkLength);
   }

@@ -1,6 +1,8 @@
 #include "nwt/bem/bem_solver.h"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "nwt/bem/error.h"
 #include "nwt/bem/quadrature.h"
@@ -8,7 +10,7 @@
 namespace nwt::bem {
 namespace {
 constexpr double kInv2Pi = 0.15915494309189533577;
-constexpr int kFarOrder = 4;      // Gauss points on well-separated elements
+constexpr int kFarOrder = 4;      // Gauss points on well-separated elements (the row pass assumes 4)
 constexpr int kNearOrder = 8;     // on sub-intervals of near-singular elements
 constexpr int kSingOrder = 10;    // on elements holding the collocation point
 constexpr double kFarRatio = 4.0; // distance / chord above which kFarOrder is used
@@ -21,13 +23,33 @@ double segmentDistance(const Eigen::Vector2d& x, const Eigen::Vector2d& a, const
 
 using RowMat = BemSolver::RowMatrix;
 
-// Gauss data of the far-field rule on one element, computed once per assembly.
-struct FarData {
-  double px[kFarOrder], py[kFarOrder];  // positions
-  double nx[kFarOrder], ny[kFarOrder];  // n |dp/ds| w h
-  double wj[kFarOrder];                 // |dp/ds| w h
-  double N[kFarOrder][4];
+// Gauss points of one rule on one element, computed once per assembly and reused by
+// every collocation row: positions, n |dp/ds| w h (for dG/dn), |dp/ds| w h (for G)
+// and the basis values of the element's interpolation nodes.
+struct PointSet {
+  double px[kNearOrder], py[kNearOrder], nx[kNearOrder], ny[kNearOrder], wj[kNearOrder];
+  double N[kNearOrder][4];
+  void set(int g, const BoundaryMesh::Point& P, double wh) {
+    px[g] = P.p.x();
+    py[g] = P.p.y();
+    nx[g] = P.dp.y() * wh;
+    ny[g] = -P.dp.x() * wh;
+    wj[g] = P.dp.norm() * wh;
+    for (int a = 0; a < 4; ++a) N[g][a] = P.N[a];
+  }
 };
+
+// Regular rules of one element: the whole element with kNearOrder points, and its
+// two halves with kNearOrder points each (the first level of the adaptive rule).
+struct NearRules {
+  PointSet whole, halves[2];
+};
+
+// The singular rule at either end: the points of the log product rule.
+struct SingularRule {
+  BoundaryMesh::Point P[kSingOrder];
+};
+static_assert(kSingOrder <= 16, "singular rule buffer");
 
 struct Accumulator {
   const BoundaryMesh& mesh;
@@ -35,6 +57,24 @@ struct Accumulator {
   RowMat& H;
   int row;
   const Eigen::Vector2d& x;
+
+  void add(int e, const PointSet& ps) {
+    using A8 = Eigen::Array<double, kNearOrder, 1>;
+    const auto& E = mesh.element(e);
+    const A8 rx = Eigen::Map<const A8>(ps.px) - x.x(), ry = Eigen::Map<const A8>(ps.py) - x.y();
+    const A8 r2 = rx * rx + ry * ry;
+    const A8 gk = (-0.5 * kInv2Pi) * r2.log() * Eigen::Map<const A8>(ps.wj);
+    const A8 hk = (-kInv2Pi) * (rx * Eigen::Map<const A8>(ps.nx) + ry * Eigen::Map<const A8>(ps.ny)) / r2;
+    for (int a = 0; a < E.np; ++a) {
+      double gs = 0.0, hs = 0.0;
+      for (int g = 0; g < kNearOrder; ++g) {
+        gs += ps.N[g][a] * gk[g];
+        hs += ps.N[g][a] * hk[g];
+      }
+      G(row, E.first + a) += gs;
+      H(row, mesh.location(E.first + a)) += hs;
+    }
+  }
 
   // Regular Gauss over [sa, sb] of element e.
   void regular(int e, double sa, double sb, int order) {
@@ -55,6 +95,7 @@ struct Accumulator {
     }
   }
 
+  // Subdivides [sa, sb] until each piece is farther than 1.5 times its chord from x.
   void adaptive(int e, double sa, double sb, int depth) {
     const Eigen::Vector2d pa = mesh.evalElement(e, sa).p, pb = mesh.evalElement(e, sb).p;
     const double len = (pb - pa).norm();
@@ -67,32 +108,29 @@ struct Accumulator {
     adaptive(e, sm, sb, depth + 1);
   }
 
-  void far(int e, const FarData& f) {
+  // The adaptive rule with its first two levels precomputed (same points, same result).
+  void near(int e, const NearRules& r, const Eigen::Vector2d* ends) {
     const auto& E = mesh.element(e);
-    double* grow = &G(row, 0);
-    double* hrow = &H(row, 0);
-    for (int g = 0; g < kFarOrder; ++g) {
-      const double rx = f.px[g] - x.x(), ry = f.py[g] - x.y();
-      const double r2 = rx * rx + ry * ry;
-      const double gk = -0.5 * kInv2Pi * std::log(r2) * f.wj[g];
-      const double hk = -kInv2Pi * (rx * f.nx[g] + ry * f.ny[g]) / r2;
-      for (int a = 0; a < E.np; ++a) {
-        grow[E.first + a] += f.N[g][a] * gk;
-        hrow[mesh.location(E.first + a)] += f.N[g][a] * hk;
-      }
+    if (segmentDistance(x, ends[0], ends[2]) > 1.5 * (ends[2] - ends[0]).norm()) {
+      add(e, r.whole);
+      return;
+    }
+    const double sm = 0.5 * (E.s0 + E.s1);
+    for (int k = 0; k < 2; ++k) {
+      if (segmentDistance(x, ends[k], ends[k + 1]) > 1.5 * (ends[k + 1] - ends[k]).norm()) add(e, r.halves[k]);
+      else adaptive(e, k == 0 ? E.s0 : sm, k == 0 ? sm : E.s1, 1);
     }
   }
 
-  // The collocation point is the element end at s0 (atStart) or s1.
-  void singular(int e, bool atStart) {
+  // The collocation point is the element end at s0 (rule from sing0) or s1 (sing1).
+  void singular(int e, const SingularRule& rule) {
     const auto& E = mesh.element(e);
     const QuadratureRule& q = gaussLegendre(kSingOrder);
     const std::vector<double>& wl = logWeights(kSingOrder);
     const double h = E.s1 - E.s0, lnh = std::log(h);
     for (int g = 0; g < kSingOrder; ++g) {
       const double sigma = q.x[g];
-      const double s = atStart ? E.s0 + sigma * h : E.s1 - sigma * h;
-      const auto P = mesh.evalElement(e, s);
+      const auto& P = rule.P[g];
       const Eigen::Vector2d r = P.p - x;
       const double r2 = r.squaredNorm(), J = P.dp.norm();
       // ln r = ln sigma + ln h + ln(r / (sigma h))
@@ -108,42 +146,176 @@ struct Accumulator {
 };
 }  // namespace
 
+struct BemSolver::Workspace {
+  Eigen::ArrayXd fpx, fpy, fnx, fny, fwj, midx, midy, reach2, rx, ry, r2, gk, hk, d2;
+  std::vector<Eigen::Matrix4d> fN;  // fN[e](a, g) = N_a at far point g
+  std::vector<NearRules> nearRules;
+  std::vector<SingularRule> sing0, sing1;
+  std::vector<std::array<Eigen::Vector2d, 3>> ends;  // p(s0), p(sm), p(s1)
+  // Far rule gathered per node: node i takes sum_k W(i, k) gk[start[i] + k], the
+  // window holding the far points of every element whose interpolation uses node i
+  // (at most kWindow / kFarOrder elements, consecutive in the piece).
+  static constexpr int kWindow = 24;
+  Eigen::Matrix<double, Eigen::Dynamic, kWindow, Eigen::RowMajor> W;
+  std::vector<int> start;
+  Eigen::VectorXd gn, hn;  // per node, the far part of one row
+  std::vector<int> special;
+  void resize(int ne, int nn) {
+    const int nf = kFarOrder * ne;
+    for (Eigen::ArrayXd* a : {&fpx, &fpy, &fnx, &fny, &fwj, &rx, &ry, &r2}) a->resize(nf);
+    gk.setZero(nf + kWindow);  // zero tail: windows may reach past the last element
+    hk.setZero(nf + kWindow);
+    W.setZero(nn, kWindow);
+    start.assign(nn, -1);
+    gn.resize(nn);
+    hn.resize(nn);
+    for (Eigen::ArrayXd* a : {&midx, &midy, &reach2, &d2}) a->resize(ne);
+    fN.resize(ne);
+    nearRules.resize(ne);
+    sing0.resize(ne);
+    sing1.resize(ne);
+    ends.resize(ne);
+    special.reserve(64);
+  }
+};
+
 void BemSolver::assemble(const BoundaryMesh& mesh) {
   mesh_ = &mesh;
   const int nl = mesh.numLocations(), nn = mesh.numNodes();
   G_.setZero(nl, nn);
   Hloc_.setZero(nl, nl);
   const int ne = mesh.numElements();
-  std::vector<FarData> far(ne);
-  const QuadratureRule& q = gaussLegendre(kFarOrder);
-  for (int e = 0; e < ne; ++e) {
-    const auto& E = mesh.element(e);
-    const double h = E.s1 - E.s0;
-    for (int g = 0; g < kFarOrder; ++g) {
-      const auto P = mesh.evalElement(e, E.s0 + q.x[g] * h);
-      const double wh = q.w[g] * h;
-      far[e].px[g] = P.p.x();
-      far[e].py[g] = P.p.y();
-      far[e].nx[g] = P.dp.y() * wh;
-      far[e].ny[g] = -P.dp.x() * wh;
-      far[e].wj[g] = P.dp.norm() * wh;
-      for (int a = 0; a < 4; ++a) far[e].N[g][a] = P.N[a];
+
+  // Per element, once: the far rule (structure of arrays over all elements, for the
+  // vectorised row pass), the near rules, the singular rules at both ends, and the
+  // element's end and mid points (for the distance tests). Kept between assemblies
+  // (the mesh size rarely changes), so that no large block is allocated per call.
+  if (!work_) work_ = std::make_shared<Workspace>();
+  Workspace& w = *work_;
+  w.resize(ne, nn);
+  auto& fpx = w.fpx;
+  auto& fpy = w.fpy;
+  auto& fnx = w.fnx;
+  auto& fny = w.fny;
+  auto& fwj = w.fwj;
+  auto& fN = w.fN;
+  auto& nearRules = w.nearRules;
+  auto& sing0 = w.sing0;
+  auto& sing1 = w.sing1;
+  auto& ends = w.ends;
+  auto& midx = w.midx;
+  auto& midy = w.midy;
+  auto& reach2 = w.reach2;
+  {
+    const QuadratureRule& qf = gaussLegendre(kFarOrder);
+    const QuadratureRule& qn = gaussLegendre(kNearOrder);
+    const QuadratureRule& qs = gaussLegendre(kSingOrder);
+    constexpr int kPts = kFarOrder + 3 * kNearOrder + 2 * kSingOrder + 3;
+    double sp[kPts];
+    BoundaryMesh::Point P[kPts];
+    for (int e = 0; e < ne; ++e) {
+      const auto& E = mesh.element(e);
+      const double h = E.s1 - E.s0, sm = 0.5 * (E.s0 + E.s1);
+      // Parameters of every point of every rule: far, near (whole, halves), singular
+      // (from s0, from s1), and the ends and middle.
+      int j = 0;
+      for (int g = 0; g < kFarOrder; ++g) sp[j++] = E.s0 + qf.x[g] * h;
+      for (int g = 0; g < kNearOrder; ++g) sp[j++] = E.s0 + qn.x[g] * h;
+      for (int g = 0; g < kNearOrder; ++g) sp[j++] = E.s0 + qn.x[g] * (sm - E.s0);
+      for (int g = 0; g < kNearOrder; ++g) sp[j++] = sm + qn.x[g] * (E.s1 - sm);
+      for (int g = 0; g < kSingOrder; ++g) sp[j++] = E.s0 + qs.x[g] * h;
+      for (int g = 0; g < kSingOrder; ++g) sp[j++] = E.s1 - qs.x[g] * h;
+      sp[j++] = E.s0;
+      sp[j++] = sm;
+      sp[j++] = E.s1;
+      mesh.evalElement(e, sp, kPts, P);
+      j = 0;
+      fN[e].setZero();
+      for (int g = 0; g < kFarOrder; ++g, ++j) {
+        const double wh = qf.w[g] * h;
+        const int i = kFarOrder * e + g;
+        fpx[i] = P[j].p.x();
+        fpy[i] = P[j].p.y();
+        fnx[i] = P[j].dp.y() * wh;
+        fny[i] = -P[j].dp.x() * wh;
+        fwj[i] = P[j].dp.norm() * wh;
+        for (int a = 0; a < 4; ++a) fN[e](a, g) = P[j].N[a];
+      }
+      for (int g = 0; g < kNearOrder; ++g, ++j) nearRules[e].whole.set(g, P[j], qn.w[g] * h);
+      for (int g = 0; g < kNearOrder; ++g, ++j) nearRules[e].halves[0].set(g, P[j], qn.w[g] * (sm - E.s0));
+      for (int g = 0; g < kNearOrder; ++g, ++j) nearRules[e].halves[1].set(g, P[j], qn.w[g] * (E.s1 - sm));
+      for (int g = 0; g < kSingOrder; ++g, ++j) sing0[e].P[g] = P[j];
+      for (int g = 0; g < kSingOrder; ++g, ++j) sing1[e].P[g] = P[j];
+      ends[e] = {P[j].p, P[j + 1].p, P[j + 2].p};
+      const Eigen::Vector2d a = mesh.position(E.node0), b = mesh.position(E.node0 + 1);
+      midx[e] = 0.5 * (a.x() + b.x());
+      midy[e] = 0.5 * (a.y() + b.y());
+      // Beyond this distance from the chord's midpoint the chord is surely farther than
+      // kFarRatio chords (segment distance >= midpoint distance - chord / 2).
+      reach2[e] = std::pow((kFarRatio + 0.5) * E.chord * (1.0 + 1e-12), 2);
     }
   }
+
+  const int nf = kFarOrder * ne;
+  // The per-node windows of the far rule.
+  for (int e = 0; e < ne; ++e) {
+    const auto& E = mesh.element(e);
+    for (int a = 0; a < E.np; ++a) {
+      const int i = E.first + a;
+      if (w.start[i] < 0) w.start[i] = kFarOrder * e;  // elements come in order along each piece
+      const int k0 = kFarOrder * e - w.start[i];
+      NWT_ASSERT(k0 + kFarOrder <= Workspace::kWindow, "far-rule window of a node overflows");
+      for (int g = 0; g < kFarOrder; ++g) w.W(i, k0 + g) = fN[e](a, g);
+    }
+  }
+  auto& rx = w.rx;
+  auto& ry = w.ry;
+  auto& r2 = w.r2;
+  auto& gk = w.gk;
+  auto& hk = w.hk;
+  auto& d2 = w.d2;
+  auto& special = w.special;
   for (int L = 0; L < nl; ++L) {
     const Eigen::Vector2d x = mesh.locationPosition(L);
     Accumulator acc{mesh, G_, Hloc_, L, x};
-    for (int e = 0; e < mesh.numElements(); ++e) {
+    // Far rule on every element, vectorised; the elements that need another rule are
+    // zeroed before the scatter and done one by one below.
+    rx = fpx - x.x();
+    ry = fpy - x.y();
+    r2 = rx * rx + ry * ry;
+    gk.head(nf) = (-0.5 * kInv2Pi) * r2.log() * fwj;
+    hk.head(nf) = (-kInv2Pi) * (rx * fnx + ry * fny) / r2;
+    d2 = (midx - x.x()).square() + (midy - x.y()).square();
+    special.clear();
+    for (int e = 0; e < ne; ++e) {
+      if (d2[e] > reach2[e]) continue;
       const auto& E = mesh.element(e);
-      if (E.loc0 == L) {
-        acc.singular(e, true);
-      } else if (E.loc1 == L) {
-        acc.singular(e, false);
-      } else {
-        const double d = segmentDistance(x, mesh.position(E.node0), mesh.position(E.node0 + 1));
-        if (d > kFarRatio * E.chord) acc.far(e, far[e]);
-        else acc.adaptive(e, E.s0, E.s1, 0);
-      }
+      if (E.loc0 != L && E.loc1 != L &&
+          segmentDistance(x, mesh.position(E.node0), mesh.position(E.node0 + 1)) > kFarRatio * E.chord)
+        continue;
+      special.push_back(e);
+      gk.segment<kFarOrder>(kFarOrder * e).setZero();
+      hk.segment<kFarOrder>(kFarOrder * e).setZero();
+    }
+    // Far-point values -> nodal coefficients: one contiguous window per node (a
+    // gather: no scatter, no store-to-load aliasing between overlapping elements).
+    using Win = Eigen::Matrix<double, Workspace::kWindow, 1>;
+    for (int i = 0; i < nn; ++i) {
+      const int k = w.start[i];
+      w.gn[i] = w.W.row(i).dot(Eigen::Map<const Win>(gk.data() + k));
+      w.hn[i] = w.W.row(i).dot(Eigen::Map<const Win>(hk.data() + k));
+    }
+    double* grow = &G_(L, 0);
+    double* hrow = &Hloc_(L, 0);
+    for (int i = 0; i < nn; ++i) {
+      grow[i] += w.gn[i];
+      hrow[mesh.location(i)] += w.hn[i];
+    }
+    for (int e : special) {
+      const auto& E = mesh.element(e);
+      if (E.loc0 == L) acc.singular(e, sing0[e]);
+      else if (E.loc1 == L) acc.singular(e, sing1[e]);
+      else acc.near(e, nearRules[e], ends[e].data());
     }
   }
   // c(x_L) from the rigid mode: c_L + sum_M Hint(L, M) = 0.
@@ -161,12 +333,12 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
         NWT_ASSERT(dirNode_(L) < 0, "two Dirichlet nodes share a location");
         dirNode_(L) = i;
       }
-  Eigen::MatrixXd A(nl, nl);
+  A_.resize(nl, nl);
   for (int M = 0; M < nl; ++M) {
-    if (dirNode_(M) >= 0) A.col(M) = -G_.col(dirNode_(M));
-    else A.col(M) = Hloc_.col(M);
+    if (dirNode_(M) >= 0) A_.col(M) = -G_.col(dirNode_(M));
+    else A_.col(M) = Hloc_.col(M);
   }
-  lu_.compute(A);
+  lu_.compute(A_);
 }
 
 void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) const {
