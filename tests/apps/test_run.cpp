@@ -14,23 +14,15 @@
 #include <vector>
 #include <string>
 
+#include "nwt_cli_util.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_run";
 
-int nwt(const std::string& args) {
-  const std::string cmd = "'" NWT_EXE "' " + args + " > '" + (kWork / "out.txt").string() + "' 2> '" +
-                          (kWork / "err.txt").string() + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
+using nwt_test::slurp;
 const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml";
 const std::string kShort = " --set time.end=0.5 --set output.plots=false --set output.snapshot_every=0.25 --quiet";
 }  // namespace
@@ -39,7 +31,7 @@ TEST(Run, ShortRunWritesEveryOutput) {
   fs::create_directories(kWork);
   const fs::path out = kWork / "short";
   fs::remove_all(out);
-  ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort), 0) << slurp(kWork / "err.txt");
+  ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort), 0) << slurp(nwt_test::errPath(kWork));
   const std::string g = slurp(out / "gauges.csv");
   EXPECT_EQ(g.substr(0, g.find('\n')), "t,g3,g6");
   EXPECT_EQ(std::count(g.begin(), g.end(), '\n'), 1 + 21);  // header + t = 0, 0.025, ..., 0.5
@@ -61,7 +53,7 @@ TEST(Run, RunThatGoesBadExitsThreeAndKeepsRows) {
                        " --set wavemaker.wave_height=0 --set wavemaker.amplitude=0.4"
                        " --set wavemaker.frequency=1.5 --set wavemaker.ramp=0.2");
   EXPECT_EQ(code, 3);
-  const std::string err = slurp(kWork / "err.txt");
+  const std::string err = slurp(nwt_test::errPath(kWork));
   EXPECT_NE(err.find("run went bad at t = "), std::string::npos) << err;
   EXPECT_NE(err.find("crossed"), std::string::npos) << err;
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
@@ -80,7 +72,7 @@ TEST(Run, ExistingOutputFolderIsNotOverwritten) {
   fs::create_directories(kWork / "taken");
   std::ofstream(kWork / "taken" / "mine.txt") << "keep";
   EXPECT_EQ(nwt("run " + kFlap + " --out " + (kWork / "taken").string() + kShort), 2);
-  EXPECT_NE(slurp(kWork / "err.txt").find("--force"), std::string::npos);
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("--force"), std::string::npos);
   EXPECT_EQ(slurp(kWork / "taken" / "mine.txt"), "keep");
 }
 
@@ -92,7 +84,7 @@ TEST(Run, BodiesWriteBodiesCsv) {
   ASSERT_EQ(nwt("run " + file + " --out " + out.string() +
                 " --set time.end=0.139 --set output.plots=false --set output.snapshot_every=0 --quiet"),
             0)
-      << slurp(kWork / "err.txt");
+      << slurp(nwt_test::errPath(kWork));
   const std::string b = slurp(out / "bodies.csv");
   EXPECT_EQ(b.substr(0, b.find('\n')), "t,cylinder.x,cylinder.y,cylinder.roll,cylinder.fx,cylinder.fy,cylinder.mz");
   EXPECT_EQ(std::count(b.begin(), b.end(), '\n'), 1 + 11);
@@ -108,7 +100,7 @@ TEST(Run, OverlappingBodiesAreRejected) {
   fs::create_directories(kWork);
   const std::string file = std::string(NWT_SOURCE_DIR) + "/data/floating_box.yaml";
   EXPECT_EQ(nwt("check " + file + " --set bodies.0.position.0=0.1"), 2);
-  EXPECT_NE(slurp(kWork / "err.txt").find("bodies.0"), std::string::npos) << slurp(kWork / "err.txt");
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("bodies.0"), std::string::npos) << slurp(nwt_test::errPath(kWork));
 }
 
 namespace {
@@ -140,24 +132,24 @@ std::vector<double> readNumbers(const fs::path& p) {
 // (the hulls' inertia about the beam ends; the links add 0.7%), then the beam modes.
 TEST(Run, ModesOfTheCatamaranStructure) {
   fs::create_directories(kWork);
-  const fs::path file = kWork / "cat.yaml";
+  const fs::path file = nwt_test::testFile(kWork, "cat.yaml");  // one per test: ctest runs them side by side
   std::ofstream(file) << kCatamaran;
-  ASSERT_EQ(nwt("modes " + file.string()), 0) << slurp(kWork / "err.txt");
-  const std::vector<double> f = readNumbers(kWork / "out.txt");
+  ASSERT_EQ(nwt("modes " + file.string()), 0) << slurp(nwt_test::errPath(kWork));
+  const std::vector<double> f = readNumbers(nwt_test::outPath(kWork));
   ASSERT_EQ(f.size(), 9u);  // [x, y, phi1, ..., phi7] of the seed's Eq. 8
   for (int i = 0; i < 3; ++i) EXPECT_EQ(f[i], 0.0);
   EXPECT_NEAR(f[3], std::sqrt(2.0 * 67.71 / 6.0 / 20.0) / (2.0 * M_PI), 0.02 * f[3]);
   for (size_t i = 4; i < f.size(); ++i) EXPECT_GT(f[i], f[i - 1]);
   ASSERT_EQ(nwt("modes " + file.string() + " --set beams.0.rigid=true"), 0);
-  EXPECT_EQ(readNumbers(kWork / "out.txt"), std::vector<double>({0.0, 0.0, 0.0}));
+  EXPECT_EQ(readNumbers(nwt_test::outPath(kWork)), std::vector<double>({0.0, 0.0, 0.0}));
 }
 
 TEST(Run, CatamaranWritesJointsAndLinks) {
   fs::create_directories(kWork);
-  const fs::path file = kWork / "cat.yaml", out = kWork / "cat";
+  const fs::path file = nwt_test::testFile(kWork, "cat.yaml"), out = kWork / "cat";
   std::ofstream(file) << kCatamaran;
   fs::remove_all(out);
-  ASSERT_EQ(nwt("run " + file.string() + " --out " + out.string() + " --quiet"), 0) << slurp(kWork / "err.txt");
+  ASSERT_EQ(nwt("run " + file.string() + " --out " + out.string() + " --quiet"), 0) << slurp(nwt_test::errPath(kWork));
   const std::string j = slurp(out / "joints.csv");
   const std::string header = j.substr(0, j.find('\n'));
   EXPECT_EQ(header.substr(0, 60), "t,beam.root.angle,beam.root.moment,beam.root.rx,beam.root.ry");
@@ -173,10 +165,10 @@ TEST(Run, CatamaranWritesJointsAndLinks) {
 
 TEST(Run, BeamEndsMustBeOnTheirHulls) {
   fs::create_directories(kWork);
-  const fs::path file = kWork / "cat.yaml";
+  const fs::path file = nwt_test::testFile(kWork, "cat.yaml");  // one per test: ctest runs them side by side
   std::ofstream(file) << kCatamaran;
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.link_length=0.25"), 2);
-  EXPECT_NE(slurp(kWork / "err.txt").find("not on their hulls"), std::string::npos) << slurp(kWork / "err.txt");
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("not on their hulls"), std::string::npos) << slurp(nwt_test::errPath(kWork));
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.to=hull1"), 2);
 }
 
@@ -190,7 +182,7 @@ TEST(Run, TrimaranRunsAndTheMiddleHullCarriesBothBeams) {
   ASSERT_EQ(nwt("run " + file + " --out " + out.string() +
                 " --set time.end=0.05 --set output.plots=false --set output.snapshot_every=0 --quiet"),
             0)
-      << slurp(kWork / "err.txt");
+      << slurp(nwt_test::errPath(kWork));
   std::ifstream in(out / "joints.csv");
   std::string header, row;
   std::getline(in, header);
@@ -232,7 +224,8 @@ double csvDifference(const fs::path& a, const fs::path& b) {
 
 // The catamaran and trimaran apps (apps/examples/03, 04: built with the C++ API, no
 // scenario file) give the results of `nwt run` on data/catamaran.yaml and
-// data/trimaran.yaml: the same model, so the same rows to round-off (1e-8).
+// data/trimaran.yaml: the same model and the same RunRecorder, so the same rows of
+// every CSV file to round-off (1e-8) and the same summary.
 TEST(Run, ExampleAppsMatchTheScenarioRuns) {
   fs::create_directories(kWork);
   for (const auto& [exe, scenario] : {std::pair<std::string, std::string>{EXAMPLE_CATAMARAN, "catamaran"},
@@ -244,8 +237,20 @@ TEST(Run, ExampleAppsMatchTheScenarioRuns) {
     ASSERT_EQ(nwt("run " + std::string(NWT_SOURCE_DIR) + "/data/" + scenario + ".yaml --out " + cli.string() +
                   " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0 --quiet"),
               0)
-        << slurp(kWork / "err.txt");
-    EXPECT_LT(csvDifference(app / "bodies.csv", cli / "bodies.csv"), 1e-8) << scenario;
-    EXPECT_LT(csvDifference(app / "joints.csv", cli / "joints.csv"), 1e-8) << scenario;
+        << slurp(nwt_test::errPath(kWork));
+    for (const char* f : {"gauges.csv", "tank.csv", "bodies.csv", "joints.csv"})
+      EXPECT_LT(csvDifference(app / f, cli / f), 1e-8) << scenario << " " << f;
+    const auto ja = nlohmann::json::parse(slurp(app / "summary.json"));
+    const auto jc = nlohmann::json::parse(slurp(cli / "summary.json"));
+    EXPECT_EQ(ja["steps"], jc["steps"]);
+    EXPECT_EQ(ja["evaluations"], jc["evaluations"]);
+    EXPECT_EQ(ja["status"], "completed");
+    EXPECT_NEAR(ja["energy_balance_error_rel"].get<double>(), jc["energy_balance_error_rel"].get<double>(), 1e-8);
+    EXPECT_NEAR(ja["volume_error_rel"].get<double>(), jc["volume_error_rel"].get<double>(), 1e-12);
+    EXPECT_EQ(ja["gauges"]["g2"]["linear_height_m"], jc["gauges"]["g2"]["linear_height_m"]);
+    // The snapshots hold the hulls' outlines (piece_kind 5) and the beam links (6).
+    const std::string vtp = slurp(app / "snapshots" / "tank_000001.vtp");
+    EXPECT_NE(vtp.find("Name=\"body\""), std::string::npos);
+    EXPECT_NE(slurp(app / "tank.pvd").find("snapshots/tank_000001.vtp"), std::string::npos);
   }
 }
