@@ -22,7 +22,6 @@ if(NWT_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native NWT_HAS_MARCH_NATIVE)
 endif()
-endif()
 if(NWT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -60,7 +59,7 @@ install(TARGETS nwt_bem nwt_bodies nwt_coupling EXPORT multihull_nwtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS nwt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY bem/include/ bodies/include/ coupling/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES apps/plots/nwt_plot.py apps/plots/nwt_compare.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
+install(FILES apps/plots/nwt_plot.py apps/plots/nwt_compare.py apps/plots/nwt_phase.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
 install(EXPORT multihull_nwtTargets NAMESPACE nwt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multihull_nwt)
 configure_package_config_file(cmake/multihull_nwtConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/multihull_nwtConfig.cmake

@@ -19,6 +19,13 @@ target_include_directories(nwt_bem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(nwt_bem PUBLIC Eigen3::Eigen)
+# OpenMP for the assembly's row loop (BemSolver::setNumThreads; one thread unless asked).
+# Eigen's own kernels stay single-threaded (EIGEN_DONT_PARALLELIZE), whatever the flags.
+find_package(OpenMP)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(nwt_bem PRIVATE OpenMP::OpenMP_CXX)
+endif()
+target_compile_definitions(nwt_bem PRIVATE EIGEN_DONT_PARALLELIZE)
 # NWT_NATIVE (top-level CMakeLists.txt): -march=native is PUBLIC here, so that every
 # translation unit that uses nwt::bem, in this project or in a user's project against
 # the installed package, compiles Eigen for the same instruction set. Mixed flags

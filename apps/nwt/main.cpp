@@ -11,6 +11,7 @@
 
 #include <iostream>
 
+#include "nwt/bem/bem_solver.h"
 #include "nwt/bem/error.h"
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/run.h"
@@ -46,6 +47,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_options.out_dir, "output folder (default: runs/<scenario name>)");
   run->add_flag("--quiet,-q", run_options.quiet, "no progress output and no warnings");
   run->add_flag("--force,-f", run_options.force, "overwrite an existing output folder");
+  int threads = 1;
+  run->add_option("--threads", threads, "threads of the BEM assembly (OpenMP; default 1)")->check(CLI::PositiveNumber);
   CLI::App* check = app.add_subcommand("check", "validate a scenario and print it resolved (YAML)");
   add_common(check);
   CLI::App* modes = app.add_subcommand(
@@ -85,6 +88,7 @@ int main(int argc, char** argv) {
       for (double f : nwt::bodies::calcDryModes(system, s)) std::cout << f << "\n";
       return 0;
     }
+    nwt::bem::BemSolver::setNumThreads(threads);
     return nwt::app::runScenario(scenario, run_options);
   } catch (const nwt::InputError& e) {
     std::cerr << e.what() << "\n";

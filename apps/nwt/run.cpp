@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/profile.h"
 #include "nwt/bem/simulation.h"
 #include "nwt/bem/wavemaker.h"
 #include "nwt/bodies/hull_builder.h"
@@ -149,6 +150,8 @@ class Runner {
   virtual void setStepping(const Stepping& s) = 0;
   /// What the recorder reads.
   virtual RecordedSystem& view() = 0;
+  /// Wall time [s] of the structure sub-steps so far (coupled runs).
+  virtual double substepTime() const { return 0.0; }
 };
 
 class TankRunner : public Runner, public RecordedSystem {
@@ -194,6 +197,7 @@ class CoupledRunner : public Runner {
   void step() override { sim_->step(); }
   long steps() const override { return sim_->getNumSteps(); }
   long evaluations() const override { return sim_->getNumEvaluations(); }
+  double substepTime() const override { return sim_->getSubstepTime(); }
   RecordedSystem& view() override { return *view_; }
   Stepping stepping() const override {
     const coupling::SteppingState s = sim_->getSteppingState();
@@ -404,6 +408,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
   const double wallBefore = resume ? resume->getDouble("run.wall_s") : 0.0;
   Progress progress(ro.quiet, view.time(), o.time.end);
+  double outputTime = 0.0;  // [s] in the recorder (rows, snapshots, their evaluations)
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] {
     return wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -433,12 +438,16 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     SignalGuard signals;
     try {
       if (!resume) {
+        const bem::ScopedTimer t(outputTime);
         rec.record(0, view);
         progress.update(view.time(), 0, wall(), rec.lastVolumeError());
       }
       for (long i = sim.steps() + 1; i <= nsteps && !g_signal; ++i) {
         sim.step();
-        rec.record(i, view);
+        {
+          const bem::ScopedTimer t(outputTime);
+          rec.record(i, view);
+        }
         progress.update(view.time(), i, wall(), rec.lastVolumeError());
         if (ckEvery > 0 && i % ckEvery == 0) writeCheckpoint();
       }
@@ -465,6 +474,14 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   extra["nodes"] = {{"free_surface", view.surface().size()}, {"total", ev.mesh.numNodes()},
                     {"unknowns", ev.mesh.numLocations()}};
   extra["wall_time_s"] = wall();
+  {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
+    const bem::Profile& p = bem::profile();
+    const double sub = sim.substepTime(), other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime;
+    extra["timing_s"] = {{"assembly", p.assembly},   {"factorisation", p.factorisation},
+                         {"solves", p.solves},       {"structure_substeps", sub},
+                         {"output", outputTime},     {"other", other},
+                         {"assemblies", p.assemblies}};
+  }
   extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
   if (resume) extra["restarted_from"] = resumePath.string();
   if (initial) extra["initial_state"] = initialPath.string();
@@ -494,6 +511,13 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     r += fmt::format("  simulated  {:.3f} of {:.3f} s in {:.1f} s wall ({:.2f}x real time), {} steps, {} evaluations\n",
                      view.time(), o.time.end, wall(), wall() > 0 ? view.time() / wall() : 0.0, sim.steps(),
                      sim.evaluations());
+    {
+      const nlohmann::json& tj = j["timing_s"];
+      r += fmt::format("  wall time  assembly {:.1f} s, LU {:.1f} s, solves {:.1f} s, structure sub-steps {:.1f} s, "
+                       "output {:.1f} s, other {:.1f} s\n",
+                       tj["assembly"].get<double>(), tj["factorisation"].get<double>(), tj["solves"].get<double>(),
+                       tj["structure_substeps"].get<double>(), tj["output"].get<double>(), tj["other"].get<double>());
+    }
     r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
     r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
     if (!j["energy_drift_after_stop_rel"].is_null())

@@ -1,10 +1,17 @@
 #include "nwt/bem/bem_solver.h"
 
+#include <algorithm>
 #include <array>
+#include <string>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include <chrono>
 #include <cmath>
 #include <vector>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/profile.h"
 #include "nwt/bem/quadrature.h"
 
 namespace nwt::bem {
@@ -57,6 +64,8 @@ struct Accumulator {
   RowMat& H;
   int row;
   const Eigen::Vector2d& x;
+  const QuadratureRule& qs;        // gaussLegendre(kSingOrder), looked up once per assembly
+  const std::vector<double>& wl;   // logWeights(kSingOrder)
 
   void add(int e, const PointSet& ps) {
     using A8 = Eigen::Array<double, kNearOrder, 1>;
@@ -125,8 +134,7 @@ struct Accumulator {
   // The collocation point is the element end at s0 (rule from sing0) or s1 (sing1).
   void singular(int e, const SingularRule& rule) {
     const auto& E = mesh.element(e);
-    const QuadratureRule& q = gaussLegendre(kSingOrder);
-    const std::vector<double>& wl = logWeights(kSingOrder);
+    const QuadratureRule& q = qs;
     const double h = E.s1 - E.s0, lnh = std::log(h);
     for (int g = 0; g < kSingOrder; ++g) {
       const double sigma = q.x[g];
@@ -146,8 +154,15 @@ struct Accumulator {
 };
 }  // namespace
 
+// Scratch of one collocation row (one per thread of the row loop).
+struct RowScratch {
+  Eigen::ArrayXd rx, ry, r2, gk, hk, d2;
+  Eigen::VectorXd gn, hn;  // per node, the far part of the row
+  std::vector<int> special;
+};
+
 struct BemSolver::Workspace {
-  Eigen::ArrayXd fpx, fpy, fnx, fny, fwj, midx, midy, reach2, rx, ry, r2, gk, hk, d2;
+  Eigen::ArrayXd fpx, fpy, fnx, fny, fwj, midx, midy, reach2;
   std::vector<Eigen::Matrix4d> fN;  // fN[e](a, g) = N_a at far point g
   std::vector<NearRules> nearRules;
   std::vector<SingularRule> sing0, sing1;
@@ -158,28 +173,47 @@ struct BemSolver::Workspace {
   static constexpr int kWindow = 24;
   Eigen::Matrix<double, Eigen::Dynamic, kWindow, Eigen::RowMajor> W;
   std::vector<int> start;
-  Eigen::VectorXd gn, hn;  // per node, the far part of one row
-  std::vector<int> special;
-  void resize(int ne, int nn) {
+  std::vector<RowScratch> rows;
+  void resize(int ne, int nn, int threads) {
     const int nf = kFarOrder * ne;
-    for (Eigen::ArrayXd* a : {&fpx, &fpy, &fnx, &fny, &fwj, &rx, &ry, &r2}) a->resize(nf);
-    gk.setZero(nf + kWindow);  // zero tail: windows may reach past the last element
-    hk.setZero(nf + kWindow);
+    for (Eigen::ArrayXd* a : {&fpx, &fpy, &fnx, &fny, &fwj}) a->resize(nf);
+    rows.resize(threads);
+    for (RowScratch& r : rows) {
+      for (Eigen::ArrayXd* a : {&r.rx, &r.ry, &r.r2}) a->resize(nf);
+      r.gk.setZero(nf + kWindow);  // zero tail: windows may reach past the last element
+      r.hk.setZero(nf + kWindow);
+      r.d2.resize(ne);
+      r.gn.resize(nn);
+      r.hn.resize(nn);
+      r.special.reserve(64);
+    }
     W.setZero(nn, kWindow);
     start.assign(nn, -1);
-    gn.resize(nn);
-    hn.resize(nn);
-    for (Eigen::ArrayXd* a : {&midx, &midy, &reach2, &d2}) a->resize(ne);
+    for (Eigen::ArrayXd* a : {&midx, &midy, &reach2}) a->resize(ne);
     fN.resize(ne);
     nearRules.resize(ne);
     sing0.resize(ne);
     sing1.resize(ne);
     ends.resize(ne);
-    special.reserve(64);
   }
 };
 
+int BemSolver::numThreads_ = 1;
+
+void BemSolver::setNumThreads(int n) {
+  if (n < 1) throw InputError("--threads", "threads = " + std::to_string(n) + " (expected an integer >= 1)");
+  numThreads_ = n;
+}
+
+Profile& profile() {
+  static Profile p;
+  return p;
+}
+
 void BemSolver::assemble(const BoundaryMesh& mesh) {
+  Profile& prof = profile();
+  ++prof.assemblies;
+  const auto t0 = std::chrono::steady_clock::now();
   mesh_ = &mesh;
   const int nl = mesh.numLocations(), nn = mesh.numNodes();
   G_.setZero(nl, nn);
@@ -192,7 +226,8 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
   // (the mesh size rarely changes), so that no large block is allocated per call.
   if (!work_) work_ = std::make_shared<Workspace>();
   Workspace& w = *work_;
-  w.resize(ne, nn);
+  const int threads = std::max(1, numThreads_);
+  w.resize(ne, nn, threads);
   auto& fpx = w.fpx;
   auto& fpy = w.fpy;
   auto& fnx = w.fnx;
@@ -268,16 +303,28 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
       for (int g = 0; g < kFarOrder; ++g) w.W(i, k0 + g) = fN[e](a, g);
     }
   }
-  auto& rx = w.rx;
-  auto& ry = w.ry;
-  auto& r2 = w.r2;
-  auto& gk = w.gk;
-  auto& hk = w.hk;
-  auto& d2 = w.d2;
-  auto& special = w.special;
+  const QuadratureRule& qSing = gaussLegendre(kSingOrder);
+  const std::vector<double>& wSing = logWeights(kSingOrder);
+  // The rows are independent (each writes its own row of G and H): split them over
+  // the threads of setNumThreads() (OpenMP; one thread by default).
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+#ifdef _OPENMP
+  RowScratch& sc = w.rows[omp_get_thread_num()];
+#else
+  RowScratch& sc = w.rows[0];
+#endif
+  auto& rx = sc.rx;
+  auto& ry = sc.ry;
+  auto& r2 = sc.r2;
+  auto& gk = sc.gk;
+  auto& hk = sc.hk;
+  auto& d2 = sc.d2;
+  auto& special = sc.special;
+#pragma omp for schedule(static)
   for (int L = 0; L < nl; ++L) {
     const Eigen::Vector2d x = mesh.locationPosition(L);
-    Accumulator acc{mesh, G_, Hloc_, L, x};
+    Accumulator acc{mesh, G_, Hloc_, L, x, qSing, wSing};
     // Far rule on every element, vectorised; the elements that need another rule are
     // zeroed before the scatter and done one by one below.
     rx = fpx - x.x();
@@ -302,14 +349,14 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
     using Win = Eigen::Matrix<double, Workspace::kWindow, 1>;
     for (int i = 0; i < nn; ++i) {
       const int k = w.start[i];
-      w.gn[i] = w.W.row(i).dot(Eigen::Map<const Win>(gk.data() + k));
-      w.hn[i] = w.W.row(i).dot(Eigen::Map<const Win>(hk.data() + k));
+      sc.gn[i] = w.W.row(i).dot(Eigen::Map<const Win>(gk.data() + k));
+      sc.hn[i] = w.W.row(i).dot(Eigen::Map<const Win>(hk.data() + k));
     }
     double* grow = &G_(L, 0);
     double* hrow = &Hloc_(L, 0);
     for (int i = 0; i < nn; ++i) {
-      grow[i] += w.gn[i];
-      hrow[mesh.location(i)] += w.hn[i];
+      grow[i] += sc.gn[i];
+      hrow[mesh.location(i)] += sc.hn[i];
     }
     for (int e : special) {
       const auto& E = mesh.element(e);
@@ -317,6 +364,7 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
       else if (E.loc1 == L) acc.singular(e, sing1[e]);
       else acc.near(e, nearRules[e], ends[e].data());
     }
+  }
   }
   // c(x_L) from the rigid mode: c_L + sum_M Hint(L, M) = 0.
   c_.resize(nl);
@@ -338,10 +386,14 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
     if (dirNode_(M) >= 0) A_.col(M) = -G_.col(dirNode_(M));
     else A_.col(M) = Hloc_.col(M);
   }
+  const auto t1 = std::chrono::steady_clock::now();
+  prof.assembly += std::chrono::duration<double>(t1 - t0).count();
+  ScopedTimer timer(prof.factorisation);
   lu_.compute(A_);
 }
 
 void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) const {
+  ScopedTimer timer(profile().solves);
   NWT_ASSERT(mesh_ != nullptr, "solve before assemble");
   const BoundaryMesh& mesh = *mesh_;
   const int nl = mesh.numLocations(), nn = mesh.numNodes(), m = static_cast<int>(phi.cols());

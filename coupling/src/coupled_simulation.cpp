@@ -1,6 +1,7 @@
 #include "nwt/coupling/coupled_simulation.h"
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/profile.h"
 
 #include <string>
 
@@ -55,6 +56,7 @@ static void lagrange(const double tn[4], double tau, double w[4]) {
 
 void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L,
                                  const double tau[4]) {
+  bem::ScopedTimer timer(substepTime_);
   const double H = stepper_.dt(), h = H / m_;
   const int n3 = static_cast<int>(hydro_->getLastLoads().F0.size());
   Eigen::VectorXd loads(L[0].size());

@@ -33,10 +33,17 @@ class BemSolver {
 
   const RowMatrix& G() const { return G_; }     ///< numLocations x numNodes
   const RowMatrix& H() const { return Hloc_; }  ///< numLocations x numLocations, c on the diagonal
+  /// Threads of the assembly's row loop (OpenMP), process-wide; default 1 (the
+  /// benchmarks' one-core figures). Throws InputError for n < 1. Without OpenMP at
+  /// build time the loop runs on one thread whatever n is.
+  static void setNumThreads(int n);
+  static int numThreads() { return numThreads_; }
+
   /// c(x) at each location (the rigid-mode diagonal), for tests.
   const Eigen::VectorXd& c() const { return c_; }
 
  private:
+  static int numThreads_;
   struct Workspace;  // per-element rules and row buffers, kept between assemblies
   std::shared_ptr<Workspace> work_;  // scratch only: copies may share it
   Eigen::MatrixXd A_;                 // the mixed matrix (kept: no reallocation per assembly)

@@ -55,6 +55,9 @@ class CoupledSimulation {
   CoupledSimulation(const SimTK::MultibodySystem& system, const SimTK::State& initial, double dt,
                     bem::Integrator method, HydroForce& hydro, int structureSubsteps);
   int getStructureSubsteps() const { return m_; }
+  /// Wall time [s] spent in structure sub-steps so far (Simbody realizations under
+  /// frozen loads, no BEM), for the timing split.
+  double getSubstepTime() const { return substepTime_; }
 
   const SimTK::State& getState() const { return state_; }
   SimTK::State& updState() { return state_; }
@@ -89,6 +92,7 @@ class CoupledSimulation {
   int m_ = 1;
   int z0_ = 0, nz_ = 0;  // the fluid's range in Y
   long evals_ = 0;
+  double substepTime_ = 0.0;
   int nhist_ = 0;        // multirate history: 0..4 entries, newest first
   std::array<Eigen::VectorXd, 4> fh_, lh_;  // ydot and loads at t_n, t_{n-1}, ...
   bem::BodyLoads frozen_;

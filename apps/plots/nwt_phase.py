@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Roll of the two hulls of a catamaran run: first-harmonic amplitude and phase.
+
+The seed's check (its Figs. 7-10): phi1 and phi7, the rolls of hull 1 (weather side)
+and hull 2, are nearly in phase at 0.6 Hz, mostly in counter-phase at 0.8 and 1.0 Hz
+and nearly in phase again at 1.2 Hz. This script fits a + b cos(w t) + c sin(w t) to
+each hull's roll (bodies.csv, column <hull>.roll [rad]) by least squares over a window
+before reflections reach the hulls, and prints the amplitudes [deg] and the phase of
+hull 2 relative to hull 1 [deg] (0 = in phase, +-180 = counter-phase).
+
+Default window (linear theory, depth h, flap at x = 0, far wall at x = L): from the
+arrival of the steady train at hull 1 plus two periods, t0 = ramp + x1/cg + 2 T, to the
+earlier of the return of hull 1's radiated waves from the flap, t0 - 2 T + 2 x1/cg, and
+the return of the train from the far wall to hull 2, ramp + (2 L - x2)/cg.
+
+usage: nwt_phase.py RUN_DIR [RUN_DIR...] --frequency F [F...] [--ramp 2] [--depth 1]
+                    [--length 9] [--t0 S --t1 S] [--hulls hull1 hull2]
+"""
+import argparse
+import csv
+import math
+import sys
+
+import numpy as np
+
+
+def wave_number(omega, h, g=9.81):
+    k = omega * omega / g
+    for _ in range(100):  # Newton on omega^2 = g k tanh(k h)
+        f = g * k * math.tanh(k * h) - omega * omega
+        df = g * math.tanh(k * h) + g * k * h / math.cosh(k * h) ** 2
+        k -= f / df
+    return k
+
+
+def group_speed(omega, h, g=9.81):
+    k = wave_number(omega, h, g)
+    c = omega / k
+    return 0.5 * c * (1.0 + 2.0 * k * h / math.sinh(2.0 * k * h))
+
+
+def fit(t, y, omega):
+    A = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
+    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    amp = math.hypot(coef[1], coef[2])
+    phase = math.atan2(-coef[2], coef[1])  # y ~ amp cos(w t + phase)
+    return amp, phase
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--frequency", type=float, nargs="+", required=True, help="flap frequency of each run [Hz]")
+    ap.add_argument("--ramp", type=float, default=2.0, help="wavemaker ramp [s]")
+    ap.add_argument("--depth", type=float, default=1.0, help="water depth [m]")
+    ap.add_argument("--length", type=float, default=9.0, help="tank length [m]")
+    ap.add_argument("--t0", type=float)
+    ap.add_argument("--t1", type=float)
+    ap.add_argument("--hulls", nargs=2, default=["hull1", "hull2"])
+    a = ap.parse_args()
+    if len(a.frequency) not in (1, len(a.runs)):
+        sys.exit("nwt_phase: give one --frequency, or one per run")
+    print("| run | f [Hz] | window [s] | phi1 amplitude [deg] | phi7 amplitude [deg] | phase phi7 - phi1 [deg] |")
+    print("|---|---|---|---|---|---|")
+    for i, run in enumerate(a.runs):
+        f = a.frequency[i if len(a.frequency) > 1 else 0]
+        omega, T = 2.0 * math.pi * f, 1.0 / f
+        with open(f"{run}/bodies.csv") as fh:
+            rows = list(csv.reader(fh))
+        head, data = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
+        t = data[:, 0]
+        x1 = data[0, head.index(a.hulls[0] + ".x")]
+        x2 = data[0, head.index(a.hulls[1] + ".x")]
+        cg = group_speed(omega, a.depth)
+        t0 = a.t0 if a.t0 is not None else a.ramp + x1 / cg + 2.0 * T
+        t1 = a.t1 if a.t1 is not None else min(t0 - 2.0 * T + 2.0 * x1 / cg, a.ramp + (2.0 * a.length - x2) / cg)
+        t1 = min(t1, t[-1])
+        sel = (t >= t0) & (t <= t1)
+        if t1 - t0 < 2.0 * T or sel.sum() < 10:
+            print(f"| {run} | {f:g} | [{t0:.2f}, {t1:.2f}] | window shorter than 2 periods | | |")
+            continue
+        r1 = data[sel, head.index(a.hulls[0] + ".roll")]
+        r2 = data[sel, head.index(a.hulls[1] + ".roll")]
+        A1, p1 = fit(t[sel], r1, omega)
+        A2, p2 = fit(t[sel], r2, omega)
+        dphi = math.degrees(math.remainder(p2 - p1, 2.0 * math.pi))
+        print(f"| {run} | {f:g} | [{t0:.2f}, {t1:.2f}] | {math.degrees(A1):.3f} | {math.degrees(A2):.3f} | {dphi:+.1f} |")
+
+
+if __name__ == "__main__":
+    main()
