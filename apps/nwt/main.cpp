@@ -4,6 +4,7 @@
 //   nwt run --restart CHECKPOINT [SCENARIO.yaml] [--set time.end=...]   (docs/restart.md)
 //   nwt check SCENARIO.yaml [--set KEY=VALUE]...
 //   nwt modes SCENARIO.yaml [--set KEY=VALUE]...   dry natural frequencies [Hz]
+//   nwt bench [SCENARIO.yaml] [--set KEY=VALUE]... [--threads N]   timed run, cost split (docs/benchmarks.md)
 //   nwt sweep SWEEP.yaml [--jobs N] [--out DIR] [--case-index K] [--list] [--force] [--quiet]
 // Exit codes: 0 ok, 1 internal error, 2 bad input (nothing written), 3 the run went bad,
 // 130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written).
@@ -12,6 +13,7 @@
 #include <iostream>
 
 #include "nwt/bem/bem_solver.h"
+#include "nwt/bench.h"
 #include "nwt/bem/error.h"
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/run.h"
@@ -55,6 +57,13 @@ int main(int argc, char** argv) {
       "modes", "print the natural frequencies [Hz] of the dry structure (no water, no gravity), lowest first, "
                "rigid-body modes as 0");
   add_common(modes);
+  CLI::App* bench = app.add_subcommand(
+      "bench", "time a run (default: data/catamaran.yaml) and split its cost per step against a dense LU");
+  std::string benchFile = std::string(NWT_SOURCE_DIR) + "/data/catamaran.yaml";
+  bench->add_option("scenario", benchFile, "scenario file (default: the seed's catamaran)");
+  bench->add_option("--set", sets, "override a scenario key (repeatable)")->allow_extra_args(false);
+  int benchThreads = 1;
+  bench->add_option("--threads", benchThreads, "threads of the BEM assembly (default 1)")->check(CLI::PositiveNumber);
   nwt::app::SweepOptions sweep_options;
   CLI::App* sweep = nwt::app::addSweepCommand(app, sweep_options);
 
@@ -66,6 +75,7 @@ int main(int argc, char** argv) {
 
   try {
     if (sweep->parsed()) return nwt::app::runSweep(sweep_options);
+    if (bench->parsed()) return nwt::app::runBench(nwt::app::loadScenario(benchFile, sets), benchThreads);
     run_options.checkpoint_every_set = run->count("--checkpoint-every") > 0;
     if (run->parsed() && file.empty() && run_options.restart.empty())
       throw nwt::InputError("scenario", "nwt run: a scenario file is required (or --restart CHECKPOINT)");

@@ -156,8 +156,8 @@ void BoundaryMesh::evalElement(int e, const double* s, int n, Point* out) const 
     Point& P = out[j];
     const double sj = s[j];
     if (pieces_[k].curved) {
-      P.p = {sx_[k].eval(iv, sj, 0), sy_[k].eval(iv, sj, 0)};
-      P.dp = {sx_[k].eval(iv, sj, 1), sy_[k].eval(iv, sj, 1)};
+      sx_[k].eval01(iv, sj, P.p.x(), P.dp.x());
+      sy_[k].eval01(iv, sj, P.p.y(), P.dp.y());
     } else {
       P.dp = dpLin;
       P.p = pa + (sj - E.s0) * dpLin;

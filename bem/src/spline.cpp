@@ -90,4 +90,12 @@ double CubicSpline::eval(int k, double s, int derivative) const {
   }
 }
 
+void CubicSpline::eval01(int k, double s, double& f, double& fp) const {
+  const double h = s_[k + 1] - s_[k], ih = 1.0 / h;
+  const double A = (s_[k + 1] - s) * ih, B = (s - s_[k]) * ih;
+  const double m0 = m_[k], m1 = m_[k + 1], h6 = h / 6.0;
+  f = A * f_[k] + B * f_[k + 1] + ((A * A * A - A) * m0 + (B * B * B - B) * m1) * h * h6;
+  fp = (f_[k + 1] - f_[k]) * ih - (3.0 * A * A - 1.0) * h6 * m0 + (3.0 * B * B - 1.0) * h6 * m1;
+}
+
 }  // namespace nwt::bem

@@ -25,6 +25,8 @@ class CubicSpline {
   double d2(double s) const { return eval(interval(s), s, 2); }
   /// The same on a known interval k (no search).
   double eval(int k, double s, int derivative) const;
+  /// f and f' at s on interval k at once.
+  void eval01(int k, double s, double& f, double& fp) const;
   /// Second derivatives at the knots (the spline's moments M_k).
   const std::vector<double>& moments() const { return m_; }
   const std::vector<double>& knots() const { return s_; }

@@ -1,0 +1,73 @@
+#include "nwt/bench.h"
+
+#include <fmt/format.h>
+#include <stdlib.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "nwt/bem/bem_solver.h"
+#include "nwt/bem/profile.h"
+#include "nwt/run.h"
+
+namespace fs = std::filesystem;
+
+namespace nwt::app {
+namespace {
+
+// One Eigen::PartialPivLU of a random n x n matrix (fixed seed), min over `reps` [s].
+double denseLuSeconds(int n, int reps) {
+  std::srand(12345);
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n) + n * Eigen::MatrixXd::Identity(n, n);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
+  double best = 1e30;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    lu.compute(A);
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+}  // namespace
+
+int runBench(Scenario sc, int threads) {
+  bem::BemSolver::setNumThreads(threads);
+  sc.output.plots = false;
+  std::string tmpl = (fs::temp_directory_path() / "nwt_bench_XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw std::runtime_error("nwt bench: cannot create a temporary folder");
+  const fs::path dir = fs::path(tmpl) / "run";
+  RunOptions ro;
+  ro.out_dir = dir.string();
+  ro.quiet = true;
+  bem::profile() = {};
+  const int code = runScenario(sc, ro);
+  nlohmann::json j;
+  std::ifstream(dir / "summary.json") >> j;
+  fs::remove_all(tmpl);
+
+  const long steps = std::max(1L, j["steps"].get<long>());
+  const nlohmann::json& t = j["timing_s"];
+  const int unknowns = j["nodes"]["unknowns"].get<int>();
+  const double wall = j["wall_time_s"].get<double>(), lu = denseLuSeconds(unknowns, 20);
+  auto ms = [&](const char* k) { return 1e3 * t[k].get<double>() / steps; };
+  const double total = 1e3 * wall / steps;
+  fmt::print("nwt bench: {} ({} steps, {} BEM evaluations, {} boundary nodes, {} unknowns, {} assembly thread{})\n",
+             sc.name, steps, j["evaluations"].get<long>(), j["nodes"]["total"].get<int>(), unknowns, threads,
+             threads > 1 ? "s" : "");
+  fmt::print("  wall time {:.2f} s for {:.2f} s simulated; status {}\n", wall, j["simulated_time_s"].get<double>(),
+             j["status"].get<std::string>());
+  fmt::print("  dense LU of the same size (PartialPivLU, random {}x{}, min of 20): {:.3f} ms\n", unknowns, unknowns,
+             1e3 * lu);
+  fmt::print("\n| per step | ms | / LU |\n|---|---|---|\n");
+  for (const char* k : {"assembly", "factorisation", "solves", "structure_substeps", "output", "other"})
+    fmt::print("| {} | {:.3f} | {:.2f} |\n", k, ms(k), ms(k) / (1e3 * lu));
+  fmt::print("| total | {:.3f} | {:.2f} |\n", total, total / (1e3 * lu));
+  return code;
+}
+
+}  // namespace nwt::app
