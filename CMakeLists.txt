@@ -44,10 +44,11 @@ include(CMakePackageConfigHelpers)
 set_target_properties(nwt_bem PROPERTIES EXPORT_NAME bem)
 set_target_properties(nwt_bodies PROPERTIES EXPORT_NAME bodies)
 set_target_properties(nwt_coupling PROPERTIES EXPORT_NAME coupling)
-install(TARGETS nwt_bem nwt_bodies nwt_coupling EXPORT multihull_nwtTargets
+set_target_properties(nwt_scenario PROPERTIES EXPORT_NAME scenario)
+install(TARGETS nwt_bem nwt_bodies nwt_coupling nwt_scenario EXPORT multihull_nwtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS nwt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY bem/include/ bodies/include/ coupling/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY bem/include/ bodies/include/ coupling/include/ apps/scenario/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES apps/plots/nwt_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
 install(EXPORT multihull_nwtTargets NAMESPACE nwt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multihull_nwt)
 configure_package_config_file(cmake/multihull_nwtConfig.cmake.in

@@ -1,9 +1,13 @@
 # apps: the scenario loader, the output writers and the `nwt` command line tool.
 
-# Scenario files (YAML) -> validated bem::TankOptions (docs/scenario.md).
+# Scenario files (YAML) -> validated bem::TankOptions (docs/scenario.md). Installed
+# as nwt::scenario, header nwt/scenario/scenario.h (docs/api.md). yaml-cpp is public
+# (Scenario::resolved is a YAML::Node); fmt is used inside only.
 add_library(nwt_scenario STATIC scenario/scenario.cpp)
-target_include_directories(nwt_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nwt_scenario PUBLIC nwt::bem yaml-cpp fmt::fmt)
+add_library(nwt::scenario ALIAS nwt_scenario)
+target_include_directories(nwt_scenario PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/scenario/include>
+                                               $<INSTALL_INTERFACE:include>)
+target_link_libraries(nwt_scenario PUBLIC nwt::bem yaml-cpp PRIVATE fmt::fmt)
 target_compile_options(nwt_scenario PRIVATE -Wall -Wextra)
 
 # Output writers (CSV, VTK, JSON): whatever apps/output/*.cpp holds.
@@ -34,3 +38,5 @@ add_executable(example_catamaran examples/03_catamaran.cpp)
 target_link_libraries(example_catamaran PRIVATE nwt_coupling nwt_output)
 add_executable(example_trimaran examples/04_trimaran.cpp)
 target_link_libraries(example_trimaran PRIVATE nwt_coupling nwt_output)
+add_executable(example_scenario_file examples/05_scenario_file.cpp)
+target_link_libraries(example_scenario_file PRIVATE nwt::scenario)

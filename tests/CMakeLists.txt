@@ -49,6 +49,7 @@ nwt_add_test(test_floating SOURCES coupling/test_floating.cpp LIBS nwt_coupling)
 nwt_add_test(test_beams SOURCES bodies/test_beams.cpp LIBS nwt_bodies)
 add_test(NAME example_wave_tank COMMAND example_wave_tank)
 add_test(NAME example_floating_box COMMAND example_floating_box)
+add_test(NAME example_scenario_file COMMAND example_scenario_file ${PROJECT_SOURCE_DIR}/data/flap_tank.yaml time.end=0.5)
 add_test(NAME install_outside_project
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_outside_project PROPERTIES TIMEOUT 600)

@@ -10,8 +10,8 @@
 #include "nwt/bem/error.h"
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/run.h"
+#include "nwt/scenario/scenario.h"
 #include "nwt/structure.h"
-#include "scenario/scenario.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"nwt: 2D fully nonlinear BEM numerical wave tank"};

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 namespace nwt::app {
 

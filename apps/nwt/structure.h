@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "nwt/bodies/beam_builder.h"
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 namespace nwt::app {
 

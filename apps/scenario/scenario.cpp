@@ -1,5 +1,5 @@
 // Scenario loading: YAML -> --set overrides -> validation -> TankOptions + resolved tree.
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 #include "nwt/bem/tank.h"
 
@@ -695,14 +695,8 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       s.bodies.push_back(std::move(b));
     }
     // Placement: each body pierces the surface, none overlaps another, a wall or the bottom.
-    std::vector<bem::HullSection> sections;
-    std::vector<bem::BodyState> states;
-    for (const auto& b : s.bodies) {
-      sections.push_back(b.section);
-      states.push_back(b.initialState());
-    }
     try {
-      bem::Tank(o, sections).initialState(states);
+      bem::Tank(o, s.hullSections()).initialState(s.initialStates());
     } catch (const InputError& e) {
       const std::string key = e.key().rfind("bodies.", 0) == 0 ? e.key() : "bodies";
       const YAML::Node at = key.size() > 7 ? bodies[std::stoul(key.substr(7))] : bodies;

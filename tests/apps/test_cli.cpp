@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 namespace fs = std::filesystem;
 

@@ -1,6 +1,6 @@
 // Scenario loader: data files, every error case (message names file:line:col,
 // key, value and unit), --set overrides, wave height -> stroke, round trip.
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 #include <gtest/gtest.h>
 

@@ -7,3 +7,7 @@ find_package(multihull_nwt REQUIRED)
 set(NWT_EXAMPLE "" CACHE FILEPATH "the example source to build")
 add_executable(outside ${NWT_EXAMPLE})
 target_link_libraries(outside PRIVATE nwt::coupling)
+# ... and example 5 (a tank from a scenario file, through nwt::scenario).
+set(NWT_SCENARIO_EXAMPLE "" CACHE FILEPATH "the scenario example source to build")
+add_executable(outside_scenario ${NWT_SCENARIO_EXAMPLE})
+target_link_libraries(outside_scenario PRIVATE nwt::scenario)

@@ -1,5 +1,8 @@
 // Scenario files: a YAML description of a wave-tank run (docs/scenario.md),
 // loaded into validated bem::TankOptions plus the output options of the app.
+// Installed as the CMake target nwt::scenario (docs/api.md): given a file,
+//   const auto sc = nwt::app::loadScenario("tank.yaml");
+//   const nwt::bem::Tank tank(sc.tank, sc.hullSections());
 // Every user error throws nwt::InputError whose key() is the dotted scenario path
 // and whose what() reads  "file:line:col: key = value unit: what was expected".
 #pragma once
@@ -81,6 +84,21 @@ struct Scenario {
   YAML::Node resolved;
   /// Non-fatal advice (e.g. too few free-surface nodes per wavelength), one line each.
   std::vector<std::string> warnings;
+
+  /// The hull section of every body, in the order of `bodies`: the second argument
+  /// of bem::Tank(tank, hullSections()). Empty for a tank without bodies.
+  std::vector<bem::HullSection> hullSections() const {
+    std::vector<bem::HullSection> sections;
+    for (const auto& b : bodies) sections.push_back(b.section);
+    return sections;
+  }
+  /// The pose of every body at t = 0 (BodyOptions::initialState), in the order of
+  /// `bodies`: the argument of bem::Tank::initialState.
+  std::vector<bem::BodyState> initialStates() const {
+    std::vector<bem::BodyState> states;
+    for (const auto& b : bodies) states.push_back(b.initialState());
+    return states;
+  }
 };
 
 /// Reads and validates the scenario file at `path`. `sets` are `KEY=VALUE`
