@@ -10,10 +10,21 @@ endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(NWT_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(NWT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(NWT_SANITIZE "Build with AddressSanitizer and UBSan (any finding aborts)" OFF)
 if(NWT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize-recover: UBSan stops the test at the first finding instead of
+  # printing and going on, so a finding fails ctest (docs/robustness.md).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+option(NWT_FUZZ "Build the libFuzzer target of the scenario loader, tests/fuzz (clang only)" OFF)
+if(NWT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NWT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
 # Dependencies: Debian packages only (see README.md).
@@ -31,6 +42,9 @@ add_subdirectory(bodies)
 add_subdirectory(coupling)
 add_subdirectory(apps)
 
+if(NWT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(NWT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

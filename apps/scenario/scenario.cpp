@@ -379,12 +379,13 @@ void applySet(YAML::Node root, const std::string& set, std::map<std::string, std
     const bool last = i + 1 == parts.size();
     prefix += (prefix.empty() ? "" : ".") + p;
     if (isIndex(p)) {
-      const std::size_t idx = std::stoul(p);
       if (!cur.IsSequence())
         throw InputError(key, fmt::format("--set {}: `{}` is not a list", set, parentOf(prefix)));
+      // At most 9 digits: std::stoul throws std::out_of_range beyond unsigned long.
+      const std::size_t idx = p.size() <= 9 ? std::stoul(p) : cur.size();
       if (idx >= cur.size())
         throw InputError(key, fmt::format("--set {}: index {} is beyond the list `{}` of {} entries",
-                                          set, idx, parentOf(prefix), cur.size()));
+                                          set, p, parentOf(prefix), cur.size()));
       if (last) cur[idx] = value;
       else cur.reset(cur[idx]);
     } else {
@@ -560,6 +561,10 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   auto spacing = [&](const char* path, double def, double max, const char* of) {
     const Num n = r.number(mesh, path, def);
     r.check(n.v > 0 && n.v <= max, n, fmt::format("must be in (0, {} = {} m]", of, str(max)));
+    const double most = bem::MeshOptions::kMaxNodesPerLine;
+    r.check(max / n.v <= most, n,
+            fmt::format("must be >= {} = {} m / {:.0f} (it gives {:.3g} nodes along it)", of, str(max), most,
+                        max / n.v));
     return n.v;
   };
   o.mesh.free_surface_spacing = spacing("mesh.free_surface_spacing", 0.05, L, "tank.length");
@@ -637,7 +642,8 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       };
       const std::string shape = r.string(item, path + ".shape", std::string("polygon"));
       const Num nodes = r.integer(item, path + ".nodes_per_segment", 9);
-      r.check(nodes.v >= 4, nodes, "must be >= 4");
+      r.check(nodes.v >= 4 && nodes.v <= bem::MeshOptions::kMaxNodesPerLine, nodes,
+              fmt::format("must be in [4, {:.0f}]", bem::MeshOptions::kMaxNodesPerLine));
       // HullSection checks the geometry (self-intersection, orientation): report at the body.
       auto hull = [&](auto make) {
         try {

@@ -27,6 +27,14 @@ void requirePositive(double v, const char* key, const char* unit) {
     throw InputError(key, detail::cat(key, " = ", v, " ", unit, ": must be > 0"));
 }
 
+/// A spacing [m] must give at most MeshOptions::kMaxNodesPerLine nodes along `length` [m]
+/// (else the node count overflows an int and the matrix any memory).
+void requireNodeCount(double spacing, const char* key, double length, const char* of) {
+  if (!(length / spacing <= MeshOptions::kMaxNodesPerLine))
+    throw InputError(key, detail::cat(key, " = ", spacing, " m: gives ", length / spacing, " nodes along ", of, " = ",
+                                      length, " m, at most ", MeshOptions::kMaxNodesPerLine, " allowed"));
+}
+
 }  // namespace
 
 int FreeSurfaceState::segmentStart(int g) const {
@@ -55,9 +63,10 @@ FreeSurfaceState FreeSurfaceState::unpack(const Eigen::VectorXd& v, const std::v
 Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
     : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth) {
   for (size_t k = 0; k < hulls_.size(); ++k)
-    if (hulls_[k].nodes_per_segment < 4)
+    if (hulls_[k].nodes_per_segment < 4 || hulls_[k].nodes_per_segment > MeshOptions::kMaxNodesPerLine)
       throw InputError(detail::cat("bodies.", k, ".nodes_per_segment"),
-                       detail::cat("bodies.", k, ".nodes_per_segment = ", hulls_[k].nodes_per_segment, ": must be >= 4"));
+                       detail::cat("bodies.", k, ".nodes_per_segment = ", hulls_[k].nodes_per_segment,
+                                   ": must be in [4, ", MeshOptions::kMaxNodesPerLine, "]"));
   requirePositive(o.tank.length, "tank.length", "m");
   requirePositive(o.tank.depth, "tank.depth", "m");
   requirePositive(o.fluid.density, "fluid.density", "kg/m^3");
@@ -67,6 +76,9 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
   requirePositive(o.mesh.free_surface_spacing, "mesh.free_surface_spacing", "m");
   requirePositive(o.mesh.wall_spacing, "mesh.wall_spacing", "m");
   requirePositive(o.mesh.bottom_spacing, "mesh.bottom_spacing", "m");
+  requireNodeCount(o.mesh.free_surface_spacing, "mesh.free_surface_spacing", o.tank.length, "tank.length");
+  requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", o.tank.depth, "tank.depth");
+  requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");
   const auto& w = o.wavemaker;
   if (w.type != WavemakerType::None) {
     if (!(w.hinge_height >= 0.0 && w.hinge_height < o.tank.depth))

@@ -10,6 +10,7 @@
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/tank.h"
 
 namespace fs = std::filesystem;
 using nwt::app::loadScenario;
@@ -388,4 +389,29 @@ TEST(Scenario, WarningsGiveTheirNumbers) {
   EXPECT_NE(courant.find("Courant number c dt / dx = "), std::string::npos) << courant;
   const std::string beach = warnings({"beach.enabled=true", "beach.length=1.0"});
   EXPECT_NE(beach.find("beach.length = 1 m is shorter than one wavelength (1.56 m)"), std::string::npos) << beach;
+}
+
+// Inputs the fuzzer (tests/fuzz, docs/robustness.md) made crash the loader or the
+// tank, now InputErrors: a list index beyond unsigned long in --set (std::stoul
+// threw std::out_of_range), a node count beyond int (undefined behaviour in Tank).
+TEST(Scenario, FuzzFindingsAreInputErrors) {
+  expectError(kBase, "gauges.99999999999999999999.x",
+              {"--set gauges.99999999999999999999.x=1: index 99999999999999999999 is beyond the list `gauges` of 2 entries"},
+              {"gauges.99999999999999999999.x=1"});
+  expectError(kBase + "mesh: {free_surface_spacing: 1e-6}\n", "mesh.free_surface_spacing",
+              {"t.yaml:19:30", "mesh.free_surface_spacing = 1e-6 m: must be >= tank.length = 10 m / 100000 (it gives 1e+07 nodes"});
+  expectError(with("length: 10", "length: 1e12"), "mesh.bottom_spacing", {"mesh.bottom_spacing = 0.1 m: must be >= tank.length = 1000000000000 m / 100000"},
+              {"mesh.free_surface_spacing=1e12"});
+  expectError(kBase + "bodies: [{shape: circle, radius: 0.1, mass: 15.7, inertia: 0.08, position: [5.0, 0.0], "
+                      "nodes_per_segment: 1000000}]\n",
+              "bodies.0.nodes_per_segment", {"bodies.0.nodes_per_segment = 1000000: must be in [4, 100000]"});
+  // The same limits in the tank itself (the C++ API).
+  nwt::bem::TankOptions o;
+  o.tank.length = 1e12;
+  try {
+    nwt::bem::Tank tank(o);
+    ADD_FAILURE() << "no InputError";
+  } catch (const nwt::InputError& e) {
+    EXPECT_EQ(e.key(), "mesh.free_surface_spacing") << e.what();
+  }
 }

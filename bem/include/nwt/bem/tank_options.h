@@ -59,6 +59,10 @@ struct BeachOptions {
 };
 
 struct MeshOptions {
+  /// Most nodes one line of the boundary (the free surface, a wall, the bottom) may
+  /// get from its spacing: length / spacing <= 1e5 (a dense BEM matrix of 1e5 nodes
+  /// takes 80 GB, so a finer spacing is a typo). Tank throws InputError beyond it.
+  static constexpr double kMaxNodesPerLine = 1e5;
   double free_surface_spacing = 0.05;  ///< [m] initial spacing of free-surface nodes
   double wall_spacing = 0.05;          ///< [m] node spacing on walls and wavemaker
   double bottom_spacing = 0.1;         ///< [m] node spacing on the bottom
