@@ -10,7 +10,7 @@ endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(NWT_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(NWT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(NWT_SANITIZE "Build with AddressSanitizer and UBSan (any finding aborts)" OFF)
 # -march=native: AVX2/FMA or AVX-512 kernels for the BEM assembly and Eigen's LU,
 # about 1.6 times the speed of the SSE2 default (docs/benchmarks.md). Applied
 # PUBLIC on nwt::bem (bem/CMakeLists.txt): everything that links it, including a
@@ -23,8 +23,19 @@ if(NWT_NATIVE)
   check_cxx_compiler_flag(-march=native NWT_HAS_MARCH_NATIVE)
 endif()
 if(NWT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize-recover: UBSan stops the test at the first finding instead of
+  # printing and going on, so a finding fails ctest (docs/robustness.md).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+option(NWT_FUZZ "Build the libFuzzer target of the scenario loader, tests/fuzz (clang only)" OFF)
+if(NWT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NWT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
 # Dependencies: Debian packages only (see README.md).
@@ -34,6 +45,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Simbody REQUIRED)  # Debian libsimbody-dev: link ${Simbody_LIBRARIES}, never pkg-config
+find_package(OpenMP)  # optional: the BEM assembly's row loop (nwt run --threads)
 
 # Module graph (docs/architecture.md): bem <- bodies <- coupling <- apps, tests.
 # bem links Eigen only; nothing there can include Simbody.
@@ -42,6 +54,9 @@ add_subdirectory(bodies)
 add_subdirectory(coupling)
 add_subdirectory(apps)
 
+if(NWT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(NWT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -55,10 +70,11 @@ include(CMakePackageConfigHelpers)
 set_target_properties(nwt_bem PROPERTIES EXPORT_NAME bem)
 set_target_properties(nwt_bodies PROPERTIES EXPORT_NAME bodies)
 set_target_properties(nwt_coupling PROPERTIES EXPORT_NAME coupling)
-install(TARGETS nwt_bem nwt_bodies nwt_coupling EXPORT multihull_nwtTargets
+set_target_properties(nwt_scenario PROPERTIES EXPORT_NAME scenario)
+install(TARGETS nwt_bem nwt_bodies nwt_coupling nwt_scenario EXPORT multihull_nwtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS nwt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY bem/include/ bodies/include/ coupling/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY bem/include/ bodies/include/ coupling/include/ apps/scenario/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES apps/plots/nwt_plot.py apps/plots/nwt_compare.py apps/plots/nwt_phase.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
 install(EXPORT multihull_nwtTargets NAMESPACE nwt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multihull_nwt)
 configure_package_config_file(cmake/multihull_nwtConfig.cmake.in

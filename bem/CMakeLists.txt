@@ -21,8 +21,7 @@ target_include_directories(nwt_bem PUBLIC
 target_link_libraries(nwt_bem PUBLIC Eigen3::Eigen)
 # OpenMP for the assembly's row loop (BemSolver::setNumThreads; one thread unless asked).
 # Eigen's own kernels stay single-threaded (EIGEN_DONT_PARALLELIZE), whatever the flags.
-find_package(OpenMP)
-if(OpenMP_CXX_FOUND)
+if(OpenMP_CXX_FOUND)  # found in the top-level CMakeLists.txt
   target_link_libraries(nwt_bem PRIVATE OpenMP::OpenMP_CXX)
 endif()
 target_compile_definitions(nwt_bem PRIVATE EIGEN_DONT_PARALLELIZE)

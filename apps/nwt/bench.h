@@ -4,7 +4,7 @@
 // (docs/benchmarks.md).
 #pragma once
 
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 namespace nwt::app {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 namespace nwt::app {
 

@@ -24,7 +24,7 @@
 
 #include "nwt/bem/error.h"
 #include "output/atomic_file.h"
-#include "scenario/scenario.h"
+#include "nwt/scenario/scenario.h"
 
 extern char** environ;
 
