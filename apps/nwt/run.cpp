@@ -461,8 +461,9 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
       status = "failed";
       failure = fmt::format("run went bad at t = {:.4f} s: {}", std::isnan(e.time()) ? view.time() : e.time(), e.what());
       code = 3;
-      try {  // final snapshot of the last good state
+      try {  // final snapshot and a checkpoint of the last good state (the step that failed was undone)
         rec.recordLastGood(view);
+        writeCheckpoint();
       } catch (const std::exception&) {
       }
     }

@@ -66,6 +66,10 @@ TEST(Run, RunThatGoesBadExitsThreeAndKeepsRows) {
   for (const auto& e : fs::directory_iterator(out / "snapshots"))
     lastGood |= e.path().filename().string().find("last_good") != std::string::npos;
   EXPECT_TRUE(lastGood);
+  // A checkpoint of the last good state, named in summary.json.
+  EXPECT_TRUE(fs::exists(out / "checkpoint" / "LATEST"));
+  ASSERT_TRUE(j["checkpoint"].is_string()) << j.dump();
+  EXPECT_TRUE(fs::exists(j["checkpoint"].get<std::string>()));
 }
 
 TEST(Run, ExistingOutputFolderIsNotOverwritten) {
