@@ -152,10 +152,10 @@ CheckpointFile CheckpointFile::read(const std::string& path) {
       const std::string payload = rd.bytes(8 * count);
       if (r.type == 'd') {
         r.d.resize(count);
-        std::memcpy(r.d.data(), payload.data(), payload.size());
+        if (count > 0) std::memcpy(r.d.data(), payload.data(), payload.size());  // data() of an empty vector may be null
       } else {
         r.i.resize(count);
-        std::memcpy(r.i.data(), payload.data(), payload.size());
+        if (count > 0) std::memcpy(r.i.data(), payload.data(), payload.size());
       }
     } else if (r.type == 's') {
       r.s = rd.bytes(count);
