@@ -208,12 +208,12 @@ void CoupledSimulation::realizeCurrent() {
   if (m_ > 1) {
     Eigen::VectorXd loads;
     fullEval(t, y_, d, loads);
-    --evals_;  // an output evaluation, not the integrator's
-    if (nhist_ == 0) {
+    if (nhist_ == 0) {  // the integrator's first derivative
       fh_[0] = d;
       lh_[0] = loads;
       nhist_ = 1;
-      ++evals_;
+    } else {
+      --evals_;  // an output evaluation, not the integrator's
     }
     return;
   }
@@ -225,15 +225,11 @@ void CoupledSimulation::step() {
   if (m_ > 1) {
     const double t0 = getTime();
     const Eigen::VectorXd y0 = y_;
-    const auto fh0 = fh_;
-    const auto lh0 = lh_;
-    const int nh0 = nhist_;
+    const int nh0 = nhist_;  // the history itself is shifted only after the step's last evaluation
     try {
       stepMultirate();
     } catch (const RunError&) {
       y_ = y0;
-      fh_ = fh0;
-      lh_ = lh0;
       nhist_ = nh0;
       hydro_->setFrozenLoads(nullptr);
       Eigen::VectorXd d;
