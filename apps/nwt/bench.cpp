@@ -61,6 +61,10 @@ int runBench(Scenario sc, int threads) {
              threads > 1 ? "s" : "");
   fmt::print("  wall time {:.2f} s for {:.2f} s simulated; status {}\n", wall, j["simulated_time_s"].get<double>(),
              j["status"].get<std::string>());
+  const bem::Profile& pr = bem::profile();
+  fmt::print("  {} LU factorisations for {} assemblies; GMRES: {} right-hand sides, {:.2f} iterations each\n",
+             pr.factorisations, pr.assemblies, pr.gmresColumns,
+             pr.gmresColumns ? double(pr.gmresIterations) / pr.gmresColumns : 0.0);
   fmt::print("  dense LU of the same size (PartialPivLU, random {}x{}, min of 20): {:.3f} ms\n", unknowns, unknowns,
              1e3 * lu);
   fmt::print("\n| per step | ms | / LU |\n|---|---|---|\n");

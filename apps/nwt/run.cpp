@@ -482,6 +482,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                          {"solves", p.solves},       {"structure_substeps", sub},
                          {"output", outputTime},     {"other", other},
                          {"assemblies", p.assemblies}};
+    extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
+                              {"gmres_iterations", p.gmresIterations}};
   }
   extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
   if (resume) extra["restarted_from"] = resumePath.string();

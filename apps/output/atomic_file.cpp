@@ -22,7 +22,8 @@ std::string parentDir(const std::string& path) {
 
 }  // namespace
 
-void writeFileAtomic(const std::string& path, const std::string& contents) {
+void writeFileAtomic(const std::string& path, const std::string& contents, Durability durability) {
+  const bool sync = durability == Durability::Fsync;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("cannot create", tmp, errno);
@@ -41,7 +42,7 @@ void writeFileAtomic(const std::string& path, const std::string& contents) {
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) {
+  if (sync && ::fsync(fd) != 0) {
     const int err = errno;
     ::close(fd);
     ::unlink(tmp.c_str());
@@ -58,6 +59,7 @@ void writeFileAtomic(const std::string& path, const std::string& contents) {
     fail("cannot rename " + tmp + " to", path, err);
   }
   // Make the rename itself durable; failure here does not lose the data.
+  if (!sync) return;
   const int dfd = ::open(parentDir(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);

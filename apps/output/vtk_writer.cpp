@@ -94,7 +94,7 @@ void writeVtp(const std::string& path, const Snapshot& s) {
   dataArray(out, "Int64", "connectivity", 1, connectivity, 20);
   dataArray(out, "Int64", "offsets", 1, offsets, 20);
   out += "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  writeFileAtomic(path, out);
+  writeFileAtomic(path, out, Durability::RenameOnly);
 }
 
 PvdIndex::PvdIndex(std::string pvd_path) : path_(std::move(pvd_path)) { write(); }
@@ -118,7 +118,7 @@ void PvdIndex::write() const {
     out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
                        xmlEscape(file));
   out += "  </Collection>\n</VTKFile>\n";
-  writeFileAtomic(path_, out);
+  writeFileAtomic(path_, out, Durability::RenameOnly);
 }
 
 }  // namespace nwt::app

@@ -55,6 +55,9 @@ const std::vector<KeyInfo> kKeys = {
     {"mesh.wall_spacing", "m", ""},
     {"mesh.bottom_spacing", "m", ""},
     {"mesh.smoothing_every", "steps", "0 = off"},
+    {"solver.linear", "", "auto | direct | iterative (GMRES on an earlier LU)"},
+    {"solver.tolerance", "-", "GMRES relative residual"},
+    {"solver.max_iterations", "-", "GMRES iterations before a refactorisation"},
     {"time.dt", "s", ""},
     {"time.end", "s", ""},
     {"time.integrator", "", "rk4 | abm4"},
@@ -416,6 +419,9 @@ const std::vector<std::pair<std::string, WavemakerType>> kWavemakers = {
     {"flap", WavemakerType::Flap}, {"piston", WavemakerType::Piston}, {"none", WavemakerType::None}};
 const std::vector<std::pair<std::string, bem::Integrator>> kIntegrators = {
     {"rk4", bem::Integrator::RK4}, {"abm4", bem::Integrator::ABM4}};
+const std::vector<std::pair<std::string, bem::LinearSolver>> kLinearSolvers = {
+    {"auto", bem::LinearSolver::Auto}, {"direct", bem::LinearSolver::Direct},
+    {"iterative", bem::LinearSolver::Iterative}};
 const std::vector<std::pair<std::string, bem::DphiDtMethod>> kDphiDt = {
     {"bvp", bem::DphiDtMethod::BoundaryValueProblem},
     {"backward_difference", bem::DphiDtMethod::BackwardDifference}};
@@ -457,6 +463,9 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["mesh"]["wall_spacing"] = scalar(o.mesh.wall_spacing);
   r["mesh"]["bottom_spacing"] = scalar(o.mesh.bottom_spacing);
   r["mesh"]["smoothing_every"] = o.mesh.smoothing_every;
+  r["solver"]["linear"] = nameOf(kLinearSolvers, o.solver.linear);
+  r["solver"]["tolerance"] = scalar(o.solver.tolerance);
+  r["solver"]["max_iterations"] = o.solver.max_iterations;
   r["time"]["dt"] = scalar(o.time.dt);
   r["time"]["end"] = scalar(o.time.end);
   r["time"]["integrator"] = nameOf(kIntegrators, o.time.integrator);
@@ -497,7 +506,7 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
     r.wrongType("name", Reader::get(root, "name"), "a name without `/` (it names the output folder)");
 
   const YAML::Node fluid = sec("fluid"), tank = sec("tank"), wm = sec("wavemaker"),
-                   beach = sec("beach"), mesh = sec("mesh"), time = sec("time"),
+                   beach = sec("beach"), mesh = sec("mesh"), solver = sec("solver"), time = sec("time"),
                    init = sec("initial"), output = sec("output");
   o.fluid.density = positive(r.number(fluid, "fluid.density", 1000.0));
   o.fluid.gravity = positive(r.number(fluid, "fluid.gravity", 9.81));
@@ -573,6 +582,14 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   o.mesh.wall_spacing = spacing("mesh.wall_spacing", 0.05, h, "tank.depth");
   o.mesh.bottom_spacing = spacing("mesh.bottom_spacing", 0.1, L, "tank.length");
   o.mesh.smoothing_every = int(nonNegative(r.integer(mesh, "mesh.smoothing_every", 0)));
+
+  o.solver.linear = r.choice(solver, "solver.linear", kLinearSolvers, bem::LinearSolver::Auto);
+  const Num tol = r.number(solver, "solver.tolerance", 1e-12);
+  r.check(tol.v > 0 && tol.v <= 1e-3, tol, "must be in (0, 1e-3]");
+  o.solver.tolerance = tol.v;
+  const Num maxIt = r.integer(solver, "solver.max_iterations", 12);
+  r.check(maxIt.v >= 1 && maxIt.v <= 200, maxIt, "must be an integer in [1, 200]");
+  o.solver.max_iterations = int(maxIt.v);
 
   o.time.end = positive(r.number(time, "time.end", std::nullopt));
   const Num dt = r.number(time, "time.dt", std::nullopt);

@@ -28,7 +28,7 @@ double segmentDistance(const Eigen::Vector2d& x, const Eigen::Vector2d& a, const
   return (a + t * ab - x).norm();
 }
 
-using RowMat = BemSolver::RowMatrix;
+using Mat = BemSolver::Matrix;
 
 // Gauss points of one rule on one element, computed once per assembly and reused by
 // every collocation row: positions, n |dp/ds| w h (for dG/dn), |dp/ds| w h (for G)
@@ -60,8 +60,8 @@ static_assert(kSingOrder <= 16, "singular rule buffer");
 
 struct Accumulator {
   const BoundaryMesh& mesh;
-  RowMat& G;
-  RowMat& H;
+  Mat& G;
+  Mat& H;
   int row;
   const Eigen::Vector2d& x;
   const QuadratureRule& qs;        // gaussLegendre(kSingOrder), looked up once per assembly
@@ -154,11 +154,13 @@ struct Accumulator {
 };
 }  // namespace
 
-// Scratch of one collocation row (one per thread of the row loop).
+// Scratch of one block of collocation rows (one per thread of the row loop).
 struct RowScratch {
-  Eigen::ArrayXd rx, ry, r2, gk, hk, d2;
-  Eigen::VectorXd gn, hn;  // per node, the far part of the row
-  std::vector<int> special;
+  static constexpr int kBlock = 8;  // rows per block: one AVX-512 vector of doubles
+  using AB = Eigen::Array<double, kBlock, 1>;
+  Eigen::ArrayXd gk, hk;  // [far point][row]: the far rule's G and H kernels
+  Eigen::ArrayXd gn, hn;  // [node][row]: the far part of the block's rows
+  std::array<std::vector<int>, kBlock> special;  // per row: elements with another rule
 };
 
 struct BemSolver::Workspace {
@@ -170,25 +172,33 @@ struct BemSolver::Workspace {
   // Far rule gathered per node: node i takes sum_k W(i, k) gk[start[i] + k], the
   // window holding the far points of every element whose interpolation uses node i
   // (at most kWindow / kFarOrder elements, consecutive in the piece).
-  static constexpr int kWindow = 24;
+  static constexpr int kWindow = 16;
   Eigen::Matrix<double, Eigen::Dynamic, kWindow, Eigen::RowMajor> W;
   std::vector<int> start;
+  // The few far points beyond a node's window (nodes near the ends of a piece, whose
+  // one-sided stencils reach a fifth element): node, far point, weight.
+  struct Extra {
+    int node, k;
+    double w;
+  };
+  std::vector<Extra> extra;
   std::vector<RowScratch> rows;
+  Eigen::MatrixXd V, Z;  // GMRES: Krylov basis and preconditioned directions
   void resize(int ne, int nn, int threads) {
     const int nf = kFarOrder * ne;
     for (Eigen::ArrayXd* a : {&fpx, &fpy, &fnx, &fny, &fwj}) a->resize(nf);
     rows.resize(threads);
     for (RowScratch& r : rows) {
-      for (Eigen::ArrayXd* a : {&r.rx, &r.ry, &r.r2}) a->resize(nf);
-      r.gk.setZero(nf + kWindow);  // zero tail: windows may reach past the last element
-      r.hk.setZero(nf + kWindow);
-      r.d2.resize(ne);
-      r.gn.resize(nn);
-      r.hn.resize(nn);
-      r.special.reserve(64);
+      constexpr int B = RowScratch::kBlock;
+      r.gk.setZero(B * (nf + kWindow));  // zero tail: windows may reach past the last element
+      r.hk.setZero(B * (nf + kWindow));
+      r.gn.resize(B * nn);
+      r.hn.resize(B * nn);
+      for (auto& v : r.special) v.reserve(64);
     }
     W.setZero(nn, kWindow);
     start.assign(nn, -1);
+    extra.clear();
     for (Eigen::ArrayXd* a : {&midx, &midy, &reach2}) a->resize(ne);
     fN.resize(ne);
     nearRules.resize(ne);
@@ -210,13 +220,20 @@ Profile& profile() {
   return p;
 }
 
-void BemSolver::assemble(const BoundaryMesh& mesh) {
+void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options) {
+  if (!(options.tolerance > 0.0 && options.tolerance <= 1e-3))
+    throw InputError("solver.tolerance", "solver.tolerance = " + std::to_string(options.tolerance) +
+                                              " (expected a relative residual in (0, 1e-3])");
+  if (options.max_iterations < 1)
+    throw InputError("solver.max_iterations", "solver.max_iterations = " + std::to_string(options.max_iterations) +
+                                                  " (expected an integer >= 1)");
+  options_ = options;
   Profile& prof = profile();
   ++prof.assemblies;
   const auto t0 = std::chrono::steady_clock::now();
   mesh_ = &mesh;
   const int nl = mesh.numLocations(), nn = mesh.numNodes();
-  G_.setZero(nl, nn);
+  G_.resize(nl, nn);  // every entry is written by the row loop
   Hloc_.setZero(nl, nl);
   const int ne = mesh.numElements();
 
@@ -299,14 +316,20 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
       const int i = E.first + a;
       if (w.start[i] < 0) w.start[i] = kFarOrder * e;  // elements come in order along each piece
       const int k0 = kFarOrder * e - w.start[i];
-      NWT_ASSERT(k0 + kFarOrder <= Workspace::kWindow, "far-rule window of a node overflows");
-      for (int g = 0; g < kFarOrder; ++g) w.W(i, k0 + g) = fN[e](a, g);
+      for (int g = 0; g < kFarOrder; ++g) {
+        if (k0 + g < Workspace::kWindow) w.W(i, k0 + g) = fN[e](a, g);
+        else w.extra.push_back({i, kFarOrder * e + g, fN[e](a, g)});
+      }
     }
   }
   const QuadratureRule& qSing = gaussLegendre(kSingOrder);
   const std::vector<double>& wSing = logWeights(kSingOrder);
   // The rows are independent (each writes its own row of G and H): split them over
   // the threads of setNumThreads() (OpenMP; one thread by default).
+  // Rows in blocks of kBlock collocation points: the far pass is vectorised across
+  // the block's rows (one SIMD lane per row), so that the gather to the nodes is
+  // plain lane-wise multiply-adds and the block's G and H entries are contiguous
+  // column segments (column-major G and H).
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
 #ifdef _OPENMP
@@ -314,65 +337,94 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
 #else
   RowScratch& sc = w.rows[0];
 #endif
-  auto& rx = sc.rx;
-  auto& ry = sc.ry;
-  auto& r2 = sc.r2;
-  auto& gk = sc.gk;
-  auto& hk = sc.hk;
-  auto& d2 = sc.d2;
-  auto& special = sc.special;
+  using AB = RowScratch::AB;
+  constexpr int B = RowScratch::kBlock;
+  const int nblocks = (nl + B - 1) / B;
 #pragma omp for schedule(static)
-  for (int L = 0; L < nl; ++L) {
-    const Eigen::Vector2d x = mesh.locationPosition(L);
-    Accumulator acc{mesh, G_, Hloc_, L, x, qSing, wSing};
-    // Far rule on every element, vectorised; the elements that need another rule are
-    // zeroed before the scatter and done one by one below.
-    rx = fpx - x.x();
-    ry = fpy - x.y();
-    r2 = rx * rx + ry * ry;
-    gk.head(nf) = (-0.5 * kInv2Pi) * r2.log() * fwj;
-    hk.head(nf) = (-kInv2Pi) * (rx * fnx + ry * fny) / r2;
-    d2 = (midx - x.x()).square() + (midy - x.y()).square();
-    special.clear();
+  for (int blk = 0; blk < nblocks; ++blk) {
+    const int L0 = blk * B, nr = std::min(B, nl - L0);
+    AB X, Y;
+    for (int r = 0; r < B; ++r) {  // a short last block repeats its last row
+      const Eigen::Vector2d& x = mesh.locationPosition(L0 + std::min(r, nr - 1));
+      X[r] = x.x();
+      Y[r] = x.y();
+    }
+    // Far rule at every far point for the block's rows.
+    double* gk = sc.gk.data();
+    double* hk = sc.hk.data();
+    for (int k = 0; k < nf; ++k) {
+      const AB rx = fpx[k] - X, ry = fpy[k] - Y;
+      const AB r2 = rx * rx + ry * ry;
+      Eigen::Map<AB>(gk + B * k) = ((-0.5 * kInv2Pi) * fwj[k]) * r2.log();
+      Eigen::Map<AB>(hk + B * k) = (-kInv2Pi) * (rx * fnx[k] + ry * fny[k]) / r2;
+    }
+    // Elements that need the near or singular rule for a row: zeroed in that row's
+    // lane before the gather and done one by one below.
+    for (int r = 0; r < nr; ++r) sc.special[r].clear();
     for (int e = 0; e < ne; ++e) {
-      if (d2[e] > reach2[e]) continue;
+      const AB d2 = (midx[e] - X).square() + (midy[e] - Y).square();
+      if ((d2 > reach2[e]).all()) continue;
       const auto& E = mesh.element(e);
-      if (E.loc0 != L && E.loc1 != L &&
-          segmentDistance(x, mesh.position(E.node0), mesh.position(E.node0 + 1)) > kFarRatio * E.chord)
-        continue;
-      special.push_back(e);
-      gk.segment<kFarOrder>(kFarOrder * e).setZero();
-      hk.segment<kFarOrder>(kFarOrder * e).setZero();
+      for (int r = 0; r < nr; ++r) {
+        if (d2[r] > reach2[e]) continue;
+        const int L = L0 + r;
+        if (E.loc0 != L && E.loc1 != L &&
+            segmentDistance(Eigen::Vector2d(X[r], Y[r]), mesh.position(E.node0), mesh.position(E.node0 + 1)) >
+                kFarRatio * E.chord)
+          continue;
+        sc.special[r].push_back(e);
+        for (int g = 0; g < kFarOrder; ++g) {
+          gk[B * (kFarOrder * e + g) + r] = 0.0;
+          hk[B * (kFarOrder * e + g) + r] = 0.0;
+        }
+      }
     }
     // Far-point values -> nodal coefficients: one contiguous window per node (a
     // gather: no scatter, no store-to-load aliasing between overlapping elements).
-    using Win = Eigen::Matrix<double, Workspace::kWindow, 1>;
+    double* gn = sc.gn.data();
+    double* hn = sc.hn.data();
     for (int i = 0; i < nn; ++i) {
       const int k = w.start[i];
-      sc.gn[i] = w.W.row(i).dot(Eigen::Map<const Win>(gk.data() + k));
-      sc.hn[i] = w.W.row(i).dot(Eigen::Map<const Win>(hk.data() + k));
+      AB g = AB::Zero(), h = AB::Zero();
+      for (int j = 0; j < Workspace::kWindow; ++j) {
+        const double wij = w.W(i, j);
+        g += wij * Eigen::Map<const AB>(gk + B * (k + j));
+        h += wij * Eigen::Map<const AB>(hk + B * (k + j));
+      }
+      Eigen::Map<AB>(gn + B * i) = g;
+      Eigen::Map<AB>(hn + B * i) = h;
     }
-    double* grow = &G_(L, 0);
-    double* hrow = &Hloc_(L, 0);
-    for (int i = 0; i < nn; ++i) {
-      grow[i] += sc.gn[i];
-      hrow[mesh.location(i)] += sc.hn[i];
+    for (const Workspace::Extra& x : w.extra) {
+      Eigen::Map<AB>(gn + B * x.node) += x.w * Eigen::Map<const AB>(gk + B * x.k);
+      Eigen::Map<AB>(hn + B * x.node) += x.w * Eigen::Map<const AB>(hk + B * x.k);
     }
-    for (int e : special) {
-      const auto& E = mesh.element(e);
-      if (E.loc0 == L) acc.singular(e, sing0[e]);
-      else if (E.loc1 == L) acc.singular(e, sing1[e]);
-      else acc.near(e, nearRules[e], ends[e].data());
+    if (nr == B) {
+      for (int i = 0; i < nn; ++i) {
+        G_.col(i).segment<B>(L0) = Eigen::Map<const Eigen::Matrix<double, B, 1>>(gn + B * i);
+        Hloc_.col(mesh.location(i)).segment<B>(L0) += Eigen::Map<const Eigen::Matrix<double, B, 1>>(hn + B * i);
+      }
+    } else {
+      for (int i = 0; i < nn; ++i) {
+        G_.col(i).segment(L0, nr) = Eigen::Map<const Eigen::VectorXd>(gn + B * i, nr);
+        Hloc_.col(mesh.location(i)).segment(L0, nr) += Eigen::Map<const Eigen::VectorXd>(hn + B * i, nr);
+      }
+    }
+    for (int r = 0; r < nr; ++r) {
+      const int L = L0 + r;
+      const Eigen::Vector2d x = mesh.locationPosition(L);
+      Accumulator acc{mesh, G_, Hloc_, L, x, qSing, wSing};
+      for (int e : sc.special[r]) {
+        const auto& E = mesh.element(e);
+        if (E.loc0 == L) acc.singular(e, sing0[e]);
+        else if (E.loc1 == L) acc.singular(e, sing1[e]);
+        else acc.near(e, nearRules[e], ends[e].data());
+      }
     }
   }
   }
   // c(x_L) from the rigid mode: c_L + sum_M Hint(L, M) = 0.
-  c_.resize(nl);
-  for (int L = 0; L < nl; ++L) {
-    const double rowSum = Hloc_.row(L).sum();
-    c_(L) = -rowSum;
-    Hloc_(L, L) -= rowSum;
-  }
+  c_ = -Hloc_.rowwise().sum();
+  Hloc_.diagonal() += c_;
   // Mixed matrix.
   dirNode_.setConstant(nl, -1);
   for (int L = 0; L < nl; ++L)
@@ -388,12 +440,116 @@ void BemSolver::assemble(const BoundaryMesh& mesh) {
   }
   const auto t1 = std::chrono::steady_clock::now();
   prof.assembly += std::chrono::duration<double>(t1 - t0).count();
-  ScopedTimer timer(prof.factorisation);
-  lu_.compute(A_);
+  fresh_ = false;
+  decided_ = false;
+  if (columns_ > 0) lastColumns_ = columns_;
+  columns_ = 0;
+  if (options_.linear == LinearSolver::Direct || lu_.rows() != nl ||
+      (options_.linear == LinearSolver::Auto && nl < kAutoMinUnknowns))
+    factorise();
 }
 
-void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) const {
-  ScopedTimer timer(profile().solves);
+void BemSolver::factorise() {
+  Profile& prof = profile();
+  ScopedTimer timer(prof.factorisation);
+  ++prof.factorisations;
+  lu_.compute(A_);
+  fresh_ = true;
+}
+
+bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
+  // Right-preconditioned GMRES (Saad & Schultz 1986) with modified Gram-Schmidt and
+  // Givens rotations: A P^-1 u = b, x = P^-1 u, P = the stale LU. From x = 0.
+  const int n = static_cast<int>(b.size()), m = options_.max_iterations;
+  const double beta = b.norm();
+  x.setZero();
+  if (beta == 0.0) return true;
+  Eigen::MatrixXd& V = work_->V;
+  Eigen::MatrixXd& Z = work_->Z;
+  V.resize(n, m + 1);
+  Z.resize(n, m);
+  Eigen::MatrixXd Hh = Eigen::MatrixXd::Zero(m + 1, m);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1), cs(m), sn(m);
+  g(0) = beta;
+  V.col(0) = b / beta;
+  Profile& prof = profile();
+  ++prof.gmresColumns;
+  int k = 0;
+  bool converged = false;
+  while (k < m) {
+    Z.col(k) = lu_.solve(V.col(k));
+    V.col(k + 1).noalias() = A_ * Z.col(k);
+    ++prof.gmresIterations;
+    for (int i = 0; i <= k; ++i) {
+      Hh(i, k) = V.col(i).dot(V.col(k + 1));
+      V.col(k + 1) -= Hh(i, k) * V.col(i);
+    }
+    Hh(k + 1, k) = V.col(k + 1).norm();
+    if (Hh(k + 1, k) > 0.0) V.col(k + 1) /= Hh(k + 1, k);
+    for (int i = 0; i < k; ++i) {  // the earlier rotations on the new column
+      const double a = Hh(i, k), c = Hh(i + 1, k);
+      Hh(i, k) = cs(i) * a + sn(i) * c;
+      Hh(i + 1, k) = -sn(i) * a + cs(i) * c;
+    }
+    const double r = std::hypot(Hh(k, k), Hh(k + 1, k));
+    cs(k) = Hh(k, k) / r;
+    sn(k) = Hh(k + 1, k) / r;
+    Hh(k, k) = r;
+    Hh(k + 1, k) = 0.0;
+    g(k + 1) = -sn(k) * g(k);
+    g(k) = cs(k) * g(k);
+    ++k;
+    if (std::abs(g(k)) <= options_.tolerance * beta) {
+      converged = true;
+      break;
+    }
+  }
+  lastIterations_ = k;
+  if (!converged) return false;
+  const Eigen::VectorXd y = Hh.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
+  x.noalias() = Z.leftCols(k) * y;
+  // The recurrence's residual can drift from the true one: check it.
+  return (A_ * x - b).norm() <= 10.0 * options_.tolerance * beta;
+}
+
+void BemSolver::solveMixed(Eigen::MatrixXd& b) {
+  const int n = static_cast<int>(b.rows()), cols = static_cast<int>(b.cols());
+  columns_ += cols;
+  if (!fresh_ && !decided_ && options_.linear == LinearSolver::Auto) {
+    // Deterministic cost model (bem_solver.h): the columns this assembly will
+    // probably see (as many as the previous one) by GMRES, or a refactorisation.
+    decided_ = true;
+    const double nn = static_cast<double>(n), c = std::max(cols, lastColumns_);
+    const double iterate = c * std::max(1.0, lastIterations_) * 4.0 * nn * nn * kBlas2Penalty;
+    const double refactor = 2.0 / 3.0 * nn * nn * nn + c * 2.0 * nn * nn;
+    if (iterate >= refactor) factorise();
+  }
+  if (fresh_) {
+    b = lu_.solve(b).eval();
+    return;
+  }
+  Eigen::MatrixXd x(n, cols);
+  for (int j = 0; j < cols; ++j) {
+    if (!gmres(b.col(j), x.col(j))) {  // the preconditioner is too old: refactorise
+      factorise();
+      b = lu_.solve(b).eval();
+      return;
+    }
+  }
+  b = x;
+}
+
+void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) {
+  // The time of a refactorisation inside is the factorisation's, not the solve's.
+  Profile& prof = profile();
+  const double f0 = prof.factorisation;
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Done {
+    Profile& p;
+    double f0;
+    std::chrono::steady_clock::time_point t0;
+    ~Done() { p.solves += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - (p.factorisation - f0); }
+  } done{prof, f0, t0};
   NWT_ASSERT(mesh_ != nullptr, "solve before assemble");
   const BoundaryMesh& mesh = *mesh_;
   const int nl = mesh.numLocations(), nn = mesh.numNodes(), m = static_cast<int>(phi.cols());
@@ -403,8 +559,8 @@ void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) const {
     if (mesh.dirichlet(i)) phinKnown.row(i).setZero();
   for (int L = 0; L < nl; ++L)
     if (dirNode_(L) >= 0) phiLocKnown.row(L) = phi.row(dirNode_(L));
-  Eigen::MatrixXd b = G_ * phinKnown - Hloc_ * phiLocKnown;
-  const Eigen::MatrixXd y = lu_.solve(b);
+  Eigen::MatrixXd y = G_ * phinKnown - Hloc_ * phiLocKnown;
+  solveMixed(y);
   for (int L = 0; L < nl; ++L) {
     if (dirNode_(L) >= 0) {
       phin.row(dirNode_(L)) = y.row(L);
@@ -415,7 +571,7 @@ void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) const {
   }
 }
 
-void BemSolver::solve(Eigen::VectorXd& phi, Eigen::VectorXd& phin) const {
+void BemSolver::solve(Eigen::VectorXd& phi, Eigen::VectorXd& phin) {
   Eigen::MatrixXd P = phi, Q = phin;
   solve(P, Q);
   phi = P.col(0);

@@ -349,7 +349,7 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
   ev.bodies = bodies;
   ev.segments = s.segments;
   ev.mesh = BoundaryMesh(buildPieces(t, s, ev));
-  ev.solver.assemble(ev.mesh);
+  ev.solver.assemble(ev.mesh, o_.solver);
   const BoundaryMesh& m = ev.mesh;
   const int N = m.numNodes();
   ev.phi.setZero(N);

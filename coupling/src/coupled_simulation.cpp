@@ -1,5 +1,7 @@
 #include "nwt/coupling/coupled_simulation.h"
 
+#include <algorithm>
+
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 
@@ -68,7 +70,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
     frozen_.Ma = Eigen::Map<const Eigen::MatrixXd>(loads.data() + n3, n3, n3);
     frozen_.Ma = 0.5 * (frozen_.Ma + frozen_.Ma.transpose()).eval();
     hydro_->setFrozenLoads(&frozen_);
-    rhs(ts, ys, d);
+    rhs(ts, ys, d, /*structureOnly=*/true);
   };
   for (int k = 0; k < m_; ++k) {
     const double ts = t + k * h;
@@ -138,16 +140,34 @@ void CoupledSimulation::stepMultirate() {
   nhist_ = std::min(nhist_ + 1, 4);
 }
 
-void CoupledSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
+void CoupledSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, bool structureOnly) {
   state_.setTime(t);
   SimTK::Vector& Y = state_.updY();
-  for (int i = 0; i < y.size(); ++i) Y[i] = y(i);
+  const int ny = static_cast<int>(y.size()), zEnd = z0_ + nz_;
+  NWT_ASSERT(Y.size() == ny && Y.hasContiguousData(), "rhs: Y of the wrong size or not contiguous");
+  // Raw copies: SimTK's element access is index-checked in Debian's build.
+  double* Yp = &Y[0];
+  if (structureOnly) {  // frozen loads ignore the fluid's z: copy q, u and other z only
+    std::copy(y.data(), y.data() + z0_, Yp);
+    std::copy(y.data() + zEnd, y.data() + ny, Yp + zEnd);
+  } else {
+    std::copy(y.data(), y.data() + ny, Yp);
+  }
   system_.realize(state_, SimTK::Stage::Acceleration);
   const SimTK::Vector& Yd = state_.getYDot();
-  ydot.resize(Yd.size());
-  for (int i = 0; i < Yd.size(); ++i) ydot(i) = Yd[i];
-  lastEvalTime_ = t;
-  lastEvalY_ = y;
+  NWT_ASSERT(Yd.size() == ny && Yd.hasContiguousData(), "rhs: YDot of the wrong size or not contiguous");
+  ydot.resize(ny);
+  const double* Ydp = &Yd[0];
+  if (structureOnly) {
+    std::copy(Ydp, Ydp + z0_, ydot.data());
+    ydot.segment(z0_, nz_).setZero();
+    std::copy(Ydp + zEnd, Ydp + ny, ydot.data() + zEnd);
+    lastEvalTime_ = NAN;  // Simbody's fluid z is not y's
+  } else {
+    std::copy(Ydp, Ydp + ny, ydot.data());
+    lastEvalTime_ = t;
+    lastEvalY_ = y;
+  }
 }
 
 SteppingState CoupledSimulation::getSteppingState() const {

@@ -92,8 +92,9 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
       b.omega = V[0][2];
     }
     const int nz = model_.fluidStateSize();
-    Eigen::VectorXd zdot = Eigen::VectorXd::Zero(nz);
+    Eigen::VectorXd& zdot = zdot_;  // persistent: no allocation per evaluation
     if (frozen_) {
+      zdot.setZero(nz);
       loads_.F0 = frozen_->F0;
       loads_.Ma = frozen_->Ma;
     } else {
@@ -110,7 +111,8 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
                             " (expected " + std::to_string(3 * nb) + ")");
     }
     SimTK::Vector& zd = subsystem().updZDot(s);
-    for (int i = 0; i < nz; ++i) zd[z0_index_ + i] = zdot[i];
+    NWT_ASSERT(zd.hasContiguousData() && zd.size() >= z0_index_ + nz, "HydroForce: ZDot not contiguous");
+    std::copy(zdot.data(), zdot.data() + nz, &zd[0] + int(z0_index_));
 
     // 2. Residual of the other forces with udot = 0 on the free u's, known on the others.
     //    The other forces are the system's Stage::Dynamics totals, which hold every
@@ -214,7 +216,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
   mutable SimTK::Vector r_, JFdotu_;
   mutable SimTK::Matrix M_, JF_;
   mutable Eigen::MatrixXd J_, JFree_, A_;
-  mutable Eigen::VectorXd bias_, rhs_;
+  mutable Eigen::VectorXd bias_, rhs_, zdot_;
   mutable Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -99,6 +100,51 @@ TEST(Restart, CoupledRunRestartedIsByteForByteTheSame) {
   checkRestartFromMiddle(kCatamaran + " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0.05"
                                       " --quiet",
                          0.04, 8, "catamaran");
+}
+
+namespace {
+/// The numbers of a CSV file, row by row (the header skipped).
+std::vector<std::vector<double>> csvNumbers(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+// With GMRES on an earlier LU (solver.linear: iterative) the preconditioner is not in
+// the checkpoint, so the restarted run refactorises first and agrees with the
+// uninterrupted one to the GMRES tolerance, not bit for bit (docs/restart.md): every
+// value of gauges.csv and tank.csv within 1e-8 of its column's largest magnitude
+// (tolerance 1e-12 on the residual, amplified by the condition number and 20 steps).
+TEST(Restart, IterativeSolverRestartAgreesToTheTolerance) {
+  const fs::path run = fresh("tank_gmres"), copy = fresh("tank_gmres_restarted");
+  const std::string args = kFlap + kSmall + " --set time.end=0.5 --set solver.linear=iterative";
+  ASSERT_EQ(nwt("run " + args + " --out " + run.string() + " --checkpoint-every 0.175"), 0) << err();
+  const auto sj = nlohmann::json::parse(slurp(run / "summary.json"));
+  EXPECT_GT(sj["linear_solver"]["gmres_columns"].get<long>(), 0);
+  EXPECT_LT(sj["linear_solver"]["factorisations"].get<long>(), sj["timing_s"]["assemblies"].get<long>());
+  fs::copy(run, copy, fs::copy_options::recursive);
+  ASSERT_EQ(nwt("run --restart " + (copy / "checkpoint" / fmt_step(14)).string() + " --quiet"), 0) << err();
+  for (const char* f : {"gauges.csv", "tank.csv"}) {
+    const auto a = csvNumbers(run / f), b = csvNumbers(copy / f);
+    ASSERT_EQ(a.size(), b.size()) << f;
+    ASSERT_FALSE(a.empty());
+    std::vector<double> scale(a[0].size(), 1e-300);
+    for (const auto& r : a)
+      for (size_t c = 0; c < r.size(); ++c) scale[c] = std::max(scale[c], std::abs(r[c]));
+    for (size_t i = 0; i < a.size(); ++i)
+      for (size_t c = 0; c < a[i].size(); ++c)
+        EXPECT_LE(std::abs(a[i][c] - b[i][c]), 1e-8 * scale[c]) << f << " row " << i << " column " << c;
+  }
 }
 
 TEST(Restart, RestartChecksTheScenario) {

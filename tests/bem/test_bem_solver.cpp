@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "nwt/bem/bem_solver.h"
+#include "nwt/bem/profile.h"
 #include "nwt/bem/simulation.h"
 
 using namespace nwt::bem;
@@ -19,9 +20,10 @@ std::vector<Eigen::Vector2d> line(Eigen::Vector2d a, Eigen::Vector2d b, int n) {
 }
 
 // A tank-like domain [0, 2] x [-1, eta(x)]: bottom, right wall, curved free
-// surface (Dirichlet), left wall. `ref` scales the node counts.
-BoundaryMesh tankDomain(int ref) {
-  auto eta = [](double x) { return 0.1 * std::sin(M_PI * x / 2.0) + 0.05 * std::cos(3.0 * x); };
+// surface (Dirichlet), left wall. `ref` scales the node counts; `lift` [m] raises
+// the free surface.
+BoundaryMesh tankDomain(int ref, double lift = 0.0) {
+  auto eta = [lift](double x) { return lift + 0.1 * std::sin(M_PI * x / 2.0) + 0.05 * std::cos(3.0 * x); };
   const double L = 2.0, h = 1.0;
   const int nf = 10 * ref + 1, nw = 5 * ref + 1, nb = 10 * ref + 1;
   std::vector<Piece> P(4);
@@ -163,4 +165,128 @@ TEST(BemSolver, DphiDtProblemMatchesFiniteDifference) {
   RecordProperty("phit_rel_error", std::to_string(maxErr / scale));
   EXPECT_GT(scale, 1e-3);
   EXPECT_LT(maxErr / scale, 5e-3) << "max |Phi_t| = " << scale;
+}
+
+namespace {
+// tankDomain(8) (N = 245 nodes) with its free surface raised by `lift` [m]: a
+// matrix a little different from tankDomain(8)'s when lift is small.
+BoundaryMesh liftedTank(double lift) { return tankDomain(8, lift); }
+
+// Known data of the harmonic field exp(k y) cos(k x), k = 1.3, as `cols` columns
+// scaled by 1, 2, ...: Phi on Dirichlet nodes, Phi_n on the others.
+void harmonicData(const BoundaryMesh& m, int cols, Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) {
+  const double k = 1.3;
+  const int N = m.numNodes();
+  phi.setZero(N, cols);
+  phin.setZero(N, cols);
+  for (int i = 0; i < N; ++i) {
+    const Eigen::Vector2d p = m.position(i);
+    const double f = std::exp(k * p.y()) * std::cos(k * p.x());
+    const Eigen::Vector2d g(-k * std::exp(k * p.y()) * std::sin(k * p.x()), k * f);
+    for (int c = 0; c < cols; ++c) {
+      if (m.dirichlet(i)) phi(i, c) = (c + 1) * f;
+      else phin(i, c) = (c + 1) * g.dot(m.normal(i));
+    }
+  }
+}
+}  // namespace
+
+namespace {
+// GMRES (LinearSolver::Iterative, at most maxIt iterations) on liftedTank(0) with
+// the LU of liftedTank(liftBefore), against a direct solve of `cols` columns of
+// harmonicData(): the profile counters around the GMRES solve and the largest
+// difference relative to the largest value.
+struct GmresRun {
+  Profile p0, p1;
+  double diff = 0.0;
+};
+GmresRun runGmres(double liftBefore, int maxIt, int cols) {
+  const BoundaryMesh before = liftedTank(liftBefore), now = liftedTank(0.0);
+  SolverOptions it;
+  it.linear = LinearSolver::Iterative;
+  it.max_iterations = maxIt;
+  BemSolver gm, direct;
+  gm.assemble(before, it);
+  gm.assemble(now, it);
+  direct.assemble(now);  // default options: Auto, which factorises below 400 unknowns
+  Eigen::MatrixXd phi, phin, phiD, phinD;
+  harmonicData(now, cols, phi, phin);
+  phiD = phi;
+  phinD = phin;
+  GmresRun r;
+  r.p0 = profile();
+  gm.solve(phi, phin);
+  r.p1 = profile();
+  direct.solve(phiD, phinD);
+  const double scale = std::max(phiD.cwiseAbs().maxCoeff(), phinD.cwiseAbs().maxCoeff());
+  r.diff = std::max((phi - phiD).cwiseAbs().maxCoeff(), (phin - phinD).cwiseAbs().maxCoeff()) / scale;
+  return r;
+}
+}  // namespace
+
+// Fast path against brute force: GMRES preconditioned with the LU of a slightly
+// different matrix (the free surface 5 mm lower) gives the direct solution. With
+// the relative residual tolerance 1e-12 the difference must stay below 1e-10 of the
+// largest value (the matrix's condition number is far below 100 here); the solve
+// must not refactorise, and it must converge in at most 6 iterations.
+TEST(BemSolver, GmresOnAnEarlierLuMatchesTheDirectSolve) {
+  const GmresRun r = runGmres(-0.005, 12, 2);
+  EXPECT_EQ(r.p1.factorisations, r.p0.factorisations) << "GMRES refactorised";
+  EXPECT_EQ(r.p1.gmresColumns - r.p0.gmresColumns, 2);
+  EXPECT_LE(r.p1.gmresIterations - r.p0.gmresIterations, 12);
+  EXPECT_LT(r.diff, 1e-10);
+}
+
+// When GMRES does not converge within max_iterations (here 1, on a preconditioner
+// from a surface 0.2 m lower), the solver refactorises and solves directly: the
+// result equals a fresh direct solve to round-off (1e-12 of the largest value).
+TEST(BemSolver, GmresFallsBackToARefactorisation) {
+  const GmresRun r = runGmres(-0.2, 1, 1);
+  EXPECT_EQ(r.p1.factorisations - r.p0.factorisations, 1);
+  EXPECT_LT(r.diff, 1e-12);
+}
+
+// Hand-computable choices of LinearSolver::Auto (bem_solver.h): below 400 unknowns it
+// factorises at every assembly; from 400 up (a 4 m tank, N = 485), with 1 column and
+// the initial estimate of 3 iterations, GMRES costs 1 x 3 x 4 N^2 x 4 = 48 N^2 against
+// 2/3 N^3 + 2 N^2 for a refactorisation, so it iterates; with 50 columns (2400 N^2)
+// it refactorises.
+TEST(BemSolver, AutoChoosesByUnknownsAndColumns) {
+  SolverOptions au;  // Auto
+  {
+    const Profile p0 = profile();
+    BemSolver s;
+    s.assemble(liftedTank(-0.005), au);
+    s.assemble(liftedTank(0.0), au);
+    EXPECT_LT(s.H().rows(), BemSolver::kAutoMinUnknowns);
+    EXPECT_EQ(profile().factorisations - p0.factorisations, 2);
+  }
+  auto longTank = [](double lift) {
+    const double L = 4.0, h = 1.0;
+    std::vector<Piece> P(4);
+    P[0] = {PieceKind::Bottom, false, false, -1, line({0, -h}, {L, -h}, 161)};
+    P[1] = {PieceKind::Wall, false, false, -1, line({L, -h}, {L, lift}, 41)};
+    P[2] = {PieceKind::FreeSurface, true, true, 0, line({L, lift}, {0, lift}, 161)};
+    P[3] = {PieceKind::Wall, false, false, -1, line({0, lift}, {0, -h}, 41)};
+    return BoundaryMesh(P);
+  };
+  for (int cols : {1, 50}) {
+    const BoundaryMesh before = longTank(-0.002), now = longTank(0.0);
+    BemSolver s;
+    s.assemble(before, au);
+    s.assemble(now, au);
+    ASSERT_GE(s.H().rows(), BemSolver::kAutoMinUnknowns);
+    Eigen::MatrixXd phi, phin;
+    harmonicData(now, cols, phi, phin);
+    const Profile p0 = profile();
+    s.solve(phi, phin);
+    const Profile p1 = profile();
+    if (cols == 1) {
+      EXPECT_EQ(p1.factorisations, p0.factorisations);
+      EXPECT_EQ(p1.gmresColumns - p0.gmresColumns, 1);
+    } else {
+      EXPECT_EQ(p1.factorisations - p0.factorisations, 1);
+      EXPECT_EQ(p1.gmresColumns, p0.gmresColumns);
+    }
+  }
 }

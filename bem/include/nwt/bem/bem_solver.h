@@ -15,24 +15,41 @@
 #include <memory>
 
 #include "nwt/bem/boundary.h"
+#include "nwt/bem/tank_options.h"
 
 namespace nwt::bem {
 
 class BemSolver {
  public:
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  /// Assembles the influence matrices of `mesh` and factorises the mixed matrix.
-  /// The mesh must outlive the solver's use of it.
-  void assemble(const BoundaryMesh& mesh);
+  using Matrix = Eigen::MatrixXd;  // column-major
+  /// Assembles the influence matrices of `mesh` and the mixed matrix A. With
+  /// LinearSolver::Direct, or when there is no earlier factorisation of the same
+  /// size, A is factorised now (PartialPivLU); otherwise the LU of an earlier
+  /// assembly of this solver is kept as the preconditioner of solve(). The mesh must
+  /// outlive the solver's use of it. Throws InputError for a tolerance outside
+  /// (0, 1e-3] or max_iterations < 1.
+  void assemble(const BoundaryMesh& mesh, const SolverOptions& options = {});
 
   /// Solves for the unknowns of m right-hand sides at once. `phi` and `phin` are
   /// numNodes x m: Phi is read on Dirichlet nodes and Phi_n on Neumann nodes; the
-  /// rest is written. Reuses the factorisation of assemble().
-  void solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) const;
-  void solve(Eigen::VectorXd& phi, Eigen::VectorXd& phin) const;
+  /// rest is written.
+  ///
+  /// With a factorisation of this assembly's A: LU solves. With an earlier one (the
+  /// preconditioner P): right-preconditioned GMRES on each column, from x = 0, until
+  /// ||A x - b|| <= tolerance ||b||. LinearSolver::Iterative always tries GMRES;
+  /// Auto does so from kAutoMinUnknowns unknowns up and when, at the first solve of
+  /// an assembly, the estimated cost (in LU flops) of
+  ///   columns (as on the previous assembly) x iterations (as in the last GMRES)
+  ///   x 4 N^2 (an LU solve and a product) x kBlas2Penalty
+  /// is below a refactorisation's, 2/3 N^3 + 2 N^2 per column. When GMRES has not
+  /// converged after max_iterations, or Auto finds refactorising cheaper, A is
+  /// factorised and every column is solved directly: the result always meets the
+  /// tolerance, or is a direct solve.
+  void solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin);
+  void solve(Eigen::VectorXd& phi, Eigen::VectorXd& phin);
 
-  const RowMatrix& G() const { return G_; }     ///< numLocations x numNodes
-  const RowMatrix& H() const { return Hloc_; }  ///< numLocations x numLocations, c on the diagonal
+  const Matrix& G() const { return G_; }     ///< numLocations x numNodes
+  const Matrix& H() const { return Hloc_; }  ///< numLocations x numLocations, c on the diagonal
   /// Threads of the assembly's row loop (OpenMP), process-wide; default 1 (the
   /// benchmarks' one-core figures). Throws InputError for n < 1. Without OpenMP at
   /// build time the loop runs on one thread whatever n is.
@@ -42,13 +59,32 @@ class BemSolver {
   /// c(x) at each location (the rigid-mode diagonal), for tests.
   const Eigen::VectorXd& c() const { return c_; }
 
+  /// Matrix-vector work runs this many times slower per flop than the blocked LU
+  /// (measured on the catamaran, N = 274: 7.5 against 32 GFlop/s).
+  static constexpr double kBlas2Penalty = 4.0;
+  /// LinearSolver::Auto factorises every assembly below this many unknowns: there the
+  /// LU is a small part of a step, and direct solves keep restarts bit-for-bit
+  /// identical (GMRES makes a restarted run agree to the tolerance only).
+  static constexpr int kAutoMinUnknowns = 400;
+
  private:
+  // x = A^-1 b for the columns of b: LU solves, or GMRES on the stale LU.
+  void solveMixed(Eigen::MatrixXd& b);
+  // GMRES on one column; false when max_iterations were not enough.
+  bool gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x);
+  void factorise();
   static int numThreads_;
+  SolverOptions options_;
+  bool fresh_ = false;       // lu_ is the factorisation of this assembly's A_
+  double lastIterations_ = 3;  // GMRES iterations per column in the last iterative solve
+  int columns_ = 0;            // columns solved on this assembly so far
+  int lastColumns_ = 1;        // columns solved on the previous assembly
+  bool decided_ = false;       // Auto chose between GMRES and a refactorisation for this assembly
   struct Workspace;  // per-element rules and row buffers, kept between assemblies
   std::shared_ptr<Workspace> work_;  // scratch only: copies may share it
   Eigen::MatrixXd A_;                 // the mixed matrix (kept: no reallocation per assembly)
   const BoundaryMesh* mesh_ = nullptr;
-  RowMatrix G_, Hloc_;
+  Matrix G_, Hloc_;
   Eigen::VectorXd c_;
   Eigen::VectorXi dirNode_;  // per location: the Dirichlet node, or -1
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

@@ -11,8 +11,11 @@ namespace nwt::bem {
 struct Profile {
   double assembly = 0.0;       ///< [s] influence matrices (BemSolver::assemble before the LU)
   double factorisation = 0.0;  ///< [s] the LU of the mixed matrix
-  double solves = 0.0;         ///< [s] right-hand sides and LU solves (BemSolver::solve)
-  long assemblies = 0;         ///< number of assemblies (= factorisations)
+  double solves = 0.0;         ///< [s] right-hand sides, LU solves and GMRES (BemSolver::solve)
+  long assemblies = 0;         ///< number of assemblies
+  long factorisations = 0;     ///< number of LU factorisations (<= assemblies with GMRES)
+  long gmresColumns = 0;       ///< right-hand sides solved by GMRES
+  long gmresIterations = 0;    ///< their GMRES iterations (matrix-vector products)
 };
 
 /// The process's counters.

@@ -70,6 +70,21 @@ struct MeshOptions {
   int smoothing_every = 0;
 };
 
+/// The dense linear solve of each BEM evaluation (BemSolver).
+enum class LinearSolver {
+  Direct,     ///< a fresh LU factorisation of every evaluation's matrix
+  Iterative,  ///< GMRES preconditioned with the LU of an earlier evaluation
+  Auto        ///< per solve, whichever the cost model finds cheaper (BemSolver)
+};
+
+struct SolverOptions {
+  LinearSolver linear = LinearSolver::Auto;
+  /// [-] GMRES stops at ||A x - b|| <= tolerance ||b|| (each right-hand side).
+  double tolerance = 1e-12;
+  /// [-] GMRES iterations before it gives up and refactorises (then solves directly).
+  int max_iterations = 12;
+};
+
 struct TimeOptions {
   double dt = 0.01;   ///< [s] time step
   double end = 10.0;  ///< [s] simulated end time
@@ -101,6 +116,7 @@ struct TankOptions {
   WavemakerOptions wavemaker;
   BeachOptions beach;
   MeshOptions mesh;
+  SolverOptions solver;
   TimeOptions time;
   InitialOptions initial;
   std::vector<GaugeOptions> gauges;

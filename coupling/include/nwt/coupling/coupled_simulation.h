@@ -82,7 +82,9 @@ class CoupledSimulation {
   void realizeCurrent();
 
  private:
-  void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot);
+  // ydot = f(t, y) from Simbody (realised to Acceleration). structureOnly: y's fluid
+  // range is not copied into the State and ydot's is zero (sub-steps under frozen loads).
+  void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, bool structureOnly = false);
   // Multirate: a full evaluation (BEM) returning ydot and the loads [F0; vec(Ma)].
   void fullEval(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, Eigen::VectorXd& loads);
   // Multirate: m RK4 sub-steps of q, u from (t, y) over dt under loads(tau).
