@@ -62,8 +62,9 @@ int runBench(Scenario sc, int threads) {
   fmt::print("  wall time {:.2f} s for {:.2f} s simulated; status {}\n", wall, j["simulated_time_s"].get<double>(),
              j["status"].get<std::string>());
   const bem::Profile& pr = bem::profile();
-  fmt::print("  {} LU factorisations for {} assemblies; GMRES: {} right-hand sides, {:.2f} iterations each\n",
-             pr.factorisations, pr.assemblies, pr.gmresColumns,
+  fmt::print("  {} LU factorisations for {} assemblies; {} refinement steps on an earlier LU; GMRES: {} right-hand "
+             "sides, {:.2f} iterations each\n",
+             pr.factorisations, pr.assemblies, pr.refinements, pr.gmresColumns,
              pr.gmresColumns ? double(pr.gmresIterations) / pr.gmresColumns : 0.0);
   fmt::print("  dense LU of the same size (PartialPivLU, random {}x{}, min of 20): {:.3f} ms\n", unknowns, unknowns,
              1e3 * lu);

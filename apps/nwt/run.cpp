@@ -483,7 +483,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                          {"output", outputTime},     {"other", other},
                          {"assemblies", p.assemblies}};
     extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
-                              {"gmres_iterations", p.gmresIterations}};
+                              {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements}};
   }
   extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
   if (resume) extra["restarted_from"] = resumePath.string();

@@ -66,6 +66,7 @@ struct Accumulator {
   const Eigen::Vector2d& x;
   const QuadratureRule& qs;        // gaussLegendre(kSingOrder), looked up once per assembly
   const std::vector<double>& wl;   // logWeights(kSingOrder)
+  const Eigen::Array<double, kSingOrder, 1>& lnSigma;  // ln of qs's nodes
 
   void add(int e, const PointSet& ps) {
     using A8 = Eigen::Array<double, kNearOrder, 1>;
@@ -132,22 +133,31 @@ struct Accumulator {
   }
 
   // The collocation point is the element end at s0 (rule from sing0) or s1 (sing1).
+  // ln r = ln sigma + (ln r - ln sigma): the first term by the log weights, the
+  // regular rest, ln(r2) / 2 - ln sigma, by Gauss (sigma: the parameter from the end).
   void singular(int e, const SingularRule& rule) {
+    using AS = Eigen::Array<double, kSingOrder, 1>;
     const auto& E = mesh.element(e);
     const QuadratureRule& q = qs;
-    const double h = E.s1 - E.s0, lnh = std::log(h);
+    const double h = E.s1 - E.s0;
+    AS r2, cross, J;
     for (int g = 0; g < kSingOrder; ++g) {
-      const double sigma = q.x[g];
       const auto& P = rule.P[g];
       const Eigen::Vector2d r = P.p - x;
-      const double r2 = r.squaredNorm(), J = P.dp.norm();
-      // ln r = ln sigma + ln h + ln(r / (sigma h))
-      const double lnReg = lnh + 0.5 * std::log(r2) - std::log(sigma * h);
-      const double gk = -kInv2Pi * h * J * (wl[g] + q.w[g] * lnReg);
-      const double hk = -(r.x() * P.dp.y() - r.y() * P.dp.x()) / r2 * kInv2Pi * q.w[g] * h;
+      r2[g] = r.squaredNorm();
+      cross[g] = r.x() * P.dp.y() - r.y() * P.dp.x();
+      J[g] = P.dp.norm();
+    }
+    AS lnr2;
+    for (int g = 0; g < kSingOrder; ++g) lnr2[g] = std::log(r2[g]);
+    const AS w = Eigen::Map<const AS>(q.w.data()), lnReg = 0.5 * lnr2 - lnSigma;
+    const AS gk = (-kInv2Pi * h) * J * (Eigen::Map<const AS>(wl.data()) + w * lnReg);
+    const AS hk = (-kInv2Pi * h) * cross / r2 * w;
+    for (int g = 0; g < kSingOrder; ++g) {
+      const auto& P = rule.P[g];
       for (int a = 0; a < E.np; ++a) {
-        G(row, E.first + a) += P.N[a] * gk;
-        H(row, mesh.location(E.first + a)) += P.N[a] * hk;
+        G(row, E.first + a) += P.N[a] * gk[g];
+        H(row, mesh.location(E.first + a)) += P.N[a] * hk[g];
       }
     }
   }
@@ -324,6 +334,7 @@ void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options)
   }
   const QuadratureRule& qSing = gaussLegendre(kSingOrder);
   const std::vector<double>& wSing = logWeights(kSingOrder);
+  const Eigen::Array<double, kSingOrder, 1> lnSigma = Eigen::Map<const Eigen::Array<double, kSingOrder, 1>>(qSing.x.data()).log();
   // The rows are independent (each writes its own row of G and H): split them over
   // the threads of setNumThreads() (OpenMP; one thread by default).
   // Rows in blocks of kBlock collocation points: the far pass is vectorised across
@@ -412,7 +423,7 @@ void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options)
     for (int r = 0; r < nr; ++r) {
       const int L = L0 + r;
       const Eigen::Vector2d x = mesh.locationPosition(L);
-      Accumulator acc{mesh, G_, Hloc_, L, x, qSing, wSing};
+      Accumulator acc{mesh, G_, Hloc_, L, x, qSing, wSing, lnSigma};
       for (int e : sc.special[r]) {
         const auto& E = mesh.element(e);
         if (E.loc0 == L) acc.singular(e, sing0[e]);
@@ -457,13 +468,42 @@ void BemSolver::factorise() {
   fresh_ = true;
 }
 
+bool BemSolver::refine(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
+  const Eigen::VectorXd bn = b.colwise().norm().transpose();
+  x = lu_.solve(b);
+  Eigen::MatrixXd r(b.rows(), b.cols());
+  for (int k = 0; k < kRefinements; ++k) {
+    r = b;
+    r.noalias() -= A_ * x;
+    ++profile().refinements;
+    double worst = 0.0;  // the largest relative residual
+    for (int j = 0; j < b.cols(); ++j) worst = std::max(worst, bn(j) > 0.0 ? r.col(j).norm() / bn(j) : 0.0);
+    if (worst <= options_.tolerance) return true;
+    // The residual shrinks by about its first ratio per step: beyond 1e-3 the
+    // kRefinements steps cannot reach 1e-12, so leave it to GMRES (from this x).
+    if (k == 0 && worst > 1e-3) return false;
+    x += lu_.solve(r);
+  }
+  r = b;
+  r.noalias() -= A_ * x;
+  for (int j = 0; j < b.cols(); ++j)
+    if (r.col(j).norm() > options_.tolerance * bn(j)) return false;
+  return true;
+}
+
 bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
   // Right-preconditioned GMRES (Saad & Schultz 1986) with modified Gram-Schmidt and
-  // Givens rotations: A P^-1 u = b, x = P^-1 u, P = the stale LU. From x = 0.
+  // Givens rotations: A P^-1 u = r0, x = x0 + P^-1 u, P = the stale LU, from the
+  // initial guess x0 in x; converged at ||b - A x|| <= tolerance ||b||.
   const int n = static_cast<int>(b.size()), m = options_.max_iterations;
-  const double beta = b.norm();
-  x.setZero();
-  if (beta == 0.0) return true;
+  const double bnorm = b.norm();
+  if (bnorm == 0.0) {
+    x.setZero();
+    return true;
+  }
+  const Eigen::VectorXd r0 = b - A_ * x;
+  const double beta = r0.norm();
+  if (beta <= options_.tolerance * bnorm) return true;
   Eigen::MatrixXd& V = work_->V;
   Eigen::MatrixXd& Z = work_->Z;
   V.resize(n, m + 1);
@@ -471,7 +511,7 @@ bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
   Eigen::MatrixXd Hh = Eigen::MatrixXd::Zero(m + 1, m);
   Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1), cs(m), sn(m);
   g(0) = beta;
-  V.col(0) = b / beta;
+  V.col(0) = r0 / beta;
   Profile& prof = profile();
   ++prof.gmresColumns;
   int k = 0;
@@ -499,7 +539,7 @@ bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
     g(k + 1) = -sn(k) * g(k);
     g(k) = cs(k) * g(k);
     ++k;
-    if (std::abs(g(k)) <= options_.tolerance * beta) {
+    if (std::abs(g(k)) <= options_.tolerance * bnorm) {
       converged = true;
       break;
     }
@@ -507,28 +547,38 @@ bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
   lastIterations_ = k;
   if (!converged) return false;
   const Eigen::VectorXd y = Hh.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
-  x.noalias() = Z.leftCols(k) * y;
+  x.noalias() += Z.leftCols(k) * y;
   // The recurrence's residual can drift from the true one: check it.
-  return (A_ * x - b).norm() <= 10.0 * options_.tolerance * beta;
+  return (A_ * x - b).norm() <= 10.0 * options_.tolerance * bnorm;
 }
 
 void BemSolver::solveMixed(Eigen::MatrixXd& b) {
   const int n = static_cast<int>(b.rows()), cols = static_cast<int>(b.cols());
   columns_ += cols;
-  if (!fresh_ && !decided_ && options_.linear == LinearSolver::Auto) {
+  if (fresh_) {
+    b = lu_.solve(b).eval();
+    return;
+  }
+  // A stale LU: block refinement first (one LU solve and one product when it does
+  // not converge at once), then a refactorisation or GMRES from its result.
+  Eigen::MatrixXd x(n, cols);
+  if (refine(b, x)) {
+    b = x;
+    return;
+  }
+  if (!decided_ && options_.linear == LinearSolver::Auto) {
     // Deterministic cost model (bem_solver.h): the columns this assembly will
     // probably see (as many as the previous one) by GMRES, or a refactorisation.
     decided_ = true;
     const double nn = static_cast<double>(n), c = std::max(cols, lastColumns_);
     const double iterate = c * std::max(1.0, lastIterations_) * 4.0 * nn * nn * kBlas2Penalty;
     const double refactor = 2.0 / 3.0 * nn * nn * nn + c * 2.0 * nn * nn;
-    if (iterate >= refactor) factorise();
+    if (iterate >= refactor) {
+      factorise();
+      b = lu_.solve(b).eval();
+      return;
+    }
   }
-  if (fresh_) {
-    b = lu_.solve(b).eval();
-    return;
-  }
-  Eigen::MatrixXd x(n, cols);
   for (int j = 0; j < cols; ++j) {
     if (!gmres(b.col(j), x.col(j))) {  // the preconditioner is too old: refactorise
       factorise();

@@ -130,7 +130,7 @@ TEST(Restart, IterativeSolverRestartAgreesToTheTolerance) {
   const std::string args = kFlap + kSmall + " --set time.end=0.5 --set solver.linear=iterative";
   ASSERT_EQ(nwt("run " + args + " --out " + run.string() + " --checkpoint-every 0.175"), 0) << err();
   const auto sj = nlohmann::json::parse(slurp(run / "summary.json"));
-  EXPECT_GT(sj["linear_solver"]["gmres_columns"].get<long>(), 0);
+  EXPECT_GT(sj["linear_solver"]["gmres_columns"].get<long>() + sj["linear_solver"]["refinements"].get<long>(), 0);
   EXPECT_LT(sj["linear_solver"]["factorisations"].get<long>(), sj["timing_s"]["assemblies"].get<long>());
   fs::copy(run, copy, fs::copy_options::recursive);
   ASSERT_EQ(nwt("run --restart " + (copy / "checkpoint" / fmt_step(14)).string() + " --quiet"), 0) << err();

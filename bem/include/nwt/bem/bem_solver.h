@@ -35,7 +35,11 @@ class BemSolver {
   /// rest is written.
   ///
   /// With a factorisation of this assembly's A: LU solves. With an earlier one (the
-  /// preconditioner P): right-preconditioned GMRES on each column, from x = 0, until
+  /// preconditioner P): first up to kRefinements steps of iterative refinement of all
+  /// columns at once, X <- X + P^-1 (B - A X) from X = P^-1 B, which converge at once
+  /// when A is within about 1e-4 of P, and stop after the first residual when it is
+  /// above 1e-3 of B; then, if the residual is not yet below the tolerance,
+  /// right-preconditioned GMRES on each column from that X, until
   /// ||A x - b|| <= tolerance ||b||. LinearSolver::Iterative always tries GMRES;
   /// Auto does so from kAutoMinUnknowns unknowns up and when, at the first solve of
   /// an assembly, the estimated cost (in LU flops) of
@@ -66,6 +70,8 @@ class BemSolver {
   /// LU is a small part of a step, and direct solves keep restarts bit-for-bit
   /// identical (GMRES makes a restarted run agree to the tolerance only).
   static constexpr int kAutoMinUnknowns = 400;
+  /// Steps of block iterative refinement on a stale LU before GMRES takes over.
+  static constexpr int kRefinements = 3;
 
  private:
   // x = A^-1 b for the columns of b: LU solves, or GMRES on the stale LU.
@@ -80,6 +86,8 @@ class BemSolver {
   int columns_ = 0;            // columns solved on this assembly so far
   int lastColumns_ = 1;        // columns solved on the previous assembly
   bool decided_ = false;       // Auto chose between GMRES and a refactorisation for this assembly
+  // Block refinement on the stale LU; true when every column meets the tolerance.
+  bool refine(const Eigen::MatrixXd& b, Eigen::MatrixXd& x);
   struct Workspace;  // per-element rules and row buffers, kept between assemblies
   std::shared_ptr<Workspace> work_;  // scratch only: copies may share it
   Eigen::MatrixXd A_;                 // the mixed matrix (kept: no reallocation per assembly)

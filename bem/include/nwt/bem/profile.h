@@ -16,6 +16,7 @@ struct Profile {
   long factorisations = 0;     ///< number of LU factorisations (<= assemblies with GMRES)
   long gmresColumns = 0;       ///< right-hand sides solved by GMRES
   long gmresIterations = 0;    ///< their GMRES iterations (matrix-vector products)
+  long refinements = 0;        ///< block refinement steps on a stale LU (residuals computed)
 };
 
 /// The process's counters.
