@@ -200,8 +200,12 @@ struct BemSolver::Workspace {
     rows.resize(threads);
     for (RowScratch& r : rows) {
       constexpr int B = RowScratch::kBlock;
-      r.gk.setZero(B * (nf + kWindow));  // zero tail: windows may reach past the last element
-      r.hk.setZero(B * (nf + kWindow));
+      // The far pass writes [0, B nf); the tail stays zero (windows may reach past the
+      // last element): no need to clear the whole array at every assembly.
+      for (Eigen::ArrayXd* a : {&r.gk, &r.hk}) {
+        a->conservativeResize(B * (nf + kWindow));
+        a->tail(B * kWindow).setZero();
+      }
       r.gn.resize(B * nn);
       r.hn.resize(B * nn);
       for (auto& v : r.special) v.reserve(64);

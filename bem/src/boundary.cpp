@@ -200,12 +200,17 @@ void BoundaryMesh::tangentialDerivatives(const Eigen::VectorXd& f, Eigen::Vector
 double BoundaryMesh::integrateProduct(const Eigen::VectorXd& a, const Eigen::VectorXd* b,
                                       int n) const {
   const QuadratureRule& q = gaussLegendre(n);
+  NWT_ASSERT(n <= kMaxBatch, "integrateProduct: order above the batch size");
   double sum = 0.0;
+  double sp[kMaxBatch];
+  Point pts[kMaxBatch];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
+    for (int g = 0; g < n; ++g) sp[g] = E.s0 + q.x[g] * h;
+    evalElement(e, sp, n, pts);  // one basis set-up for the element's points
     for (int g = 0; g < n; ++g) {
-      const Point P = evalElement(e, E.s0 + q.x[g] * h);
+      const Point& P = pts[g];
       double va = 0.0, vb = 0.0;
       for (int c = 0; c < E.np; ++c) {
         va += P.N[c] * a(E.first + c);
@@ -220,11 +225,15 @@ double BoundaryMesh::integrateProduct(const Eigen::VectorXd& a, const Eigen::Vec
 double BoundaryMesh::area() const {
   const QuadratureRule& q = gaussLegendre(6);
   double sum = 0.0;
+  double sp[6];
+  Point pts[6];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
+    for (int g = 0; g < 6; ++g) sp[g] = E.s0 + q.x[g] * h;
+    evalElement(e, sp, 6, pts);
     for (int g = 0; g < 6; ++g) {
-      const Point P = evalElement(e, E.s0 + q.x[g] * h);
+      const Point& P = pts[g];
       sum += q.w[g] * h * P.p.x() * P.dp.y();
     }
   }
@@ -234,11 +243,15 @@ double BoundaryMesh::area() const {
 double BoundaryMesh::firstMomentY() const {
   const QuadratureRule& q = gaussLegendre(6);
   double sum = 0.0;
+  double sp[6];
+  Point pts[6];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
+    for (int g = 0; g < 6; ++g) sp[g] = E.s0 + q.x[g] * h;
+    evalElement(e, sp, 6, pts);
     for (int g = 0; g < 6; ++g) {
-      const Point P = evalElement(e, E.s0 + q.x[g] * h);
+      const Point& P = pts[g];
       sum -= q.w[g] * h * 0.5 * P.p.y() * P.p.y() * P.dp.x();
     }
   }

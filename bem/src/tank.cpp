@@ -490,19 +490,24 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   L.F0.setZero(nm);
   L.Ma.setZero(nm, nm);
   const QuadratureRule& q = gaussLegendre(6);
+  Eigen::VectorXd psiv(nm);
   for (int e = 0; e < m.numElements(); ++e) {
     const auto& E = m.element(e);
     const Piece& P = m.piece(E.piece);
     if (P.kind != PieceKind::Body) continue;
     const int k = P.tag;
     const double h = E.s1 - E.s0;
+    double sp[6];
+    BoundaryMesh::Point pts[6];
+    for (int gq = 0; gq < 6; ++gq) sp[gq] = E.s0 + q.x[gq] * h;
+    m.evalElement(e, sp, 6, pts);
     for (int gq = 0; gq < 6; ++gq) {
-      const auto Pt = m.evalElement(e, E.s0 + q.x[gq] * h);
+      const auto& Pt = pts[gq];
       const Eigen::Vector2d nJ(Pt.dp.y(), -Pt.dp.x());  // n |dp/ds|
       const Eigen::Vector2d d = Pt.p - ev.bodies[k].p_WB;
       const Eigen::Vector3d mode(nJ.x(), nJ.y(), d.x() * nJ.y() - d.y() * nJ.x());
       double pv = 0.0;
-      Eigen::VectorXd psiv = Eigen::VectorXd::Zero(nm);
+      psiv.setZero(nm);
       for (int a = 0; a < E.np; ++a) {
         pv += Pt.N[a] * p0(E.first + a);
         psiv += Pt.N[a] * ev.psi.row(E.first + a).transpose();
@@ -642,8 +647,12 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
       const auto& E = m.element(e);
       if (E.piece != ev.wmPiece) continue;
       const double h = E.s1 - E.s0;
+      double sp[6];
+      BoundaryMesh::Point pts[6];
+      for (int gq = 0; gq < 6; ++gq) sp[gq] = E.s0 + q.x[gq] * h;
+      m.evalElement(e, sp, 6, pts);
       for (int gq = 0; gq < 6; ++gq) {
-        const auto P = m.evalElement(e, E.s0 + q.x[gq] * h);
+        const auto& P = pts[gq];
         double p = 0.0;
         for (int a = 0; a < E.np; ++a) p += P.N[a] * ev.pressure(E.first + a);
         const Eigen::Vector2d nJ(P.dp.y(), -P.dp.x());  // n |dp/ds|
@@ -663,8 +672,12 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
       const Piece& P = m.piece(E.piece);
       if (P.kind != PieceKind::Body) continue;
       const double h = E.s1 - E.s0;
+      double sp[6];
+      BoundaryMesh::Point pts[6];
+      for (int gq = 0; gq < 6; ++gq) sp[gq] = E.s0 + q.x[gq] * h;
+      m.evalElement(e, sp, 6, pts);
       for (int gq = 0; gq < 6; ++gq) {
-        const auto Pt = m.evalElement(e, E.s0 + q.x[gq] * h);
+        const auto& Pt = pts[gq];
         double p = 0.0;
         for (int a = 0; a < E.np; ++a) p += Pt.N[a] * ev.pressure(E.first + a);
         const Eigen::Vector2d dF = q.w[gq] * h * p * Eigen::Vector2d(Pt.dp.y(), -Pt.dp.x());

@@ -89,8 +89,11 @@ class BoundaryMesh {
   void tangentialDerivatives(const Eigen::VectorXd& f, Eigen::VectorXd* fs,
                              Eigen::VectorXd* fss) const;
 
+  /// Most Gauss points integrateProduct() takes per element.
+  static constexpr int kMaxBatch = 16;
   /// Integral over the whole boundary of (interpolated a) * (interpolated b) ds,
-  /// with an n-point Gauss rule on every element. Pass b = nullptr for int a ds.
+  /// with an n-point Gauss rule on every element (n <= kMaxBatch). Pass b = nullptr
+  /// for int a ds.
   double integrateProduct(const Eigen::VectorXd& a, const Eigen::VectorXd* b, int n = 6) const;
   /// Enclosed area [m^2] = int x n_x ds (the fluid volume per unit width).
   double area() const;
