@@ -90,7 +90,7 @@ const std::vector<KeyInfo> kKeys = {
     {"beams.#.to", "", "body name (welded to the last link)"},
     {"beams.#.from_point", "m", "[x, y] in the frame of `from`"},
     {"beams.#.to_point", "m", "[x, y] in the frame of `to`"},
-    {"beams.#.links", "-", "number of rigid links"},
+    {"beams.#.links", "-", "number of rigid links, integer in [1, 10000]"},
     {"beams.#.link_mass", "kg/m", "per link"},
     {"beams.#.link_length", "m", "optional check: links x link_length = distance between the points"},
     {"beams.#.stiffness", "N m/rad", "rotational spring c of each joint"},
@@ -594,6 +594,10 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   o.time.end = positive(r.number(time, "time.end", std::nullopt));
   const Num dt = r.number(time, "time.dt", std::nullopt);
   r.check(dt.v > 0 && dt.v <= o.time.end, dt, fmt::format("must be in (0, time.end = {} s]", str(o.time.end)));
+  // time.end / dt steps: at most 1e8 (a 1e-8 s step or a 1e6 s run is a typo; the
+  // step counter and the output rows stay in range).
+  r.check(o.time.end / dt.v <= 1e8, dt,
+          fmt::format("must be >= time.end / 1e8 = {} s (it gives {:.3g} steps)", str(o.time.end / 1e8), o.time.end / dt.v));
   o.time.dt = dt.v;
   o.time.integrator = r.choice(time, "time.integrator", kIntegrators, bem::Integrator::RK4);
   o.time.dphidt = r.choice(time, "time.dphidt", kDphiDt, bem::DphiDtMethod::BoundaryValueProblem);
@@ -765,7 +769,9 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       b.from_point = vec2("from_point");
       b.to_point = vec2("to_point");
       const Num links = r.integer(item, path + ".links", 7);
-      r.check(links.v >= 1, links, "must be >= 1");
+      // A Simbody body per link: 1e4 links is far beyond any beam (the seed: 7) and
+      // keeps a typo from building a model of millions of bodies.
+      r.check(links.v >= 1 && links.v <= 10000, links, "must be an integer in [1, 10000]");
       b.links = int(links.v);
       b.link_mass = positive(r.number(item, path + ".link_mass", 0.9));
       b.stiffness = nonNegative(r.number(item, path + ".stiffness", 67.71));

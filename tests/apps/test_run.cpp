@@ -174,6 +174,11 @@ TEST(Run, BeamEndsMustBeOnTheirHulls) {
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.link_length=0.25"), 2);
   EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("not on their hulls"), std::string::npos) << slurp(nwt_test::errPath(kWork));
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.to=hull1"), 2);
+  // A typo'd link count is refused before a model of millions of bodies is built.
+  EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.links=7000000"), 2);
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("beams.0.links = 7000000: must be an integer in [1, 10000]"),
+            std::string::npos)
+      << slurp(nwt_test::errPath(kWork));
 }
 
 // The trimaran of data/ runs with no code change; the middle hull hangs on beam12

@@ -232,6 +232,10 @@ TEST(Scenario, RangeErrors) {
   expectError(kBase + "output: {snapshot_every: -1}\n", "output.snapshot_every", {"= -1 s: must be >= 0"});
   expectError(with("ramp: 2", "ramp: -2"), "wavemaker.ramp", {"t.yaml:11:9", "= -2 s: must be >= 0"});
   expectError(with("stop: .inf", "stop: 0"), "wavemaker.stop", {"= 0 s: must be > 0"});
+  // At most 1e8 steps (time.end 5 s / 1e8 = 5e-8 s).
+  expectError(with("dt: 0.01", "dt: 1e-9"), "time.dt", {"t.yaml:14:7", "time.dt = 1e-9 s: must be >= time.end / 1e8 = 5e-08 s"});
+  expectError(kBase + "solver: {tolerance: 0.1}\n", "solver.tolerance", {"t.yaml:19:21", "solver.tolerance = 0.1: must be in (0, 1e-3]"});
+  expectError(kBase + "solver: {linear: lu}\n", "solver.linear", {"t.yaml:19:18", "solver.linear"});
 }
 
 TEST(Scenario, IdleWavemakerIgnoresItsMotionKeys) {
