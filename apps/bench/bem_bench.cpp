@@ -3,8 +3,9 @@
 // For a flap tank (depth 1 m, flap 0.9 Hz, amplitude 0.005 m, ramp 1 s) whose
 // boundary node count N = ev.mesh.numNodes() is about 250, 500, 1000, 2000, 4000
 // (the tank length is scaled, the spacings are fixed), measures
-//   (a) one evaluation: Tank::evaluate (assembly + LU factorisation + first solve)
-//       and Tank::calcPressure (the dPhi/dt solve on the same factorisation);
+//   (a) one evaluation: Tank::evaluate (assembly + the linear solve: an LU, or from
+//       400 unknowns GMRES on an earlier LU, solver.linear: auto) and
+//       Tank::calcPressure (the dPhi/dt solve on the same factorisation);
 //   (b) one time step with RK4 (4 evaluations) and ABM4 (2 evaluations), averaged
 //       over steps 5..k, i.e. after ABM4's RK4 start-up;
 //   (c) one Eigen::PartialPivLU of a random N x N matrix (fixed seed);
@@ -196,7 +197,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
 
-  fmt::print("\n| N | unknowns | eval ms | assembly+LU ms | 2nd solve ms | RK4 step ms | ABM4 step ms | LU ms |"
+  fmt::print("\n| N | unknowns | eval ms | assembly+solve ms | 2nd solve ms | RK4 step ms | ABM4 step ms | LU ms |"
              " eval/LU | RK4/LU | ABM4/LU | (ABM4+2nd solve)/LU |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
