@@ -57,9 +57,9 @@ static void lagrange(const double tn[4], double tau, double w[4]) {
 }
 
 void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L,
-                                 const double tau[4]) {
+                                 const double tau[4], int m) {
   bem::ScopedTimer timer(substepTime_);
-  const double H = stepper_.dt(), h = H / m_;
+  const double H = stepper_.dt(), h = H / m;
   const int n3 = static_cast<int>(hydro_->getLastLoads().F0.size());
   Eigen::VectorXd loads(L[0].size());
   auto f = [&](double ts, const Eigen::VectorXd& ys, Eigen::VectorXd& d) {
@@ -72,7 +72,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
     hydro_->setFrozenLoads(&frozen_);
     rhs(ts, ys, d, /*structureOnly=*/true);
   };
-  for (int k = 0; k < m_; ++k) {
+  for (int k = 0; k < m; ++k) {
     const double ts = t + k * h;
     f(ts, y, k1_);
     tmp_ = y + 0.5 * h * k1_;
@@ -111,10 +111,14 @@ void CoupledSimulation::stepMultirate() {
     }
   } else {
     const Eigen::VectorXd y0 = y_;
-    // P: fluid by AB4, structure sub-stepped under the extrapolated loads.
+    // P: fluid by AB4, the structure by one RK4 step of dt under the extrapolated
+    // loads. The predicted state only feeds the predicted evaluation (no recursion:
+    // C starts again from t_n), so the prediction needs no sub-steps: with m = 3 on
+    // data/catamaran.yaml the rolls, joint moments and reactions of 1.5 s stay within
+    // 3e-8 rad, 2e-6 N m and 4e-5 N of the sub-stepped predictor (docs/structure.md §5).
     static constexpr double kPred[4] = {0.0, -1.0, -2.0, -3.0};
     Eigen::VectorXd yp = y0;
-    subSteps(t, yp, lh_, kPred);
+    subSteps(t, yp, lh_, kPred, 1);
     yp.segment(z0_, nz_) = y0.segment(z0_, nz_) + H / 24.0 *
                            (55.0 * fh_[0] - 59.0 * fh_[1] + 37.0 * fh_[2] - 9.0 * fh_[3]).segment(z0_, nz_);
     // E
@@ -124,7 +128,7 @@ void CoupledSimulation::stepMultirate() {
     static constexpr double kCorr[4] = {1.0, 0.0, -1.0, -2.0};
     const std::array<Eigen::VectorXd, 4> Lc{lp, lh_[0], lh_[1], lh_[2]};
     y_ = y0;
-    subSteps(t, y_, Lc, kCorr);
+    subSteps(t, y_, Lc, kCorr, m_);
     y_.segment(z0_, nz_) =
         y0.segment(z0_, nz_) + H / 24.0 * (9.0 * fp + 19.0 * fh_[0] - 5.0 * fh_[1] + fh_[2]).segment(z0_, nz_);
   }

@@ -8,8 +8,10 @@
 // (the catamaran's beam has dry modes up to 40 Hz: omega dt = 2.5 at dt = 0.01 s)
 // is beyond ABM4's stability limit. With m = structureSubsteps > 1 the fluid z
 // still takes ABM4 PECE steps of H = dt (two BEM evaluations a step), while q, u
-// (and any other Z states) take m RK4 sub-steps of H/m in each of the predictor and
-// corrector phases, under hydrodynamic loads F0(t), Ma(t) that are the cubic
+// (and any other Z states) take one RK4 step of H in the predictor phase (the
+// prediction only feeds the predicted evaluation: the corrector starts again from
+// t_n) and m RK4 sub-steps of H/m in the corrector phase, under hydrodynamic loads
+// F0(t), Ma(t) that are the cubic
 // through the BEM evaluations at t_n, t_{n-1}, t_{n-2} and t_{n-3} (predictor:
 // extrapolated) or t_{n+1}^P, t_n, t_{n-1}, t_{n-2} (corrector: interpolated).
 // The added mass stays implicit in every sub-step (HydroForce::setFrozenLoads),
@@ -88,7 +90,7 @@ class CoupledSimulation {
   // Multirate: a full evaluation (BEM) returning ydot and the loads [F0; vec(Ma)].
   void fullEval(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, Eigen::VectorXd& loads);
   // Multirate: m RK4 sub-steps of q, u from (t, y) over dt under loads(tau).
-  void subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L, const double tau[4]);
+  void subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L, const double tau[4], int m);
   void stepMultirate();
   HydroForce* hydro_ = nullptr;
   int m_ = 1;
