@@ -448,6 +448,18 @@ void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options)
         NWT_ASSERT(dirNode_(L) < 0, "two Dirichlet nodes share a location");
         dirNode_(L) = i;
       }
+  // Contiguous runs of Neumann nodes and of Dirichlet locations (solve()'s products).
+  auto runs = [](int n, auto pick) {
+    std::vector<std::pair<int, int>> r;
+    for (int i = 0; i < n; ++i) {
+      if (!pick(i)) continue;
+      if (!r.empty() && r.back().first + r.back().second == i) ++r.back().second;
+      else r.push_back({i, 1});
+    }
+    return r;
+  };
+  neumannNodeRuns_ = runs(nn, [&](int i) { return !mesh.dirichlet(i); });
+  dirichletLocationRuns_ = runs(nl, [&](int L) { return dirNode_(L) >= 0; });
   A_.resize(nl, nl);
   for (int M = 0; M < nl; ++M) {
     if (dirNode_(M) >= 0) A_.col(M) = -G_.col(dirNode_(M));
@@ -608,12 +620,15 @@ void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) {
   const BoundaryMesh& mesh = *mesh_;
   const int nl = mesh.numLocations(), nn = mesh.numNodes(), m = static_cast<int>(phi.cols());
   NWT_ASSERT(phi.rows() == nn && phin.rows() == nn && phin.cols() == m, "solve: sizes");
-  Eigen::MatrixXd phinKnown = phin, phiLocKnown = Eigen::MatrixXd::Zero(nl, m);
-  for (int i = 0; i < nn; ++i)
-    if (mesh.dirichlet(i)) phinKnown.row(i).setZero();
+  Eigen::MatrixXd phiLocKnown = Eigen::MatrixXd::Zero(nl, m);
   for (int L = 0; L < nl; ++L)
     if (dirNode_(L) >= 0) phiLocKnown.row(L) = phi.row(dirNode_(L));
-  Eigen::MatrixXd y = G_ * phinKnown - Hloc_ * phiLocKnown;
+  // b = G Phi_n (Neumann nodes) - H Phi (Dirichlet locations), over the contiguous
+  // column runs of the known values only: half the work of the full products.
+  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(nl, m);
+  for (const auto& [a, len] : neumannNodeRuns_) y.noalias() += G_.middleCols(a, len) * phin.middleRows(a, len);
+  for (const auto& [a, len] : dirichletLocationRuns_)
+    y.noalias() -= Hloc_.middleCols(a, len) * phiLocKnown.middleRows(a, len);
   solveMixed(y);
   for (int L = 0; L < nl; ++L) {
     if (dirNode_(L) >= 0) {

@@ -370,8 +370,10 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
   }
   ev.solver.solve(ev.phi, ev.phin);
 
-  Eigen::VectorXd phis;
-  m.tangentialDerivatives(ev.phi, &phis, nullptr);
+  // Phi_s and Phi_ss once per evaluation (the state derivative, the dPhi/dt problem
+  // and the pressure all use them).
+  m.tangentialDerivatives(ev.phi, &ev.phis, &ev.phiss);
+  const Eigen::VectorXd& phis = ev.phis;
   ev.u_fs.resize(n, 2);
   const double g = o_.fluid.gravity;
   ev.dstate.resize(3 * n);
@@ -460,8 +462,8 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   const BoundaryMesh& m = ev.mesh;
   const int N = m.numNodes(), nb = numBodies(), nm = 3 * nb;
   const double g = o_.fluid.gravity, rho = o_.fluid.density;
-  Eigen::VectorXd phis, phiss;
-  m.tangentialDerivatives(ev.phi, &phis, &phiss);
+  NWT_ASSERT(ev.phis.size() == N && ev.phiss.size() == N, "calcBodyLoads before evaluate");
+  const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
   // Column 0: the known problem; column 1 + 3k + c: unit acceleration of mode c of body k.
   Eigen::MatrixXd phit = Eigen::MatrixXd::Zero(N, 1 + nm), phitn = Eigen::MatrixXd::Zero(N, 1 + nm);
   phit.col(0) = calcSurfacePhit(ev, phis);
@@ -524,8 +526,8 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
 
 void Tank::calcPressure(TankEvaluation& ev, const Eigen::VectorXd* bodyAccel) const {
   const BoundaryMesh& m = ev.mesh;
-  Eigen::VectorXd phis, phiss;
-  m.tangentialDerivatives(ev.phi, &phis, &phiss);
+  NWT_ASSERT(ev.phis.size() == m.numNodes() && ev.phiss.size() == m.numNodes(), "calcPressure before evaluate");
+  const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
   if (numBodies() > 0) {
     if (!ev.hasBodyLoads) calcBodyLoads(ev);
     ev.phit = ev.phit0;

@@ -13,6 +13,8 @@
 
 #include <Eigen/Dense>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "nwt/bem/boundary.h"
 #include "nwt/bem/tank_options.h"
@@ -95,6 +97,7 @@ class BemSolver {
   Matrix G_, Hloc_;
   Eigen::VectorXd c_;
   Eigen::VectorXi dirNode_;  // per location: the Dirichlet node, or -1
+  std::vector<std::pair<int, int>> neumannNodeRuns_, dirichletLocationRuns_;  // (first, count)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 

@@ -40,6 +40,7 @@ struct TankEvaluation {
   BoundaryMesh mesh;
   BemSolver solver;
   Eigen::VectorXd phi, phin;     ///< per mesh node [m^2/s], [m/s]
+  Eigen::VectorXd phis, phiss;   ///< Phi_s [m/s], Phi_ss [1/s] per mesh node (BoundaryMesh::tangentialDerivatives of phi)
   Eigen::MatrixX2d u_fs;         ///< fluid velocity at the free-surface state nodes [m/s]
   Eigen::VectorXd dstate;        ///< time derivative of FreeSurfaceState::pack()
   int fsPiece = -1, wmPiece = -1;  ///< the last free-surface piece (segment 0) and the wavemaker
