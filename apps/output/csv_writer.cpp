@@ -1,6 +1,7 @@
 #include "output/csv_writer.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <stdexcept>
 #include <utility>
@@ -105,10 +106,12 @@ void CsvWriter::writeRow(const std::vector<double>& values) {
   line.reserve(values.size() * 18);
   char buf[40];
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const int n = std::snprintf(buf, sizeof buf, exact_ ? "%.17g" : "%.10g", values[i]);
-    NWT_ASSERT(n > 0 && n < static_cast<int>(sizeof buf), "snprintf of a double");
+    // std::to_chars with a precision prints as printf's %.17g / %.10g does, a few
+    // times faster (no locale, no format parsing).
+    const auto r = std::to_chars(buf, buf + sizeof buf, values[i], std::chars_format::general, exact_ ? 17 : 10);
+    NWT_ASSERT(r.ec == std::errc(), "to_chars of a double");
     if (i) line.push_back(',');
-    line.append(buf, static_cast<std::size_t>(n));
+    line.append(buf, static_cast<std::size_t>(r.ptr - buf));
   }
   line.push_back('\n');
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() ||
