@@ -488,7 +488,7 @@ bool BemSolver::refine(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
   const Eigen::VectorXd bn = b.colwise().norm().transpose();
   x = lu_.solve(b);
   Eigen::MatrixXd r(b.rows(), b.cols());
-  for (int k = 0; k < kRefinements; ++k) {
+  for (int k = 0;; ++k) {  // residual checks after 0 .. kRefinements corrections
     r = b;
     r.noalias() -= A_ * x;
     ++profile().refinements;
@@ -497,14 +497,9 @@ bool BemSolver::refine(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
     if (worst <= options_.tolerance) return true;
     // The residual shrinks by about its first ratio per step: beyond 1e-3 the
     // kRefinements steps cannot reach 1e-12, so leave it to GMRES (from this x).
-    if (k == 0 && worst > 1e-3) return false;
+    if (k == kRefinements || (k == 0 && worst > 1e-3)) return false;
     x += lu_.solve(r);
   }
-  r = b;
-  r.noalias() -= A_ * x;
-  for (int j = 0; j < b.cols(); ++j)
-    if (r.col(j).norm() > options_.tolerance * bn(j)) return false;
-  return true;
 }
 
 bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
@@ -571,10 +566,11 @@ bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
 void BemSolver::solveMixed(Eigen::MatrixXd& b) {
   const int n = static_cast<int>(b.rows()), cols = static_cast<int>(b.cols());
   columns_ += cols;
-  if (fresh_) {
+  auto direct = [&] {  // LU solves, on a factorisation of this assembly's A
+    if (!fresh_) factorise();
     b = lu_.solve(b).eval();
-    return;
-  }
+  };
+  if (fresh_) return direct();
   // A stale LU: block refinement first (one LU solve and one product when it does
   // not converge at once), then a refactorisation or GMRES from its result.
   Eigen::MatrixXd x(n, cols);
@@ -589,19 +585,10 @@ void BemSolver::solveMixed(Eigen::MatrixXd& b) {
     const double nn = static_cast<double>(n), c = std::max(cols, lastColumns_);
     const double iterate = c * std::max(1.0, lastIterations_) * 4.0 * nn * nn * kBlas2Penalty;
     const double refactor = 2.0 / 3.0 * nn * nn * nn + c * 2.0 * nn * nn;
-    if (iterate >= refactor) {
-      factorise();
-      b = lu_.solve(b).eval();
-      return;
-    }
+    if (iterate >= refactor) return direct();
   }
-  for (int j = 0; j < cols; ++j) {
-    if (!gmres(b.col(j), x.col(j))) {  // the preconditioner is too old: refactorise
-      factorise();
-      b = lu_.solve(b).eval();
-      return;
-    }
-  }
+  for (int j = 0; j < cols; ++j)
+    if (!gmres(b.col(j), x.col(j))) return direct();  // the preconditioner is too old: refactorise
   b = x;
 }
 

@@ -172,6 +172,15 @@ void BoundaryMesh::evalElement(int e, const double* s, int n, Point* out) const 
   }
 }
 
+void BoundaryMesh::evalRule(int e, const std::vector<double>& x, Point* out) const {
+  const int n = static_cast<int>(x.size());
+  NWT_ASSERT(n <= kMaxBatch, "evalRule: more points than kMaxBatch");
+  const Element& E = elems_[e];
+  double sp[kMaxBatch];
+  for (int g = 0; g < n; ++g) sp[g] = E.s0 + x[g] * (E.s1 - E.s0);
+  evalElement(e, sp, n, out);  // one basis set-up for the element's points
+}
+
 void BoundaryMesh::tangentialDerivatives(const Eigen::VectorXd& f, Eigen::VectorXd* fs,
                                          Eigen::VectorXd* fss) const {
   NWT_ASSERT(f.size() == numNodes(), "nodal vector size");
@@ -200,15 +209,12 @@ void BoundaryMesh::tangentialDerivatives(const Eigen::VectorXd& f, Eigen::Vector
 double BoundaryMesh::integrateProduct(const Eigen::VectorXd& a, const Eigen::VectorXd* b,
                                       int n) const {
   const QuadratureRule& q = gaussLegendre(n);
-  NWT_ASSERT(n <= kMaxBatch, "integrateProduct: order above the batch size");
   double sum = 0.0;
-  double sp[kMaxBatch];
   Point pts[kMaxBatch];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
-    for (int g = 0; g < n; ++g) sp[g] = E.s0 + q.x[g] * h;
-    evalElement(e, sp, n, pts);  // one basis set-up for the element's points
+    evalRule(e, q.x, pts);
     for (int g = 0; g < n; ++g) {
       const Point& P = pts[g];
       double va = 0.0, vb = 0.0;
@@ -225,13 +231,11 @@ double BoundaryMesh::integrateProduct(const Eigen::VectorXd& a, const Eigen::Vec
 double BoundaryMesh::area() const {
   const QuadratureRule& q = gaussLegendre(6);
   double sum = 0.0;
-  double sp[6];
   Point pts[6];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
-    for (int g = 0; g < 6; ++g) sp[g] = E.s0 + q.x[g] * h;
-    evalElement(e, sp, 6, pts);
+    evalRule(e, q.x, pts);
     for (int g = 0; g < 6; ++g) {
       const Point& P = pts[g];
       sum += q.w[g] * h * P.p.x() * P.dp.y();
@@ -243,13 +247,11 @@ double BoundaryMesh::area() const {
 double BoundaryMesh::firstMomentY() const {
   const QuadratureRule& q = gaussLegendre(6);
   double sum = 0.0;
-  double sp[6];
   Point pts[6];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
-    for (int g = 0; g < 6; ++g) sp[g] = E.s0 + q.x[g] * h;
-    evalElement(e, sp, 6, pts);
+    evalRule(e, q.x, pts);
     for (int g = 0; g < 6; ++g) {
       const Point& P = pts[g];
       sum -= q.w[g] * h * 0.5 * P.p.y() * P.p.y() * P.dp.x();

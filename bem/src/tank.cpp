@@ -499,10 +499,8 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
     if (P.kind != PieceKind::Body) continue;
     const int k = P.tag;
     const double h = E.s1 - E.s0;
-    double sp[6];
     BoundaryMesh::Point pts[6];
-    for (int gq = 0; gq < 6; ++gq) sp[gq] = E.s0 + q.x[gq] * h;
-    m.evalElement(e, sp, 6, pts);
+    m.evalRule(e, q.x, pts);
     for (int gq = 0; gq < 6; ++gq) {
       const auto& Pt = pts[gq];
       const Eigen::Vector2d nJ(Pt.dp.y(), -Pt.dp.x());  // n |dp/ds|
@@ -649,10 +647,8 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
       const auto& E = m.element(e);
       if (E.piece != ev.wmPiece) continue;
       const double h = E.s1 - E.s0;
-      double sp[6];
       BoundaryMesh::Point pts[6];
-      for (int gq = 0; gq < 6; ++gq) sp[gq] = E.s0 + q.x[gq] * h;
-      m.evalElement(e, sp, 6, pts);
+      m.evalRule(e, q.x, pts);
       for (int gq = 0; gq < 6; ++gq) {
         const auto& P = pts[gq];
         double p = 0.0;
@@ -674,10 +670,8 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
       const Piece& P = m.piece(E.piece);
       if (P.kind != PieceKind::Body) continue;
       const double h = E.s1 - E.s0;
-      double sp[6];
       BoundaryMesh::Point pts[6];
-      for (int gq = 0; gq < 6; ++gq) sp[gq] = E.s0 + q.x[gq] * h;
-      m.evalElement(e, sp, 6, pts);
+      m.evalRule(e, q.x, pts);
       for (int gq = 0; gq < 6; ++gq) {
         const auto& Pt = pts[gq];
         double p = 0.0;

@@ -83,14 +83,17 @@ class BoundaryMesh {
   /// The same at n parameters s[0..n-1] of element e (one set-up for all: the
   /// assembly's per-element rules).
   void evalElement(int e, const double* s, int n, Point* out) const;
+  /// Most points evalRule() takes (and integrateProduct()'s highest order).
+  static constexpr int kMaxBatch = 16;
+  /// evalElement at the points s0 + x_g (s1 - s0) of the rule with abscissae
+  /// x[0..n) on [0, 1] (n <= kMaxBatch): the Gauss points of element e.
+  void evalRule(int e, const std::vector<double>& x, Point* out) const;
 
   /// Derivatives of nodal values f along each piece with respect to arc length:
   /// f_s and (optionally) f_ss at every node, from a not-a-knot spline per piece.
   void tangentialDerivatives(const Eigen::VectorXd& f, Eigen::VectorXd* fs,
                              Eigen::VectorXd* fss) const;
 
-  /// Most Gauss points integrateProduct() takes per element.
-  static constexpr int kMaxBatch = 16;
   /// Integral over the whole boundary of (interpolated a) * (interpolated b) ds,
   /// with an n-point Gauss rule on every element (n <= kMaxBatch). Pass b = nullptr
   /// for int a ds.
