@@ -56,6 +56,7 @@ const std::vector<KeyInfo> kKeys = {
     {"mesh.bottom_spacing", "m", ""},
     {"mesh.smoothing_every", "steps", "0 = off"},
     {"solver.linear", "", "auto | direct | iterative (GMRES on an earlier LU)"},
+    {"solver.body_loads", "", "green_identity | pressure (how the hull loads are integrated)"},
     {"solver.tolerance", "-", "GMRES relative residual"},
     {"solver.max_iterations", "-", "GMRES iterations before a refactorisation"},
     {"time.dt", "s", ""},
@@ -422,6 +423,8 @@ const std::vector<std::pair<std::string, bem::Integrator>> kIntegrators = {
 const std::vector<std::pair<std::string, bem::LinearSolver>> kLinearSolvers = {
     {"auto", bem::LinearSolver::Auto}, {"direct", bem::LinearSolver::Direct},
     {"iterative", bem::LinearSolver::Iterative}};
+const std::vector<std::pair<std::string, bem::BodyLoadsMethod>> kBodyLoads = {
+    {"green_identity", bem::BodyLoadsMethod::GreenIdentity}, {"pressure", bem::BodyLoadsMethod::PressureIntegral}};
 const std::vector<std::pair<std::string, bem::DphiDtMethod>> kDphiDt = {
     {"bvp", bem::DphiDtMethod::BoundaryValueProblem},
     {"backward_difference", bem::DphiDtMethod::BackwardDifference}};
@@ -464,6 +467,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["mesh"]["bottom_spacing"] = scalar(o.mesh.bottom_spacing);
   r["mesh"]["smoothing_every"] = o.mesh.smoothing_every;
   r["solver"]["linear"] = nameOf(kLinearSolvers, o.solver.linear);
+  r["solver"]["body_loads"] = nameOf(kBodyLoads, o.solver.body_loads);
   r["solver"]["tolerance"] = scalar(o.solver.tolerance);
   r["solver"]["max_iterations"] = o.solver.max_iterations;
   r["time"]["dt"] = scalar(o.time.dt);
@@ -584,6 +588,8 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   o.mesh.smoothing_every = int(nonNegative(r.integer(mesh, "mesh.smoothing_every", 0)));
 
   o.solver.linear = r.choice(solver, "solver.linear", kLinearSolvers, bem::LinearSolver::Auto);
+  o.solver.body_loads =
+      r.choice(solver, "solver.body_loads", kBodyLoads, bem::BodyLoadsMethod::GreenIdentity);
   const Num tol = r.number(solver, "solver.tolerance", 1e-12);
   r.check(tol.v > 0 && tol.v <= 1e-3, tol, "must be in (0, 1e-3]");
   o.solver.tolerance = tol.v;

@@ -186,23 +186,28 @@ void BoundaryMesh::tangentialDerivatives(const Eigen::VectorXd& f, Eigen::Vector
   NWT_ASSERT(f.size() == numNodes(), "nodal vector size");
   if (fs) fs->resize(numNodes());
   if (fss) fss->resize(numNodes());
-  for (int k = 0; k < numPieces(); ++k) {
-    const int n = pieceSize(k), o = offset_[k];
-    std::vector<double> s(s_.begin() + o, s_.begin() + o + n), v(f.data() + o, f.data() + o + n);
-    CubicSpline sp(s, v);
-    for (int j = 0; j < n; ++j) {
-      const int iv = std::min(j, n - 2);
-      const double f1 = sp.eval(iv, s[j], 1), f2 = sp.eval(iv, s[j], 2);
-      double J = 1.0, JJp = 0.0;  // |p'| and p'.p''
-      if (pieces_[k].curved) {
-        const double xp = sx_[k].eval(iv, s[j], 1), yp = sy_[k].eval(iv, s[j], 1);
-        const double xpp = sx_[k].eval(iv, s[j], 2), ypp = sy_[k].eval(iv, s[j], 2);
-        J = std::hypot(xp, yp);
-        JJp = xp * xpp + yp * ypp;
-      }
-      if (fs) (*fs)(o + j) = f1 / J;
-      if (fss) (*fss)(o + j) = (f2 - f1 * JJp / (J * J)) / (J * J);
+  for (int k = 0; k < numPieces(); ++k) tangentialDerivatives(k, f, fs, fss);
+}
+
+void BoundaryMesh::tangentialDerivatives(int k, const Eigen::VectorXd& f, Eigen::VectorXd* fs,
+                                         Eigen::VectorXd* fss) const {
+  NWT_ASSERT(f.size() == numNodes() && (!fs || fs->size() == numNodes()) && (!fss || fss->size() == numNodes()),
+             "nodal vector size");
+  const int n = pieceSize(k), o = offset_[k];
+  std::vector<double> s(s_.begin() + o, s_.begin() + o + n), v(f.data() + o, f.data() + o + n);
+  CubicSpline sp(s, v);
+  for (int j = 0; j < n; ++j) {
+    const int iv = std::min(j, n - 2);
+    const double f1 = sp.eval(iv, s[j], 1), f2 = sp.eval(iv, s[j], 2);
+    double J = 1.0, JJp = 0.0;  // |p'| and p'.p''
+    if (pieces_[k].curved) {
+      const double xp = sx_[k].eval(iv, s[j], 1), yp = sy_[k].eval(iv, s[j], 1);
+      const double xpp = sx_[k].eval(iv, s[j], 2), ypp = sy_[k].eval(iv, s[j], 2);
+      J = std::hypot(xp, yp);
+      JJp = xp * xpp + yp * ypp;
     }
+    if (fs) (*fs)(o + j) = f1 / J;
+    if (fss) (*fss)(o + j) = (f2 - f1 * JJp / (J * J)) / (J * J);
   }
 }
 

@@ -458,6 +458,107 @@ void Tank::fillPressure(TankEvaluation& ev, const Eigen::VectorXd& phis) const {
   ev.hasPressure = true;
 }
 
+Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::MatrixXd& phit,
+                                       const Eigen::MatrixXd& phitn) const {
+  // Green's second identity for the harmonic phit0 and psi_i over the fluid
+  // boundary (n out of the fluid), with dpsi_i/dn = m_i on its body, 0 on every
+  // other Neumann boundary and psi_i = 0 on the free surface:
+  //   int_body phit0 m_i ds = int_Neumann psi_i q0 ds - int_free-surface phit0 dpsi_i/dn ds,
+  // q0 the known Neumann data of phit0 (calcKnownPhitn). On a straight hull segment
+  // q0 holds V_n Phi_ss, which behaves like r^(pi/beta - 2) at a convex corner
+  // (beta the fluid angle): not integrable for beta > pi. It is integrated by parts,
+  //   int psi V_n Phi_ss ds = [psi V_n Phi_s] - int (psi_s V_n + psi dV_n/ds) Phi_s ds,
+  // where psi_s Phi_s ~ r^(2 pi/beta - 2) is integrable, and at a corner the end
+  // value of Phi_s is its regular part V(c).t: there grad Phi = V(c), the hull
+  // point's velocity, fixed by the two Neumann conditions, and the singular part
+  // r^(pi/beta - 1) of the two end terms cancels the corner's own contribution to
+  // the identity. At a waterline end psi = 0 (the free surface's value at the
+  // double node). The curved pieces (circles) have no corner: q0 as it is.
+  const BoundaryMesh& m = ev.mesh;
+  const int N = m.numNodes(), nm = 3 * numBodies();
+  const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
+  Eigen::VectorXd qreg = phitn.col(0);  // Neumann data; on straight hull pieces without V_n Phi_ss
+  Eigen::VectorXd Vn = Eigen::VectorXd::Zero(N);
+  // Per node, contiguous: psi_i, dpsi_i/dn (free surface) and psi_i,s (straight hull pieces).
+  const Eigen::MatrixXd psiT = ev.psi.transpose(), psinT = phitn.rightCols(nm).transpose();
+  Eigen::MatrixXd psisT = Eigen::MatrixXd::Zero(nm, N);
+  Eigen::VectorXd f(N), fs(N);
+  for (int k = 0; k < m.numPieces(); ++k) {
+    const Piece& P = m.piece(k);
+    if (P.kind != PieceKind::Body || P.curved) continue;
+    for (int j = 0; j < m.pieceSize(k); ++j) {
+      const int i = m.node(k, j);
+      Vn(i) = ev.bodies[P.tag].velocityAt(m.position(i)).dot(m.normal(i));
+      qreg(i) -= Vn(i) * phiss(i);
+    }
+    for (int c = 0; c < nm; ++c) {
+      f = ev.psi.col(c);
+      m.tangentialDerivatives(k, f, &fs, nullptr);
+      for (int j = 0; j < m.pieceSize(k); ++j) psisT(c, m.node(k, j)) = fs(m.node(k, j));
+    }
+  }
+  Eigen::VectorXd I = Eigen::VectorXd::Zero(nm), psiv(nm), psisv(nm), dpsinv(nm);
+  const QuadratureRule& q = gaussLegendre(6);
+  for (int e = 0; e < m.numElements(); ++e) {
+    const auto& E = m.element(e);
+    const Piece& P = m.piece(E.piece);
+    // Walls and bottom: q0 = 0 and psi_i's flux is zero.
+    if (!P.dirichlet && P.kind != PieceKind::Body && P.kind != PieceKind::Wavemaker) continue;
+    const bool byParts = P.kind == PieceKind::Body && !P.curved;
+    const double h = E.s1 - E.s0;
+    BoundaryMesh::Point pts[6];
+    m.evalRule(e, q.x, pts);
+    for (int gq = 0; gq < 6; ++gq) {
+      const auto& Pt = pts[gq];
+      const double J = Pt.dp.norm(), w = q.w[gq] * h * J;
+      if (P.dirichlet) {
+        double fv = 0.0;
+        dpsinv.setZero();
+        for (int a = 0; a < E.np; ++a) {
+          fv += Pt.N[a] * phit(E.first + a, 0);
+          dpsinv += Pt.N[a] * psinT.col(E.first + a);
+        }
+        I -= (w * fv) * dpsinv;
+        continue;
+      }
+      double qv = 0.0, ps = 0.0;
+      psiv.setZero();
+      psisv.setZero();
+      for (int a = 0; a < E.np; ++a) {
+        const int i = E.first + a;
+        qv += Pt.N[a] * qreg(i);
+        psiv += Pt.N[a] * psiT.col(i);
+        if (byParts) {
+          ps += Pt.N[a] * phis(i);
+          psisv += Pt.N[a] * psisT.col(i);
+        }
+      }
+      I += (w * qv) * psiv;
+      if (!byParts) continue;
+      const BodyState& b = ev.bodies[P.tag];
+      const Eigen::Vector2d t = Pt.dp / J, n(t.y(), -t.x());
+      const double vn = b.velocityAt(Pt.p).dot(n);
+      const double dvn = b.omega * Eigen::Vector2d(-t.y(), t.x()).dot(n);  // d(V.n)/ds = w (e_z x t).n
+      I -= (w * ps) * (vn * psisv + dvn * psiv);
+    }
+  }
+  // End terms [psi V_n Phi_s] of each straight hull piece.
+  for (int k = 0; k < m.numPieces(); ++k) {
+    const Piece& P = m.piece(k);
+    if (P.kind != PieceKind::Body || P.curved) continue;
+    for (int end = 0; end < 2; ++end) {
+      const int nb = end == 0 ? k - 1 : k + 1;  // the piece across this end
+      const bool corner = nb >= 0 && nb < m.numPieces() && m.piece(nb).kind == PieceKind::Body &&
+                          m.piece(nb).tag == P.tag;
+      const int i = m.node(k, end == 0 ? 0 : m.pieceSize(k) - 1);
+      const double Vs = ev.bodies[P.tag].velocityAt(m.position(i)).dot(m.tangent(i));
+      const double phisEnd = corner ? Vs : phis(i);
+      I += ((end == 0 ? -1.0 : 1.0) * Vn(i) * phisEnd) * psiT.col(i);
+    }
+  }
+  return I;
+}
+
 const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   const BoundaryMesh& m = ev.mesh;
   const int N = m.numNodes(), nb = numBodies(), nm = 3 * nb;
@@ -480,13 +581,16 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   ev.solver.solve(phit, phitn);
   ev.phit0 = phit.col(0);
   ev.psi = phit.rightCols(nm);
+  const bool green = o_.solver.body_loads == BodyLoadsMethod::GreenIdentity;
   // Loads: F_i = int p m_i ds over each body, m = (n_x, n_y, d x n), with
-  // p = -rho (Phi_t + |u|^2/2 + g y) and Phi_t = phit0 + psi a.
+  // p = -rho (Phi_t + |u|^2/2 + g y) and Phi_t = phit0 + psi a. With the Green
+  // identity the phit0 part of F0 is added below (calcPhit0Moments); here p0 then
+  // holds only -rho (|u|^2/2 + g y).
   Eigen::VectorXd p0 = Eigen::VectorXd::Zero(N);
   for (int i = 0; i < N; ++i) {
     if (m.dirichlet(i)) continue;
     const Eigen::Vector2d u = phis(i) * m.tangent(i) + ev.phin(i) * m.normal(i);
-    p0(i) = -rho * (ev.phit0(i) + 0.5 * u.squaredNorm() + g * m.position(i).y());
+    p0(i) = -rho * ((green ? 0.0 : ev.phit0(i)) + 0.5 * u.squaredNorm() + g * m.position(i).y());
   }
   BodyLoads& L = ev.loads;
   L.F0.setZero(nm);
@@ -518,6 +622,7 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
       L.Ma.middleRows<3>(3 * k) += (w * rho) * mode * psiv.transpose();
     }
   }
+  if (green) L.F0 -= rho * calcPhit0Moments(ev, phit, phitn);
   ev.hasBodyLoads = true;
   return L;
 }
@@ -530,6 +635,8 @@ void Tank::calcPressure(TankEvaluation& ev, const Eigen::VectorXd* bodyAccel) co
     if (!ev.hasBodyLoads) calcBodyLoads(ev);
     ev.phit = ev.phit0;
     if (bodyAccel) ev.phit += ev.psi * (*bodyAccel);
+    if (bodyAccel) ev.bodyAccel = *bodyAccel;
+    else ev.bodyAccel.resize(0);
   } else {
     Eigen::VectorXd phit = calcSurfacePhit(ev, phis), phitn = calcKnownPhitn(ev, phis, phiss);
     ev.solver.solve(phit, phitn);
@@ -625,6 +732,7 @@ BodyLoads Tank::calcBodyLoadsBackwardDifference(TankEvaluation& ev, const BodySu
     ev.pressure(i) = rho * (-g * m.position(i).y() - 0.5 * u.squaredNorm() - DphiDt + V.dot(u));  // Eq. 15
   }
   ev.hasPressure = true;
+  ev.hasBodyLoads = false;  // ev.pressure is this pressure now: measure() integrates it
   const TankMeasurements meas = measure(ev);
   BodyLoads L;
   L.F0.setZero(3 * numBodies());
@@ -662,7 +770,13 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
       }
     }
   }
-  if (ev.hasPressure && numBodies() > 0) {
+  if (ev.hasPressure && numBodies() > 0 && ev.hasBodyLoads &&
+      o_.solver.body_loads == BodyLoadsMethod::GreenIdentity) {
+    out.bodyLoads.assign(numBodies(), Eigen::Vector3d::Zero());
+    Eigen::VectorXd F = ev.loads.F0;
+    if (ev.bodyAccel.size() == F.size()) F -= ev.loads.Ma * ev.bodyAccel;
+    for (int k = 0; k < numBodies(); ++k) out.bodyLoads[k] = F.segment<3>(3 * k);
+  } else if (ev.hasPressure && numBodies() > 0) {
     out.bodyLoads.assign(numBodies(), Eigen::Vector3d::Zero());
     const QuadratureRule& q = gaussLegendre(6);
     for (int e = 0; e < m.numElements(); ++e) {

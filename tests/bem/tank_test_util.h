@@ -1,6 +1,7 @@
 // Small helpers shared by the tank tests: run a tank and record gauges.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -8,6 +9,20 @@
 #include "nwt/bem/simulation.h"
 
 namespace nwt::bem::testing {
+
+/// x(t) = S(t / ramp) sin(omega t) per unit amplitude and its two time derivatives,
+/// S the quintic smoothstep 10 s^3 - 15 s^4 + 6 s^5 (1 after the ramp).
+struct RampedSine {
+  double x, v, a;
+};
+inline RampedSine rampedSine(double t, double ramp, double omega) {
+  const double s = std::min(t / ramp, 1.0);
+  const double S = s * s * s * (10 - 15 * s + 6 * s * s);
+  const double Sd = t < ramp ? 30 * s * s * (1 - s) * (1 - s) / ramp : 0.0;
+  const double Sdd = t < ramp ? 60 * s * (1 - s) * (1 - 2 * s) / (ramp * ramp) : 0.0;
+  const double sn = std::sin(omega * t), cs = std::cos(omega * t);
+  return {S * sn, Sd * sn + S * omega * cs, Sdd * sn + 2 * Sd * omega * cs - S * omega * omega * sn};
+}
 
 struct Record {
   std::vector<double> t;

@@ -6,6 +6,7 @@
 
 #include "nwt/bem/analytic/harmonic_fit.h"
 #include "nwt/bem/simulation.h"
+#include "tank_test_util.h"
 
 using namespace nwt::bem;
 
@@ -37,15 +38,11 @@ Radiation forcedHeave(double Ka) {
   const Tank tank(o, {HullSection::circle(a, 25)});
   auto motion = [=](double t, std::vector<BodyState>& b, Eigen::VectorXd& acc) {
     // y = A S(t/ramp) sin(omega t), S the quintic smoothstep
-    const double s = std::min(t / ramp, 1.0);
-    const double S = s * s * s * (10 - 15 * s + 6 * s * s);
-    const double Sd = t < ramp ? 30 * s * s * (1 - s) * (1 - s) / ramp : 0.0;
-    const double Sdd = t < ramp ? 60 * s * (1 - s) * (1 - 2 * s) / (ramp * ramp) : 0.0;
-    const double sn = std::sin(omega * t), cs = std::cos(omega * t);
+    const nwt::bem::testing::RampedSine y = nwt::bem::testing::rampedSine(t, ramp, omega);
     b.assign(1, BodyState{});
-    b[0].p_WB = {xc, A * S * sn};
-    b[0].v_WB = {0.0, A * (Sd * sn + S * omega * cs)};
-    acc = Eigen::Vector3d(0.0, A * (Sdd * sn + 2 * Sd * omega * cs - S * omega * omega * sn), 0.0);
+    b[0].p_WB = {xc, A * y.x};
+    b[0].v_WB = {0.0, A * y.v};
+    acc = Eigen::Vector3d(0.0, A * y.a, 0.0);
   };
   TankSimulation sim(tank, motion);
   std::vector<double> t, f;

@@ -93,6 +93,9 @@ class BoundaryMesh {
   /// f_s and (optionally) f_ss at every node, from a not-a-knot spline per piece.
   void tangentialDerivatives(const Eigen::VectorXd& f, Eigen::VectorXd* fs,
                              Eigen::VectorXd* fss) const;
+  /// The same on the nodes of piece k only (fs, fss already of numNodes()).
+  void tangentialDerivatives(int k, const Eigen::VectorXd& f, Eigen::VectorXd* fs,
+                             Eigen::VectorXd* fss) const;
 
   /// Integral over the whole boundary of (interpolated a) * (interpolated b) ds,
   /// with an n-point Gauss rule on every element (n <= kMaxBatch). Pass b = nullptr

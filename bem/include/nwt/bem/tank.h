@@ -56,6 +56,7 @@ struct TankEvaluation {
   // Filled by calcPressure():
   bool hasPressure = false;
   Eigen::VectorXd phit;          ///< dPhi/dt per node [m^2/s^2]
+  Eigen::VectorXd bodyAccel;     ///< the body accelerations calcPressure used (3 nb; empty = zero)
   Eigen::VectorXd pressure;      ///< [Pa] per node (0 on the free surface)
 };
 
@@ -65,7 +66,10 @@ struct TankMeasurements {
   double kinetic = 0;         ///< rho/2 int Phi Phi_n ds [J/m]
   double potential = 0;       ///< rho g int y dA - its still-water value [J/m]
   Eigen::Vector2d wavemakerForce{0, 0};  ///< int p n ds over the wavemaker [N/m]
-  std::vector<Eigen::Vector3d> bodyLoads;  ///< [fx, fy, mz] at each body origin, in W (pressure) [N/m, N/m, N m/m]
+  /// [fx, fy, mz] at each body origin, in W [N/m, N/m, N m/m]: F0 - Ma a of
+  /// calcBodyLoads with the accelerations of calcPressure (solver.body_loads =
+  /// green_identity), or the integrated pressure (pressure).
+  std::vector<Eigen::Vector3d> bodyLoads;
   double wavemakerMoment = 0; ///< about the hinge (flap) or the bottom end (piston) [N m/m]
   double wavemakerPower = 0;  ///< int p V.n ds [W/m], rate of work done on the fluid
 };
@@ -143,6 +147,11 @@ class Tank {
   /// body acceleration), from Phi_s and Phi_ss.
   Eigen::VectorXd calcKnownPhitn(const TankEvaluation& ev, const Eigen::VectorXd& phis,
                                  const Eigen::VectorXd& phiss) const;
+  /// int phit0 m_i ds over the hulls for every body mode i (3 nb), by Green's
+  /// identity with the modes psi_i (SolverOptions::body_loads = GreenIdentity).
+  /// `phit`, `phitn`: the solved columns of calcBodyLoads (0: phit0, 1 + i: psi_i).
+  Eigen::VectorXd calcPhit0Moments(const TankEvaluation& ev, const Eigen::MatrixXd& phit,
+                                   const Eigen::MatrixXd& phitn) const;
   Eigen::VectorXd calcSurfacePhit(const TankEvaluation& ev, const Eigen::VectorXd& phis) const;
   void fillPressure(TankEvaluation& ev, const Eigen::VectorXd& phis) const;
   TankOptions o_;

@@ -77,8 +77,22 @@ enum class LinearSolver {
   Auto        ///< per solve, whichever the cost model finds cheaper (BemSolver)
 };
 
+/// How the hull loads at zero body acceleration (BodyLoads::F0) are integrated.
+enum class BodyLoadsMethod {
+  /// int Phi_t0 m_i ds by Green's second identity with the added-mass modes psi_i,
+  /// the V_n Phi_ss term integrated by parts along each straight hull segment
+  /// (Tank::calcBodyLoads): converges at the hulls' sharp corners.
+  GreenIdentity,
+  /// the Bernoulli pressure of the dPhi/dt solve integrated over the hull: its
+  /// Neumann data V_n Phi_ss ~ r^(pi/beta - 2) is not integrable at a convex corner
+  /// (fluid angle beta > pi; 271 degrees at the seed's bilges), and the load grows
+  /// as such a corner is resolved (docs/validation.md, "The seed's checks").
+  PressureIntegral
+};
+
 struct SolverOptions {
   LinearSolver linear = LinearSolver::Auto;
+  BodyLoadsMethod body_loads = BodyLoadsMethod::GreenIdentity;
   /// [-] GMRES stops at ||A x - b|| <= tolerance ||b|| (each right-hand side).
   double tolerance = 1e-12;
   /// [-] GMRES iterations before it gives up and refactorises (then solves directly).
