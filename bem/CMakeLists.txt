@@ -5,6 +5,7 @@ add_library(nwt_bem
   src/boundary.cpp
   src/bem_solver.cpp
   src/tank.cpp
+  src/corner_singularity.cpp
   src/wavemaker.cpp
   src/body.cpp
   src/time_stepper.cpp

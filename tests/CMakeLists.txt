@@ -43,6 +43,7 @@ nwt_add_test(test_sweep SOURCES apps/test_sweep.cpp LIBS nlohmann_json::nlohmann
 target_compile_definitions(test_sweep PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_sweep nwt)
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
+nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
 
 # --- coupling (Simbody force element, synthetic hydro model) ---
 nwt_add_test(test_coupling SOURCES coupling/test_hydro_force.cpp LIBS nwt_coupling)

@@ -4,6 +4,7 @@
 
 #include "nwt/bem/analytic/solitary_wave.h"
 #include "nwt/bem/analytic/standing_wave.h"
+#include "nwt/bem/corner_singularity.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/quadrature.h"
 #include "nwt/bem/spline.h"
@@ -459,7 +460,7 @@ void Tank::fillPressure(TankEvaluation& ev, const Eigen::VectorXd& phis) const {
 }
 
 Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::MatrixXd& phit,
-                                       const Eigen::MatrixXd& phitn) const {
+                                       const Eigen::MatrixXd& phitn, const CornerSingularities& cs) const {
   // Green's second identity for the harmonic phit0 and psi_i over the fluid
   // boundary (n out of the fluid), with dpsi_i/dn = m_i on its body, 0 on every
   // other Neumann boundary and psi_i = 0 on the free surface:
@@ -489,7 +490,8 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
     for (int j = 0; j < m.pieceSize(k); ++j) {
       const int i = m.node(k, j);
       Vn(i) = ev.bodies[P.tag].velocityAt(m.position(i)).dot(m.normal(i));
-      qreg(i) -= Vn(i) * phiss(i);
+      // without V_n Phi_ss (by parts, below) and -omega Phi_s (at the Gauss points)
+      qreg(i) += -Vn(i) * phiss(i) + ev.bodies[P.tag].omega * phis(i);
     }
     for (int c = 0; c < nm; ++c) {
       f = ev.psi.col(c);
@@ -497,20 +499,22 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
       for (int j = 0; j < m.pieceSize(k); ++j) psisT(c, m.node(k, j)) = fs(m.node(k, j));
     }
   }
-  Eigen::VectorXd I = Eigen::VectorXd::Zero(nm), psiv(nm), psisv(nm), dpsinv(nm);
-  const QuadratureRule& q = gaussLegendre(6);
+  Eigen::VectorXd I = Eigen::VectorXd::Zero(nm), psiv(nm), psisv(nm), dpsinv(nm), ds(1 + nm);
+  std::vector<double> xs, ws;
   for (int e = 0; e < m.numElements(); ++e) {
     const auto& E = m.element(e);
     const Piece& P = m.piece(E.piece);
     // Walls and bottom: q0 = 0 and psi_i's flux is zero.
     if (!P.dirichlet && P.kind != PieceKind::Body && P.kind != PieceKind::Wavemaker) continue;
-    const bool byParts = P.kind == PieceKind::Body && !P.curved;
+    const bool byParts = P.kind == PieceKind::Body && !P.curved, corner = byParts && cs.hasCorner(E.piece);
     const double h = E.s1 - E.s0;
-    BoundaryMesh::Point pts[6];
-    m.evalRule(e, q.x, pts);
-    for (int gq = 0; gq < 6; ++gq) {
+    cs.elementRule(e, corner, xs, ws);
+    const int ng = static_cast<int>(xs.size());
+    BoundaryMesh::Point pts[BoundaryMesh::kMaxBatch];
+    m.evalRule(e, xs, pts);
+    for (int gq = 0; gq < ng; ++gq) {
       const auto& Pt = pts[gq];
-      const double J = Pt.dp.norm(), w = q.w[gq] * h * J;
+      const double J = Pt.dp.norm(), w = ws[gq] * h * J;
       if (P.dirichlet) {
         double fv = 0.0;
         dpsinv.setZero();
@@ -533,9 +537,15 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
           psisv += Pt.N[a] * psisT.col(i);
         }
       }
+      if (corner) {
+        cs.derivative(e, Pt, ds.data());
+        ps = ds(0);
+        psisv = ds.tail(nm);
+      }
       I += (w * qv) * psiv;
       if (!byParts) continue;
       const BodyState& b = ev.bodies[P.tag];
+      I -= (w * b.omega * ps) * psiv;  // the -omega Phi_s term of q0
       const Eigen::Vector2d t = Pt.dp / J, n(t.y(), -t.x());
       const double vn = b.velocityAt(Pt.p).dot(n);
       const double dvn = b.omega * Eigen::Vector2d(-t.y(), t.x()).dot(n);  // d(V.n)/ds = w (e_z x t).n
@@ -595,34 +605,54 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   BodyLoads& L = ev.loads;
   L.F0.setZero(nm);
   L.Ma.setZero(nm, nm);
-  const QuadratureRule& q = gaussLegendre(6);
-  Eigen::VectorXd psiv(nm);
+  // Phi and psi_i near the convex hull corners: their tangential derivatives with the
+  // corner singularity r^(lambda - 1) represented (CornerSingularities); column 0 is Phi.
+  Eigen::MatrixXd F(N, 1 + nm), Fn(N, 1 + nm);
+  F.col(0) = ev.phi;
+  Fn.col(0) = ev.phin;
+  F.rightCols(nm) = ev.psi;
+  Fn.rightCols(nm) = phitn.rightCols(nm);
+  const CornerSingularities cs(m, green ? F : Eigen::MatrixXd::Zero(N, 1 + nm), Fn);
+  std::vector<double> xs, ws;
+  Eigen::VectorXd psiv(nm), ds(1 + nm);
   for (int e = 0; e < m.numElements(); ++e) {
     const auto& E = m.element(e);
     const Piece& P = m.piece(E.piece);
     if (P.kind != PieceKind::Body) continue;
     const int k = P.tag;
     const double h = E.s1 - E.s0;
-    BoundaryMesh::Point pts[6];
-    m.evalRule(e, q.x, pts);
-    for (int gq = 0; gq < 6; ++gq) {
+    const bool corner = green && cs.hasCorner(E.piece);  // pressure: the nodal pressure as it is
+    cs.elementRule(e, corner, xs, ws);
+    const int ng = static_cast<int>(xs.size());
+    BoundaryMesh::Point pts[BoundaryMesh::kMaxBatch];
+    m.evalRule(e, xs, pts);
+    for (int gq = 0; gq < ng; ++gq) {
       const auto& Pt = pts[gq];
       const Eigen::Vector2d nJ(Pt.dp.y(), -Pt.dp.x());  // n |dp/ds|
       const Eigen::Vector2d d = Pt.p - ev.bodies[k].p_WB;
       const Eigen::Vector3d mode(nJ.x(), nJ.y(), d.x() * nJ.y() - d.y() * nJ.x());
       double pv = 0.0;
       psiv.setZero(nm);
-      for (int a = 0; a < E.np; ++a) {
-        pv += Pt.N[a] * p0(E.first + a);
-        psiv += Pt.N[a] * ev.psi.row(E.first + a).transpose();
+      for (int a = 0; a < E.np; ++a) psiv += Pt.N[a] * ev.psi.row(E.first + a).transpose();
+      if (corner) {
+        // -rho (phit0 + |u|^2/2 + g y) with u from the corner-aware Phi_s
+        double un = 0.0, pt0 = 0.0;
+        for (int a = 0; a < E.np; ++a) {
+          un += Pt.N[a] * ev.phin(E.first + a);
+          if (!green) pt0 += Pt.N[a] * ev.phit0(E.first + a);
+        }
+        cs.derivative(e, Pt, ds.data());
+        pv = -rho * (pt0 + 0.5 * (ds(0) * ds(0) + un * un) + g * Pt.p.y());
+      } else {
+        for (int a = 0; a < E.np; ++a) pv += Pt.N[a] * p0(E.first + a);
       }
-      const double w = q.w[gq] * h;
+      const double w = ws[gq] * h;
       L.F0.segment<3>(3 * k) += w * pv * mode;
       // p contains -rho psi a: the load is F0 - Ma a with Ma = rho int psi_j m_i
       L.Ma.middleRows<3>(3 * k) += (w * rho) * mode * psiv.transpose();
     }
   }
-  if (green) L.F0 -= rho * calcPhit0Moments(ev, phit, phitn);
+  if (green) L.F0 -= rho * calcPhit0Moments(ev, phit, phitn, cs);
   ev.hasBodyLoads = true;
   return L;
 }

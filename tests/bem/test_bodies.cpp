@@ -186,13 +186,16 @@ TEST(Bodies, BadPlacementsAreInputErrors) {
 
 namespace {
 // A box (beam 0.4 m, draft 0.1 m: two 270-degree bilge corners in the fluid) forced
-// in sway, heave and roll at 1 Hz in a closed 4 m x 1 m tank (quintic ramp of 1 s),
+// in sway, heave and roll at 1 Hz in a closed 4 m x 1 m tank (quintic ramp of 1 s;
+// free-surface spacing 0.025 m),
 // RK4 at dt = 0.01 s for 2.5 s. Returns max_t |E(t) - E(0) - W(t)| / max_t |E(t) - E(0)|
 // with E the fluid's energy (TankMeasurements) and W = -int F . (v, omega) dt the
 // work the box did on the fluid, F its loads (TankMeasurements::bodyLoads): zero for
 // exact loads, whatever the mesh.
 double forcedBoxEnergyError(int nodes, BodyLoadsMethod method, double dt = 0.01) {
-  TankOptions o = stillTank(4.0, 1.0, 0.05);
+  TankOptions o = stillTank(4.0, 1.0, 0.025);
+  o.mesh.wall_spacing = 0.1;
+  o.mesh.bottom_spacing = 0.2;
   o.solver.body_loads = method;
   o.time.dt = dt;
   const Tank tank(o, {box(0.4, 0.1, nodes)});
@@ -229,11 +232,11 @@ double forcedBoxEnergyError(int nodes, BodyLoadsMethod method, double dt = 0.01)
 }  // namespace
 
 // Invariant: the work the forced box does on the fluid equals the fluid's energy
-// gain. With the Green-identity loads the balance closes and improves as the hull
-// nodes are refined; with the integrated pressure of the dPhi/dt solve (whose body
-// condition V_n Phi_ss is not integrable at the 270-degree corners) it is an order
-// of magnitude worse and degrades with refinement (docs/coupling.md, measured
-// figures in docs/validation.md).
+// gain. With the Green-identity loads (corner singularities represented) the balance
+// closes to the free surface's discretisation error at any hull mesh; with the
+// integrated pressure of the dPhi/dt solve (whose body condition V_n Phi_ss is not
+// integrable at the 270-degree corners) it is 20 times worse and degrades with
+// refinement (docs/coupling.md, measured figures in docs/validation.md).
 TEST(Bodies, GreenIdentityLoadsCloseTheEnergyBalanceAtSharpCorners) {
   const double g9 = forcedBoxEnergyError(9, BodyLoadsMethod::GreenIdentity);
   const double g17 = forcedBoxEnergyError(17, BodyLoadsMethod::GreenIdentity);
@@ -243,13 +246,13 @@ TEST(Bodies, GreenIdentityLoadsCloseTheEnergyBalanceAtSharpCorners) {
   RecordProperty("green_17", std::to_string(g17));
   RecordProperty("pressure_9", std::to_string(p9));
   RecordProperty("pressure_17", std::to_string(p17));
-  // Measured (dt = 0.01 s; halving dt moves them by < 5 %): green 2.36e-3 / 2.49e-3,
-  // pressure 1.00e-2 / 1.28e-2 with 9 / 17 nodes per hull segment. The remaining
-  // green error is the |u|^2/2 part of the load (r^-0.68 at the corners, integrable
-  // but slowly convergent), shared by both methods.
-  EXPECT_LT(g9, 3.5e-3);
-  EXPECT_LT(g17, 3.5e-3);
-  EXPECT_LT(g9, 0.35 * p9);
-  EXPECT_LT(g17, 0.35 * p17);
+  // Measured (free-surface spacing 0.025 m, dt = 0.01 s): green 4.44e-4 / 6.26e-4
+  // (6.92e-4 with 33 nodes; 6.27e-4 with 17 nodes at dt / 2), pressure 1.01e-2 /
+  // 1.29e-2 with 9 / 17 nodes per hull segment. What is left of the green error is
+  // the free surface's: 2.2e-3 with a spacing of 0.05 m.
+  EXPECT_LT(g9, 1e-3);
+  EXPECT_LT(g17, 1e-3);
+  EXPECT_LT(g9, 0.1 * p9);
+  EXPECT_LT(g17, 0.1 * p17);
   EXPECT_GT(p17, p9);  // the pressure integral moves away as the corners are resolved
 }

@@ -18,6 +18,8 @@
 
 namespace nwt::bem {
 
+class CornerSingularities;
+
 /// Free-surface nodes ordered from the wavemaker (left) to the far wall (right).
 /// With bodies the surface is cut into segments: segment 0 runs from the wavemaker
 /// to the first body, segment k from body k-1 to body k, the last one to the far
@@ -150,8 +152,9 @@ class Tank {
   /// int phit0 m_i ds over the hulls for every body mode i (3 nb), by Green's
   /// identity with the modes psi_i (SolverOptions::body_loads = GreenIdentity).
   /// `phit`, `phitn`: the solved columns of calcBodyLoads (0: phit0, 1 + i: psi_i).
+  /// `cs`: Phi (column 0) and psi_i (1 + i) near the hull corners.
   Eigen::VectorXd calcPhit0Moments(const TankEvaluation& ev, const Eigen::MatrixXd& phit,
-                                   const Eigen::MatrixXd& phitn) const;
+                                   const Eigen::MatrixXd& phitn, const CornerSingularities& cs) const;
   Eigen::VectorXd calcSurfacePhit(const TankEvaluation& ev, const Eigen::VectorXd& phis) const;
   void fillPressure(TankEvaluation& ev, const Eigen::VectorXd& phis) const;
   TankOptions o_;
