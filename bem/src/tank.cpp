@@ -612,7 +612,9 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   Fn.col(0) = ev.phin;
   F.rightCols(nm) = ev.psi;
   Fn.rightCols(nm) = phitn.rightCols(nm);
-  const CornerSingularities cs(m, green ? F : Eigen::MatrixXd::Zero(N, 1 + nm), Fn);
+  // (pressure: the corners are found, nothing fitted; the nodal pressure is used as it is)
+  const CornerSingularities cs = green ? CornerSingularities(m, F, Fn)
+                                       : CornerSingularities(m, Eigen::MatrixXd(N, 0), Eigen::MatrixXd(N, 0));
   std::vector<double> xs, ws;
   Eigen::VectorXd psiv(nm), ds(1 + nm);
   for (int e = 0; e < m.numElements(); ++e) {
@@ -621,7 +623,7 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
     if (P.kind != PieceKind::Body) continue;
     const int k = P.tag;
     const double h = E.s1 - E.s0;
-    const bool corner = green && cs.hasCorner(E.piece);  // pressure: the nodal pressure as it is
+    const bool corner = green && cs.hasCorner(E.piece);
     cs.elementRule(e, corner, xs, ws);
     const int ng = static_cast<int>(xs.size());
     BoundaryMesh::Point pts[BoundaryMesh::kMaxBatch];
@@ -635,14 +637,11 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
       psiv.setZero(nm);
       for (int a = 0; a < E.np; ++a) psiv += Pt.N[a] * ev.psi.row(E.first + a).transpose();
       if (corner) {
-        // -rho (phit0 + |u|^2/2 + g y) with u from the corner-aware Phi_s
-        double un = 0.0, pt0 = 0.0;
-        for (int a = 0; a < E.np; ++a) {
-          un += Pt.N[a] * ev.phin(E.first + a);
-          if (!green) pt0 += Pt.N[a] * ev.phit0(E.first + a);
-        }
+        // -rho (|u|^2/2 + g y) with u from the corner-aware Phi_s (green: no phit0 here)
+        double un = 0.0;
+        for (int a = 0; a < E.np; ++a) un += Pt.N[a] * ev.phin(E.first + a);
         cs.derivative(e, Pt, ds.data());
-        pv = -rho * (pt0 + 0.5 * (ds(0) * ds(0) + un * un) + g * Pt.p.y());
+        pv = -rho * (0.5 * (ds(0) * ds(0) + un * un) + g * Pt.p.y());
       } else {
         for (int a = 0; a < E.np; ++a) pv += Pt.N[a] * p0(E.first + a);
       }
