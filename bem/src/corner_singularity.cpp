@@ -122,8 +122,9 @@ void CornerSingularities::singularRule(bool atStart, int n, std::vector<double>&
   }
 }
 
-void CornerSingularities::elementRule(int e, bool corners, std::vector<double>& x, std::vector<double>& w) const {
+int CornerSingularities::elementRule(int e, bool corners, std::vector<double>& w, BoundaryMesh::Point* pts) const {
   bool atStart = false;
+  std::vector<double> x;
   if (corners && singularEnd(e, &atStart)) {
     singularRule(atStart, 8, x, w);
   } else {
@@ -131,6 +132,8 @@ void CornerSingularities::elementRule(int e, bool corners, std::vector<double>& 
     x = q.x;
     w = q.w;
   }
+  mesh_->evalRule(e, x, pts);
+  return static_cast<int>(x.size());
 }
 
 }  // namespace nwt::bem

@@ -500,7 +500,7 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
     }
   }
   Eigen::VectorXd I = Eigen::VectorXd::Zero(nm), psiv(nm), psisv(nm), dpsinv(nm), ds(1 + nm);
-  std::vector<double> xs, ws;
+  std::vector<double> ws;
   for (int e = 0; e < m.numElements(); ++e) {
     const auto& E = m.element(e);
     const Piece& P = m.piece(E.piece);
@@ -508,10 +508,8 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
     if (!P.dirichlet && P.kind != PieceKind::Body && P.kind != PieceKind::Wavemaker) continue;
     const bool byParts = P.kind == PieceKind::Body && !P.curved, corner = byParts && cs.hasCorner(E.piece);
     const double h = E.s1 - E.s0;
-    cs.elementRule(e, corner, xs, ws);
-    const int ng = static_cast<int>(xs.size());
     BoundaryMesh::Point pts[BoundaryMesh::kMaxBatch];
-    m.evalRule(e, xs, pts);
+    const int ng = cs.elementRule(e, corner, ws, pts);
     for (int gq = 0; gq < ng; ++gq) {
       const auto& Pt = pts[gq];
       const double J = Pt.dp.norm(), w = ws[gq] * h * J;
@@ -615,7 +613,7 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   // (pressure: the corners are found, nothing fitted; the nodal pressure is used as it is)
   const CornerSingularities cs = green ? CornerSingularities(m, F, Fn)
                                        : CornerSingularities(m, Eigen::MatrixXd(N, 0), Eigen::MatrixXd(N, 0));
-  std::vector<double> xs, ws;
+  std::vector<double> ws;
   Eigen::VectorXd psiv(nm), ds(1 + nm);
   for (int e = 0; e < m.numElements(); ++e) {
     const auto& E = m.element(e);
@@ -624,10 +622,8 @@ const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
     const int k = P.tag;
     const double h = E.s1 - E.s0;
     const bool corner = green && cs.hasCorner(E.piece);
-    cs.elementRule(e, corner, xs, ws);
-    const int ng = static_cast<int>(xs.size());
     BoundaryMesh::Point pts[BoundaryMesh::kMaxBatch];
-    m.evalRule(e, xs, pts);
+    const int ng = cs.elementRule(e, corner, ws, pts);
     for (int gq = 0; gq < ng; ++gq) {
       const auto& Pt = pts[gq];
       const Eigen::Vector2d nJ(Pt.dp.y(), -Pt.dp.x());  // n |dp/ds|

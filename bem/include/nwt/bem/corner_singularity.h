@@ -50,9 +50,10 @@ class CornerSingularities {
   /// r^(lambda - 1) and r^(2 lambda - 2) times polynomials to about 1e-6 with n = 8.
   static void singularRule(bool atStart, int n, std::vector<double>& x, std::vector<double>& w);
 
-  /// The rule of the loads on element e: singularRule(8 points) at a singular end
-  /// (when `corners`), else 6-point Gauss-Legendre; abscissae on [0, 1], weights sum 1.
-  void elementRule(int e, bool corners, std::vector<double>& x, std::vector<double>& w) const;
+  /// The points of the loads' rule on element e (pts: BoundaryMesh::kMaxBatch long),
+  /// and its weights w (on [0, 1], sum 1): singularRule(8 points) at a singular end
+  /// (when `corners`), else 6-point Gauss-Legendre. Returns the number of points.
+  int elementRule(int e, bool corners, std::vector<double>& w, BoundaryMesh::Point* pts) const;
 
  private:
   struct Corner {
