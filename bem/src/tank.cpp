@@ -474,7 +474,9 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
   // point's velocity, fixed by the two Neumann conditions, and the singular part
   // r^(pi/beta - 1) of the two end terms cancels the corner's own contribution to
   // the identity. At a waterline end psi = 0 (the free surface's value at the
-  // double node). The curved pieces (circles) have no corner: q0 as it is.
+  // double node). The curved pieces (circles) have no corner: q0 as it is. On the
+  // faces of a convex corner Phi_s and psi_s come from `cs` (the corner's r^lambda
+  // mode; psi_s Phi_s ~ r^(2 lambda - 2) is then integrated by the tau^3 rule).
   const BoundaryMesh& m = ev.mesh;
   const int N = m.numNodes(), nm = 3 * numBodies();
   const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
