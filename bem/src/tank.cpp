@@ -482,7 +482,8 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
   const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
   Eigen::VectorXd qreg = phitn.col(0);  // Neumann data; on straight hull pieces without V_n Phi_ss
   Eigen::VectorXd Vn = Eigen::VectorXd::Zero(N);
-  // Per node, contiguous: psi_i, dpsi_i/dn (free surface) and psi_i,s (straight hull pieces).
+  // Per node, contiguous: psi_i, dpsi_i/dn (free surface) and psi_i,s (straight hull
+  // pieces without a convex corner).
   const Eigen::MatrixXd psiT = ev.psi.transpose(), psinT = phitn.rightCols(nm).transpose();
   Eigen::MatrixXd psisT = Eigen::MatrixXd::Zero(nm, N);
   Eigen::VectorXd f(N), fs(N);
@@ -495,6 +496,7 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
       // without V_n Phi_ss (by parts, below) and -omega Phi_s (at the Gauss points)
       qreg(i) += -Vn(i) * phiss(i) + ev.bodies[P.tag].omega * phis(i);
     }
+    if (cs.hasCorner(k)) continue;  // psi_s from cs at the Gauss points there
     for (int c = 0; c < nm; ++c) {
       f = ev.psi.col(c);
       m.tangentialDerivatives(k, f, &fs, nullptr);
