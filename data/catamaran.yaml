@@ -36,6 +36,7 @@ bodies:
     # six submerged straight segments, deck 0.2 m above the waterline (docs/catamaran.md)
     vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
     nodes_per_segment: 9
+    node_grading: 1.5                # nodes graded toward the hull vertices (docs/validation.md, check 2)
     mass: 237.3                      # kg
     inertia: 20.0                    # kg m^2 about the centre of mass
     center_of_mass: [-0.006, -0.304] # m: 6 mm outboard of the centre of buoyancy
@@ -44,6 +45,7 @@ bodies:
     shape: polygon
     vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
     nodes_per_segment: 9
+    node_grading: 1.5
     mass: 237.3
     inertia: 20.0
     center_of_mass: [0.006, -0.304]

@@ -39,6 +39,7 @@ bodies:
     vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2],
                [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
     nodes_per_segment: 9
+    node_grading: 1.5                # nodes graded toward the hull vertices (docs/validation.md, check 2)
     mass: 237.3                    # kg/m (seed, per unit width)
     inertia: 20.0                  # kg m^2/m about the centre of mass (seed)
     center_of_mass: [-0.006, -0.304]

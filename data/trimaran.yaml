@@ -37,6 +37,7 @@ bodies:
     shape: polygon
     vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
     nodes_per_segment: 9
+    node_grading: 1.5                # nodes graded toward the hull vertices (docs/validation.md, check 2)
     mass: 237.3
     inertia: 20.0
     center_of_mass: [-0.006, -0.304]
@@ -45,6 +46,7 @@ bodies:
     shape: polygon
     vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
     nodes_per_segment: 9
+    node_grading: 1.5
     mass: 237.3
     inertia: 20.0
     center_of_mass: [0.0, -0.304]     # both beams pull on it: no offset
@@ -53,6 +55,7 @@ bodies:
     shape: polygon
     vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
     nodes_per_segment: 9
+    node_grading: 1.5
     mass: 237.3
     inertia: 20.0
     center_of_mass: [0.006, -0.304]

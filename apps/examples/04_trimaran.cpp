@@ -48,8 +48,9 @@ int main(int argc, char** argv) {
   o.time.integrator = bem::Integrator::ABM4;
   o.time.structure_substeps = 3;  // RK4 sub-steps of the beam (its 40 Hz mode) per ABM4 step
   o.gauges = {{"g2", 2.0}, {"g3", 3.0}};                                    // [m] from the flap
-  const auto section = bem::HullSection::polygon(
+  auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
+  section.node_grading = 1.5;  // nodes graded toward the hull vertices (docs/validation.md, check 2)
   const bem::Tank tank(o, {section, section, section});
 
   // --- the structure: hull 1 free, the beam hangs off its inner side, hull 2 on the beam

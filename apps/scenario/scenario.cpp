@@ -74,6 +74,7 @@ const std::vector<KeyInfo> kKeys = {
     {"bodies.#.center", "m", "circle centre [x, y] in the body frame"},
     {"bodies.#.vertices", "m", "polygon [[x, y], ...] in the body frame, counter-clockwise"},
     {"bodies.#.nodes_per_segment", "-", "BEM nodes on each wetted segment (circle: on the arc)"},
+    {"bodies.#.node_grading", "-", "polygon: exponent q of the node spacing toward the hull vertices, in [1, 3]; 1 = uniform"},
     {"bodies.#.mass", "kg/m", "per unit width of the 2D tank"},
     {"bodies.#.inertia", "kg m^2/m", "about the centre of mass"},
     {"bodies.#.center_of_mass", "m", "[x, y] in the body frame"},
@@ -686,6 +687,10 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
           r.fail(path, item, fmt::format("{}: {}", path, e.what()));
         }
       };
+      const Num grading = r.number(item, path + ".node_grading", 1.0);
+      r.check(grading.v >= 1.0 && grading.v <= bem::HullSection::kMaxNodeGrading, grading,
+              fmt::format("must be in [1, {:g}] (1 = uniform spacing)", bem::HullSection::kMaxNodeGrading));
+      r.check(shape != "circle" || grading.v == 1.0, grading, "a circle's nodes are uniform: polygon hulls only");
       if (shape == "circle") {
         const Num radius = r.number(item, path + ".radius", std::nullopt);
         positive(radius);
@@ -705,6 +710,7 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
           }
         }
         b.section = hull([&] { return bem::HullSection::polygon(pts, int(nodes.v)); });
+        b.section.node_grading = grading.v;
       } else {
         r.wrongType(path + ".shape", Reader::get(item, "shape"), "circle or polygon");
       }

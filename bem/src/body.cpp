@@ -29,6 +29,19 @@ HullSection HullSection::circle(double radius, int nodes, Eigen::Vector2d center
   return h;
 }
 
+double HullSection::nodeFraction(int j, int n, bool gradeStart, bool gradeEnd) const {
+  NWT_ASSERT(n >= 2 && j >= 0 && j < n, "node index on a segment");
+  const double u = j / (n - 1.0), q = node_grading;
+  if (j == 0 || j == n - 1 || q == 1.0) return u;
+  if (gradeStart && gradeEnd) {
+    const double a = std::pow(u, q), b = std::pow(1.0 - u, q);
+    return a / (a + b);
+  }
+  if (gradeStart) return std::pow(u, q);
+  if (gradeEnd) return 1.0 - std::pow(1.0 - u, q);
+  return u;
+}
+
 HullSection HullSection::polygon(std::vector<Eigen::Vector2d> vertices_B, int nodes_per_segment) {
   HullSection h;
   h.shape = Shape::Polygon;

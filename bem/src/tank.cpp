@@ -63,11 +63,17 @@ FreeSurfaceState FreeSurfaceState::unpack(const Eigen::VectorXd& v, const std::v
 
 Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
     : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth) {
-  for (size_t k = 0; k < hulls_.size(); ++k)
+  for (size_t k = 0; k < hulls_.size(); ++k) {
     if (hulls_[k].nodes_per_segment < 4 || hulls_[k].nodes_per_segment > MeshOptions::kMaxNodesPerLine)
       throw InputError(detail::cat("bodies.", k, ".nodes_per_segment"),
                        detail::cat("bodies.", k, ".nodes_per_segment = ", hulls_[k].nodes_per_segment,
                                    ": must be in [4, ", MeshOptions::kMaxNodesPerLine, "]"));
+    const double q = hulls_[k].node_grading;
+    if (!(q >= 1.0 && q <= HullSection::kMaxNodeGrading))
+      throw InputError(detail::cat("bodies.", k, ".node_grading"),
+                       detail::cat("bodies.", k, ".node_grading = ", q, " (dimensionless): must be in [1, ",
+                                   HullSection::kMaxNodeGrading, "]"));
+  }
   requirePositive(o.tank.length, "tank.length", "m");
   requirePositive(o.tank.depth, "tank.depth", "m");
   requirePositive(o.fluid.density, "fluid.density", "kg/m^3");
@@ -258,7 +264,10 @@ void Tank::appendBodyPieces(int k, const BodyState& b, const Eigen::Vector2d& ri
     if (c2.empty() || (c - c2.back()).norm() > 1e-9) c2.push_back(c);
   for (size_t i = 0; i + 1 < c2.size(); ++i) {
     Piece pc{PieceKind::Body, false, false, k, {}};
-    for (int j = 0; j < nn; ++j) pc.p.push_back(c2[i] + (c2[i + 1] - c2[i]) * (j / (nn - 1.0)));
+    // c2[0] and c2.back() are the waterline points, the others hull vertices.
+    const bool gradeStart = i > 0, gradeEnd = i + 2 < c2.size();
+    for (int j = 0; j < nn; ++j)
+      pc.p.push_back(c2[i] + (c2[i + 1] - c2[i]) * H.nodeFraction(j, nn, gradeStart, gradeEnd));
     pc.p.back() = c2[i + 1];
     P.push_back(std::move(pc));
   }

@@ -355,13 +355,17 @@ TEST(Scenario, BodiesRoundTripAndArePlaced) {
     inertia: 0.67
     position: [5.0, 0.0]
     initial: {dy: 0.01}
+    node_grading: 1.5
 )";
   const Scenario s = loadScenarioFromString(text, "t.yaml");
   ASSERT_EQ(s.bodies.size(), 1u);
   EXPECT_EQ(s.bodies[0].mass, 40.0);
+  EXPECT_EQ(s.bodies[0].section.node_grading, 1.5);
+  EXPECT_EQ(s.hullSections()[0].node_grading, 1.5);
   EXPECT_EQ(s.bodies[0].release.y(), 0.01);
   const Scenario again = loadScenarioFromString(nwt::app::resolvedYaml(s), "r.yaml");
   EXPECT_EQ(again.bodies[0].section.vertices_B, s.bodies[0].section.vertices_B);
+  EXPECT_EQ(again.bodies[0].section.node_grading, 1.5);
   EXPECT_EQ(again.resolved["bodies"][0]["mass"].as<double>(), 40.0);
   // out of the water, self-intersecting, unknown key with a hint
   auto message = [&](const std::vector<std::string>& sets) {
@@ -375,6 +379,14 @@ TEST(Scenario, BodiesRoundTripAndArePlaced) {
   EXPECT_NE(message({"bodies.0.position=[5.0, 0.5]"}).find("pierce"), std::string::npos);
   EXPECT_NE(message({"bodies.0.vertices=[[-0.2, -0.1], [0.2, -0.1], [0.2, 0.1], [-0.1, -0.2], [-0.2, 0.1]]"}).find("intersect"), std::string::npos);
   EXPECT_NE(message({"bodies.0.mass=0"}).find("bodies.0.mass = 0 kg/m"), std::string::npos);
+  EXPECT_NE(message({"bodies.0.node_grading=0.5"}).find("bodies.0.node_grading = 0.5: must be in [1, 3]"), std::string::npos);
+  // at the file line; a circle's nodes are uniform
+  expectError(kBase + "bodies: [{shape: polygon, vertices: [[-0.2, -0.1], [0.2, -0.1], [0.2, 0.1], [-0.2, 0.1]], "
+                      "mass: 40, inertia: 0.67, position: [5.0, 0.0], node_grading: 3.5}]\n",
+              "bodies.0.node_grading", {"t.yaml:", "bodies.0.node_grading = 3.5: must be in [1, 3]"});
+  expectError(kBase + "bodies: [{shape: circle, radius: 0.1, mass: 15.7, inertia: 0.08, position: [5.0, 0.0], "
+                      "node_grading: 2}]\n",
+              "bodies.0.node_grading", {"bodies.0.node_grading = 2: a circle's nodes are uniform"});
 }
 
 // Warnings with numbers: a stroke beyond the linear range, a step beyond the

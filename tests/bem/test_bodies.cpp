@@ -256,3 +256,69 @@ TEST(Bodies, GreenIdentityLoadsCloseTheEnergyBalanceAtSharpCorners) {
   EXPECT_LT(g17, 0.1 * p17);
   EXPECT_GT(p17, p9);  // the pressure integral moves away as the corners are resolved
 }
+
+// Hand-computable: the graded node fractions of HullSection::nodeFraction.
+TEST(Bodies, NodeFractionGradesTowardVertices) {
+  HullSection h = box(0.4, 0.1, 5);
+  for (int j = 0; j < 5; ++j) EXPECT_DOUBLE_EQ(h.nodeFraction(j, 5, true, true), j / 4.0);  // q = 1: uniform
+  h.node_grading = 2.0;
+  // between two vertices: u^2 / (u^2 + (1 - u)^2) at u = 1/4, 1/2, 3/4
+  EXPECT_DOUBLE_EQ(h.nodeFraction(0, 5, true, true), 0.0);
+  EXPECT_DOUBLE_EQ(h.nodeFraction(1, 5, true, true), 0.1);
+  EXPECT_DOUBLE_EQ(h.nodeFraction(2, 5, true, true), 0.5);
+  EXPECT_DOUBLE_EQ(h.nodeFraction(3, 5, true, true), 0.9);
+  EXPECT_DOUBLE_EQ(h.nodeFraction(4, 5, true, true), 1.0);
+  // from a vertex to a waterline point: u^2; the other way: 1 - (1 - u)^2
+  EXPECT_DOUBLE_EQ(h.nodeFraction(1, 5, true, false), 0.0625);
+  EXPECT_DOUBLE_EQ(h.nodeFraction(3, 5, false, true), 1.0 - 0.0625);
+  EXPECT_DOUBLE_EQ(h.nodeFraction(2, 5, false, false), 0.5);
+  h.node_grading = 0.5;  // below 1: refused by Tank
+  EXPECT_THROW(Tank(stillTank(4.0, 1.0, 0.05), {h}), nwt::InputError);
+}
+
+namespace {
+// Infinite-frequency added mass [Ma00, Ma11, Ma22] of one hull of the seed's
+// catamaran section (data/catamaran.yaml: 271-degree bilges, a 203-degree keel) at
+// rest in a 4 m x 1 m tank, with `nodes` a segment and node grading q; also checks
+// that the first node after the keel sits at nodeFraction(1) of its segment.
+Eigen::Vector3d seedHullAddedMass(int nodes, double q) {
+  HullSection h = HullSection::polygon(
+      {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}},
+      nodes);
+  h.node_grading = q;
+  const Tank tank(stillTank(4.0, 1.0, 0.05), {h});
+  BodyState b;
+  b.p_WB = {2.0, 0.0};
+  TankEvaluation ev;
+  tank.evaluate(0.0, tank.initialState({b}), {b}, ev);
+  const BodyLoads& L = tank.calcBodyLoads(ev);
+  for (int k = 0; k < ev.mesh.numPieces(); ++k) {
+    const Eigen::Vector2d p0 = ev.mesh.position(ev.mesh.node(k, 0));
+    if (ev.mesh.piece(k).kind != PieceKind::Body || (p0 - Eigen::Vector2d(2.0, -0.492)).norm() > 1e-12) continue;
+    const Eigen::Vector2d p1 = ev.mesh.position(ev.mesh.node(k, 1)),
+                          pe = ev.mesh.position(ev.mesh.node(k, nodes - 1));
+    EXPECT_NEAR((p1 - p0).norm() / (pe - p0).norm(), h.nodeFraction(1, nodes, true, true), 1e-12);
+  }
+  return {L.Ma(0, 0), L.Ma(1, 1), L.Ma(2, 2)};
+}
+}  // namespace
+
+// Convergence: node grading toward the hull vertices (HullSection::node_grading)
+// resolves the corner singularity r^(pi/beta - 1) of the velocity, so the added mass
+// converges with far fewer nodes. Reference: 49 graded nodes a segment. Measured:
+// uniform 9 nodes are 0.27 / 0.71 / 1.63 % off in sway / heave / roll, graded (q = 1.5)
+// 9 nodes 0.02 / 0.06 / 0.11 %; tolerances 0.25 % (graded) and > 1 % (uniform, worst mode).
+TEST(Bodies, GradedHullNodesConvergeTheAddedMass) {
+  const Eigen::Vector3d ref = seedHullAddedMass(49, 1.5), graded = seedHullAddedMass(9, 1.5),
+                        uniform = seedHullAddedMass(9, 1.0);
+  double worstUniform = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    RecordProperty("mode" + std::to_string(i), std::to_string(graded(i) / ref(i) - 1.0) + " " +
+                                                   std::to_string(uniform(i) / ref(i) - 1.0));
+    std::printf("mode %d: Ma %.5f (49 graded), graded 9: %+.3f %%, uniform 9: %+.3f %%\n", i, ref(i),
+                100 * (graded(i) / ref(i) - 1.0), 100 * (uniform(i) / ref(i) - 1.0));
+    EXPECT_NEAR(graded(i) / ref(i), 1.0, 2.5e-3) << "mode " << i;
+    worstUniform = std::max(worstUniform, std::abs(uniform(i) / ref(i) - 1.0));
+  }
+  EXPECT_GT(worstUniform, 1e-2);  // the uniform mesh is measurably worse
+}

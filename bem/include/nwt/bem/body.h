@@ -23,6 +23,18 @@ struct HullSection {
   /// Nodes on each wetted polygon segment (ends included), or on the wetted arc of
   /// a circle. >= 4.
   int nodes_per_segment = 9;
+  /// Polygon hulls: exponent q [-] of the node spacing on each wetted segment, graded
+  /// toward its hull vertices, where Phi ~ r^(pi/beta) is not smooth (beta the fluid
+  /// angle: at a convex vertex the velocity is singular, at a concave one its
+  /// derivative); the waterline ends are not graded. With u = j / (n - 1), node j of n sits at the fraction
+  ///   s = u^q / (u^q + (1 - u)^q)   between two vertices,
+  ///   s = 1 - (1 - u)^q             from a waterline point to a vertex (mirrored the other way).
+  /// 1 = uniform. Tank throws InputError outside [1, kMaxNodeGrading].
+  double node_grading = 1.0;
+  static constexpr double kMaxNodeGrading = 3.0;
+  /// The fraction s in [0, 1] of node j of n along a segment (node_grading above);
+  /// gradeStart / gradeEnd: whether the segment's start / end is a hull vertex.
+  double nodeFraction(int j, int n, bool gradeStart, bool gradeEnd) const;
 
   static HullSection circle(double radius, int nodes, Eigen::Vector2d center_B = {0, 0});
   /// A coordinate along the hull contour [m] of the point p_B (in B) on it: arc length
