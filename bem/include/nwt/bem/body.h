@@ -26,7 +26,8 @@ struct HullSection {
   /// Polygon hulls: exponent q [-] of the node spacing on each wetted segment, graded
   /// toward its hull vertices, where Phi ~ r^(pi/beta) is not smooth (beta the fluid
   /// angle: at a convex vertex the velocity is singular, at a concave one its
-  /// derivative); the waterline ends are not graded. With u = j / (n - 1), node j of n sits at the fraction
+  /// derivative); the waterline ends are not graded. With u = j / (n - 1), node j of n
+  /// sits at the fraction
   ///   s = u^q / (u^q + (1 - u)^q)   between two vertices,
   ///   s = 1 - (1 - u)^q             from a waterline point to a vertex (mirrored the other way).
   /// 1 = uniform. Tank throws InputError outside [1, kMaxNodeGrading].
