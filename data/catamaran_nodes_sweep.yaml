@@ -1,6 +1,7 @@
 # The seed's Fig. 12: the rigid catamaran with 5, 9 and 13 nodes on each of the six
 # wetted segments of both hulls (the time step unchanged), at the Fig. 11 waves
-# (0.6 Hz, 30 mm), with the nodes graded as in catamaran_rigid.yaml (node_grading 1.5).
+# (0.6 Hz, 30 mm), with the nodes graded and the free surface refined at the hulls as in
+# catamaran_rigid.yaml (node_grading 1.5, mesh.body_spacing 0.02 m).
 # The seed finds the sway of the finest and the coarsest within
 # 0.45 % (127 um); nwt_compare.py prints the largest differences.
 #   nwt sweep data/catamaran_nodes_sweep.yaml      # -> runs/catamaran_nodes/

@@ -20,6 +20,8 @@ wavemaker:
   stop: 10.0           # s (the seed stops the flap after 10 s)
 mesh:
   free_surface_spacing: 0.065  # m (24 nodes per wavelength at 1 Hz)
+  body_spacing: 0.02           # m at the hulls' waterlines, like their waterline elements (docs/validation.md, check 2)
+  body_transition: 0.5         # m over which it grows to free_surface_spacing
   wall_spacing: 0.1            # m
   bottom_spacing: 0.3          # m
 time:

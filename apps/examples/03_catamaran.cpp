@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   o.wavemaker.ramp = 2.0;
   o.wavemaker.stop = 10.0;
   o.mesh.free_surface_spacing = 0.065;
+  o.mesh.body_spacing = 0.02;    // [m] at the hulls' waterlines, growing to 0.065 m over
+  o.mesh.body_transition = 0.5;  // [m] (docs/validation.md, check 2)
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.3;
   o.time.dt = 0.01;

@@ -328,7 +328,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     const std::string d = firstDifference(scenarioOf(*initial), sc, [](const std::string& k) {
       if (startsWith(k, "bodies.") && k.find(".initial") != std::string::npos) return false;  // the release offsets
       return startsWith(k, "tank.") || startsWith(k, "fluid.") || startsWith(k, "bodies") ||
-             startsWith(k, "beams") || k == "mesh.free_surface_spacing";
+             startsWith(k, "beams") || k == "mesh.free_surface_spacing" || k == "mesh.body_spacing" ||
+             k == "mesh.body_transition";
     });
     if (!d.empty())
       throw InputError("--initial-state",

@@ -52,6 +52,8 @@ const std::vector<KeyInfo> kKeys = {
     {"beach.strength", "-", "nu_max / omega"},
     {"beach.left_length", "m", "damping zone at x = 0 too (wavemaker type none)"},
     {"mesh.free_surface_spacing", "m", ""},
+    {"mesh.body_spacing", "m", "initial free-surface spacing at the bodies' waterline points; 0 = off"},
+    {"mesh.body_transition", "m", "distance over which body_spacing grows to free_surface_spacing"},
     {"mesh.wall_spacing", "m", ""},
     {"mesh.bottom_spacing", "m", ""},
     {"mesh.smoothing_every", "steps", "0 = off"},
@@ -466,6 +468,8 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["mesh"]["free_surface_spacing"] = scalar(o.mesh.free_surface_spacing);
   r["mesh"]["wall_spacing"] = scalar(o.mesh.wall_spacing);
   r["mesh"]["bottom_spacing"] = scalar(o.mesh.bottom_spacing);
+  r["mesh"]["body_spacing"] = scalar(o.mesh.body_spacing);
+  r["mesh"]["body_transition"] = scalar(o.mesh.body_transition);
   r["mesh"]["smoothing_every"] = o.mesh.smoothing_every;
   r["solver"]["linear"] = nameOf(kLinearSolvers, o.solver.linear);
   r["solver"]["body_loads"] = nameOf(kBodyLoads, o.solver.body_loads);
@@ -587,6 +591,15 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   o.mesh.wall_spacing = spacing("mesh.wall_spacing", 0.05, h, "tank.depth");
   o.mesh.bottom_spacing = spacing("mesh.bottom_spacing", 0.1, L, "tank.length");
   o.mesh.smoothing_every = int(nonNegative(r.integer(mesh, "mesh.smoothing_every", 0)));
+  const Num bodySpacing = r.number(mesh, "mesh.body_spacing", 0.0);
+  const double fs = o.mesh.free_surface_spacing;
+  r.check(bodySpacing.v == 0.0 || (bodySpacing.v >= fs / 100.0 && bodySpacing.v <= fs), bodySpacing,
+          fmt::format("must be 0 (off) or in [mesh.free_surface_spacing / 100, mesh.free_surface_spacing] = [{}, {}] m",
+                      str(fs / 100.0), str(fs)));
+  o.mesh.body_spacing = bodySpacing.v;
+  const Num transition = r.number(mesh, "mesh.body_transition", 0.5);
+  r.check(transition.v > 0.0 && transition.v <= L, transition, fmt::format("must be in (0, tank.length = {} m]", str(L)));
+  o.mesh.body_transition = transition.v;
 
   o.solver.linear = r.choice(solver, "solver.linear", kLinearSolvers, bem::LinearSolver::Auto);
   o.solver.body_loads =
@@ -841,11 +854,12 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
           "range (0.2): expect nonlinear waves, a height below Biesel's, and possibly breaking",
           ka, 2 * hs * w.amplitude, lambda));
     // Courant-type limit of the free surface: the wave crosses one node spacing per step at most.
-    const double courant = c * o.time.dt / o.mesh.free_surface_spacing;
+    const double dxMin = o.mesh.body_spacing > 0.0 && !s.bodies.empty() ? o.mesh.body_spacing : o.mesh.free_surface_spacing;
+    const double courant = c * o.time.dt / dxMin;
     if (courant > 1.0)
       s.warnings.push_back(fmt::format(
           "time.dt = {} s: Courant number c dt / dx = {:.3g} > 1 (c = {:.3g} m/s, dx = {} m); a smaller step is advised",
-          str(o.time.dt), courant, c, str(o.mesh.free_surface_spacing)));
+          str(o.time.dt), courant, c, str(dxMin)));
     if (o.beach.enabled && o.beach.length < lambda)
       s.warnings.push_back(fmt::format(
           "beach.length = {} m is shorter than one wavelength ({:.3g} m): expect reflection from the far wall",

@@ -84,6 +84,15 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
   requirePositive(o.mesh.wall_spacing, "mesh.wall_spacing", "m");
   requirePositive(o.mesh.bottom_spacing, "mesh.bottom_spacing", "m");
   requireNodeCount(o.mesh.free_surface_spacing, "mesh.free_surface_spacing", o.tank.length, "tank.length");
+  if (o.mesh.body_spacing != 0.0 && !(o.mesh.body_spacing >= o.mesh.free_surface_spacing / 100.0 &&
+                                      o.mesh.body_spacing <= o.mesh.free_surface_spacing))
+    throw InputError("mesh.body_spacing",
+                     detail::cat("mesh.body_spacing = ", o.mesh.body_spacing, " m: must be 0 (off) or in [",
+                                 o.mesh.free_surface_spacing / 100.0, ", ", o.mesh.free_surface_spacing,
+                                 "] m (mesh.free_surface_spacing / 100 to mesh.free_surface_spacing)"));
+  if (!(o.mesh.body_transition > 0.0 && o.mesh.body_transition <= o.tank.length))
+    throw InputError("mesh.body_transition", detail::cat("mesh.body_transition = ", o.mesh.body_transition,
+                                                         " m: must be in (0, tank.length = ", o.tank.length, " m]"));
   requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", o.tank.depth, "tank.depth");
   requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");
   const auto& w = o.wavemaker;
@@ -119,6 +128,39 @@ double Tank::beachDamping(double x) const {
   if (x > x0) q = (x - x0) / o_.beach.length;
   else if (x1 > 0.0 && x < x1) q = (x1 - x) / x1;
   return o_.beach.strength * 2.0 * M_PI * o_.wavemaker.frequency * q * q;
+}
+
+std::vector<double> Tank::surfaceNodes(double a, double b, bool bodyAtA, bool bodyAtB) const {
+  const double d0 = o_.mesh.free_surface_spacing, db = o_.mesh.body_spacing, l = o_.mesh.body_transition;
+  const int minNodes = numBodies() > 0 ? 5 : 8;
+  std::vector<double> x;
+  if (db <= 0.0 || !(bodyAtA || bodyAtB)) {
+    const int n = std::max(minNodes, static_cast<int>(std::ceil((b - a) / d0 - 1e-9)) + 1);
+    for (int j = 0; j < n; ++j) x.push_back(a + (b - a) * j / (n - 1.0));
+    return x;
+  }
+  // Spacing h(x) = db + (d0 - db) min(dist / l, 1), dist to the nearest body end. The
+  // nodes sit at equal steps of the node coordinate N(x) = int_a^x dx' / h(x'),
+  // tabulated by the midpoint rule on M intervals.
+  auto h = [&](double xm) {
+    double d = INFINITY;
+    if (bodyAtA) d = std::min(d, xm - a);
+    if (bodyAtB) d = std::min(d, b - xm);
+    return db + (d0 - db) * std::min(d / l, 1.0);
+  };
+  const int M = 4096;
+  const double dx = (b - a) / M;
+  std::vector<double> N(M + 1, 0.0);
+  for (int i = 0; i < M; ++i) N[i + 1] = N[i] + dx / h(a + (i + 0.5) * dx);
+  const int n = std::max(minNodes, static_cast<int>(std::ceil(N[M] - 1e-9)) + 1);
+  x.push_back(a);
+  for (int j = 1, i = 0; j + 1 < n; ++j) {
+    const double target = N[M] * j / (n - 1.0);
+    while (i + 1 < M && N[i + 1] < target) ++i;
+    x.push_back(a + dx * (i + (target - N[i]) / (N[i + 1] - N[i])));
+  }
+  x.push_back(b);
+  return x;
 }
 
 FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const {
@@ -171,11 +213,10 @@ FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const 
   FreeSurfaceState s;
   std::vector<double> xs;
   for (size_t g2 = 0; g2 + 1 < cuts.size(); g2 += 2) {
-    const double a = cuts[g2], b = cuts[g2 + 1];
-    const int n = std::max(numBodies() > 0 ? 5 : 8,
-                           static_cast<int>(std::ceil((b - a) / o_.mesh.free_surface_spacing - 1e-9)) + 1);
-    for (int j = 0; j < n; ++j) xs.push_back(a + (b - a) * j / (n - 1.0));
-    s.segments.push_back(n);
+    // segment from cuts[g2] to cuts[g2 + 1]; its ends at bodies are the inner cuts
+    const std::vector<double> seg = surfaceNodes(cuts[g2], cuts[g2 + 1], g2 > 0, g2 + 2 < cuts.size());
+    xs.insert(xs.end(), seg.begin(), seg.end());
+    s.segments.push_back(static_cast<int>(seg.size()));
   }
   const int n = static_cast<int>(xs.size());
   s.x = Eigen::Map<Eigen::VectorXd>(xs.data(), n);

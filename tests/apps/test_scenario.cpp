@@ -236,6 +236,11 @@ TEST(Scenario, RangeErrors) {
   expectError(with("dt: 0.01", "dt: 1e-9"), "time.dt", {"t.yaml:14:7", "time.dt = 1e-9 s: must be >= time.end / 1e8 = 5e-08 s"});
   expectError(kBase + "solver: {tolerance: 0.1}\n", "solver.tolerance", {"t.yaml:19:21", "solver.tolerance = 0.1: must be in (0, 1e-3]"});
   expectError(kBase + "solver: {linear: lu}\n", "solver.linear", {"t.yaml:19:18", "solver.linear"});
+  expectError(kBase + "mesh: {free_surface_spacing: 0.05, body_spacing: 0.1}\n", "mesh.body_spacing",
+              {"t.yaml:19:50", "mesh.body_spacing = 0.1 m: must be 0 (off) or in [mesh.free_surface_spacing / 100, "
+                               "mesh.free_surface_spacing] = [0.0005, 0.05] m"});
+  expectError(kBase + "mesh: {body_transition: -1}\n", "mesh.body_transition",
+              {"t.yaml:19:25", "mesh.body_transition = -1 m: must be in (0, tank.length = 10 m]"});
 }
 
 TEST(Scenario, IdleWavemakerIgnoresItsMotionKeys) {

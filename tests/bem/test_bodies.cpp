@@ -322,3 +322,49 @@ TEST(Bodies, GradedHullNodesConvergeTheAddedMass) {
   }
   EXPECT_GT(worstUniform, 1e-2);  // the uniform mesh is measurably worse
 }
+
+// Hand-computable: with mesh.body_spacing the initial free-surface nodes next to a
+// body sit body_spacing apart, the spacing grows linearly, h = db + (d0 - db) d / l
+// at distance d from the waterline point, and is d0 beyond body_transition l; the
+// walls' ends are not refined. Invariant: the still tank stays still (zero state
+// derivative) and the buoyancy is Archimedes' on the refined mesh too.
+TEST(Bodies, FreeSurfaceNodesRefineTowardTheBodies) {
+  TankOptions o = stillTank(4.0, 1.0, 0.05);
+  o.mesh.body_spacing = 0.01;
+  o.mesh.body_transition = 0.4;
+  const double B = 0.4, D = 0.1, d0 = 0.05, db = 0.01, l = 0.4;
+  const Tank tank(o, {box(B, D, 9)});
+  BodyState b;
+  b.p_WB = {2.0, 0.0};
+  const FreeSurfaceState s = tank.initialState({b});
+  ASSERT_EQ(s.numSegments(), 2);
+  // segment 0: wall at x = 0 to the box at x = 1.8; segment 1: box at 2.2 to the wall at 4
+  const int n0 = s.segments[0];
+  EXPECT_DOUBLE_EQ(s.x(n0 - 1), 1.8);
+  EXPECT_DOUBLE_EQ(s.x(n0), 2.2);
+  auto spacingAt = [&](double d) { return db + (d0 - db) * std::min(d / l, 1.0); };
+  for (int j = 1; j < s.size(); ++j) {
+    if (j == n0) continue;  // across the box
+    const double h = s.x(j) - s.x(j - 1), xm = 0.5 * (s.x(j) + s.x(j - 1));
+    const double d = j < n0 ? 1.8 - xm : xm - 2.2;
+    // the node count is rounded up, so the spacing is a little below h(d)
+    EXPECT_LE(h, spacingAt(d) * 1.0001) << "x = " << xm;
+    EXPECT_GT(h, spacingAt(d) * 0.97) << "x = " << xm;
+  }
+  EXPECT_NEAR(s.x(n0 - 1) - s.x(n0 - 2), db, 0.03 * db);
+  EXPECT_NEAR(s.x(1) - s.x(0), d0, 0.03 * d0);  // the wall end is not refined
+  // ceil(int dx / h) + 1 nodes on each segment: 1.4 m at d0 plus the transition zone
+  const double transitionNodes = l / (d0 - db) * std::log(d0 / db);
+  EXPECT_EQ(n0, static_cast<int>(std::ceil((1.8 - l) / d0 + transitionNodes - 1e-9)) + 1);
+  TankEvaluation ev;
+  tank.evaluate(0.0, s, {b}, ev);
+  const BodyLoads& L = tank.calcBodyLoads(ev);
+  EXPECT_NEAR(L.F0(1), 1000.0 * 9.81 * B * D, 1e-9 * 1000.0 * 9.81 * B * D);
+  for (int j = 0; j < s.size(); ++j) EXPECT_EQ(ev.dstate(j), 0.0);
+  // bad values are InputErrors
+  o.mesh.body_spacing = 0.06;  // above free_surface_spacing
+  EXPECT_THROW(Tank(o, {box(B, D, 9)}), nwt::InputError);
+  o.mesh.body_spacing = 0.01;
+  o.mesh.body_transition = 0.0;
+  EXPECT_THROW(Tank(o, {box(B, D, 9)}), nwt::InputError);
+}
