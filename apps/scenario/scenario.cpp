@@ -598,7 +598,7 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
                       str(fs / 100.0), str(fs)));
   o.mesh.body_spacing = bodySpacing.v;
   const Num transition = r.number(mesh, "mesh.body_transition", 0.5);
-  r.check(transition.v > 0.0 && transition.v <= L, transition, fmt::format("must be in (0, tank.length = {} m]", str(L)));
+  r.check(transition.v > 0.0 && std::isfinite(transition.v), transition, "must be > 0 and finite");
   o.mesh.body_transition = transition.v;
 
   o.solver.linear = r.choice(solver, "solver.linear", kLinearSolvers, bem::LinearSolver::Auto);

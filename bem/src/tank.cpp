@@ -90,9 +90,9 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
                      detail::cat("mesh.body_spacing = ", o.mesh.body_spacing, " m: must be 0 (off) or in [",
                                  o.mesh.free_surface_spacing / 100.0, ", ", o.mesh.free_surface_spacing,
                                  "] m (mesh.free_surface_spacing / 100 to mesh.free_surface_spacing)"));
-  if (!(o.mesh.body_transition > 0.0 && o.mesh.body_transition <= o.tank.length))
-    throw InputError("mesh.body_transition", detail::cat("mesh.body_transition = ", o.mesh.body_transition,
-                                                         " m: must be in (0, tank.length = ", o.tank.length, " m]"));
+  if (!(o.mesh.body_transition > 0.0 && std::isfinite(o.mesh.body_transition)))
+    throw InputError("mesh.body_transition",
+                     detail::cat("mesh.body_transition = ", o.mesh.body_transition, " m: must be > 0 and finite"));
   requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", o.tank.depth, "tank.depth");
   requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");
   const auto& w = o.wavemaker;

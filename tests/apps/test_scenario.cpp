@@ -240,7 +240,7 @@ TEST(Scenario, RangeErrors) {
               {"t.yaml:19:50", "mesh.body_spacing = 0.1 m: must be 0 (off) or in [mesh.free_surface_spacing / 100, "
                                "mesh.free_surface_spacing] = [0.0005, 0.05] m"});
   expectError(kBase + "mesh: {body_transition: -1}\n", "mesh.body_transition",
-              {"t.yaml:19:25", "mesh.body_transition = -1 m: must be in (0, tank.length = 10 m]"});
+              {"t.yaml:19:25", "mesh.body_transition = -1 m: must be > 0 and finite"});
 }
 
 TEST(Scenario, IdleWavemakerIgnoresItsMotionKeys) {

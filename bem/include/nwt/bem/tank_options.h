@@ -69,7 +69,7 @@ struct MeshOptions {
   /// surface with a hull is resolved like the hull's waterline elements); 0 = off.
   /// Tank throws InputError outside {0} U [free_surface_spacing / 100, free_surface_spacing].
   double body_spacing = 0.0;
-  double body_transition = 0.5;  ///< [m] > 0 (body_spacing)
+  double body_transition = 0.5;  ///< [m] > 0 and finite (body_spacing)
   double wall_spacing = 0.05;          ///< [m] node spacing on walls and wavemaker
   double bottom_spacing = 0.1;         ///< [m] node spacing on the bottom
   /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi every n steps; 0 = off.
