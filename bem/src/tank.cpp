@@ -73,6 +73,9 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
       throw InputError(detail::cat("bodies.", k, ".node_grading"),
                        detail::cat("bodies.", k, ".node_grading = ", q, " (dimensionless): must be in [1, ",
                                    HullSection::kMaxNodeGrading, "]"));
+    if (hulls_[k].shape == HullSection::Shape::Circle && q != 1.0)
+      throw InputError(detail::cat("bodies.", k, ".node_grading"),
+                       detail::cat("bodies.", k, ".node_grading = ", q, ": a circle's nodes are uniform (polygons only)"));
   }
   requirePositive(o.tank.length, "tank.length", "m");
   requirePositive(o.tank.depth, "tank.depth", "m");

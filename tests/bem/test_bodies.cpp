@@ -274,6 +274,9 @@ TEST(Bodies, NodeFractionGradesTowardVertices) {
   EXPECT_DOUBLE_EQ(h.nodeFraction(2, 5, false, false), 0.5);
   h.node_grading = 0.5;  // below 1: refused by Tank
   EXPECT_THROW(Tank(stillTank(4.0, 1.0, 0.05), {h}), nwt::InputError);
+  HullSection c = HullSection::circle(0.1, 9);
+  c.node_grading = 1.5;  // a circle's arc nodes are uniform
+  EXPECT_THROW(Tank(stillTank(4.0, 1.0, 0.05), {c}), nwt::InputError);
 }
 
 namespace {

@@ -30,7 +30,7 @@ struct HullSection {
   /// sits at the fraction
   ///   s = u^q / (u^q + (1 - u)^q)   between two vertices,
   ///   s = 1 - (1 - u)^q             from a waterline point to a vertex (mirrored the other way).
-  /// 1 = uniform. Tank throws InputError outside [1, kMaxNodeGrading].
+  /// 1 = uniform. Tank throws InputError outside [1, kMaxNodeGrading], or for q != 1 on a circle.
   double node_grading = 1.0;
   static constexpr double kMaxNodeGrading = 3.0;
   /// The fraction s in [0, 1] of node j of n along a segment (node_grading above);
