@@ -13,8 +13,13 @@ arrival of the steady train at hull 1 plus two periods, t0 = ramp + x1/cg + 2 T,
 earlier of the return of hull 1's radiated waves from the flap, t0 - 2 T + 2 x1/cg, and
 the return of the train from the far wall to hull 2, ramp + (2 L - x2)/cg.
 
+--trend N adds a polynomial of degree N in t to the fit (0, the default, is the constant a).
+A catamaran whose beam does not balance the hulls at rest starts with a slow symmetric
+roll (the hulls heel apart and back over about 8 s, docs/validation.md); over a window of
+a few periods that drift leaks into the first harmonic, and --trend 3 removes it.
+
 usage: nwt_phase.py RUN_DIR [RUN_DIR...] --frequency F [F...] [--ramp 2] [--depth 1]
-                    [--length 9] [--t0 S --t1 S] [--hulls hull1 hull2]
+                    [--length 9] [--t0 S --t1 S] [--hulls hull1 hull2] [--trend N]
 """
 import argparse
 import csv
@@ -39,11 +44,14 @@ def group_speed(omega, h, g=9.81):
     return 0.5 * c * (1.0 + 2.0 * k * h / math.sinh(2.0 * k * h))
 
 
-def fit(t, y, omega):
-    A = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
+def fit(t, y, omega, trend=0):
+    """Least squares y ~ amp cos(w t + phase) + sum_j a_j s^j, j = 0..trend, with s the
+    time scaled to [-1/2, 1/2] over the window (well conditioned). Returns (amp, phase)."""
+    s = (t - t.mean()) / max(t.max() - t.min(), 1e-300)
+    A = np.column_stack([np.cos(omega * t), np.sin(omega * t)] + [s ** j for j in range(trend + 1)])
     coef, *_ = np.linalg.lstsq(A, y, rcond=None)
-    amp = math.hypot(coef[1], coef[2])
-    phase = math.atan2(-coef[2], coef[1])  # y ~ amp cos(w t + phase)
+    amp = math.hypot(coef[0], coef[1])
+    phase = math.atan2(-coef[1], coef[0])
     return amp, phase
 
 
@@ -57,7 +65,10 @@ def main():
     ap.add_argument("--t0", type=float)
     ap.add_argument("--t1", type=float)
     ap.add_argument("--hulls", nargs=2, default=["hull1", "hull2"])
+    ap.add_argument("--trend", type=int, default=0, help="degree of the polynomial trend fitted with the harmonic")
     a = ap.parse_args()
+    if a.trend < 0:
+        sys.exit(f"nwt_phase: --trend {a.trend}: give a degree >= 0")
     if len(a.frequency) not in (1, len(a.runs)):
         sys.exit("nwt_phase: give one --frequency, or one per run")
     print("| run | f [Hz] | window [s] | phi1 amplitude [deg] | phi7 amplitude [deg] | phase phi7 - phi1 [deg] |")
@@ -81,8 +92,8 @@ def main():
             continue
         r1 = data[sel, head.index(a.hulls[0] + ".roll")]
         r2 = data[sel, head.index(a.hulls[1] + ".roll")]
-        A1, p1 = fit(t[sel], r1, omega)
-        A2, p2 = fit(t[sel], r2, omega)
+        A1, p1 = fit(t[sel], r1, omega, a.trend)
+        A2, p2 = fit(t[sel], r2, omega, a.trend)
         dphi = math.degrees(math.remainder(p2 - p1, 2.0 * math.pi))
         print(f"| {run} | {f:g} | [{t0:.2f}, {t1:.2f}] | {math.degrees(A1):.3f} | {math.degrees(A2):.3f} | {dphi:+.1f} |")
 
