@@ -44,6 +44,15 @@ def group_speed(omega, h, g=9.81):
     return 0.5 * c * (1.0 + 2.0 * k * h / math.sinh(2.0 * k * h))
 
 
+def default_window(f, x1, x2, ramp, depth, length):
+    """The clean window [t0, t1] [s] of the module docstring for flap frequency f [Hz] and
+    hulls at x1, x2 [m]: steady train at hull 1 plus two periods, to the first reflection."""
+    omega, T = 2.0 * math.pi * f, 1.0 / f
+    cg = group_speed(omega, depth)
+    t0 = ramp + x1 / cg + 2.0 * T
+    return t0, min(t0 - 2.0 * T + 2.0 * x1 / cg, ramp + (2.0 * length - x2) / cg)
+
+
 def fit(t, y, omega, trend=0):
     """Least squares y ~ amp cos(w t + phase) + sum_j a_j s^j, j = 0..trend, with s the
     time scaled to [-1/2, 1/2] over the window (well conditioned). Returns (amp, phase)."""
@@ -82,9 +91,9 @@ def main():
         t = data[:, 0]
         x1 = data[0, head.index(a.hulls[0] + ".x")]
         x2 = data[0, head.index(a.hulls[1] + ".x")]
-        cg = group_speed(omega, a.depth)
-        t0 = a.t0 if a.t0 is not None else a.ramp + x1 / cg + 2.0 * T
-        t1 = a.t1 if a.t1 is not None else min(t0 - 2.0 * T + 2.0 * x1 / cg, a.ramp + (2.0 * a.length - x2) / cg)
+        w0, w1 = default_window(f, x1, x2, a.ramp, a.depth, a.length)
+        t0 = a.t0 if a.t0 is not None else w0
+        t1 = a.t1 if a.t1 is not None else w1
         t1 = min(t1, t[-1])
         sel = (t >= t0) & (t <= t1)
         if t1 - t0 < 2.0 * T or sel.sum() < 10:

@@ -17,6 +17,7 @@ absolute phase errors [deg].
 
 usage: nwt_phase_map.py --spacing D [D...] --height H [H...] [--nwt build/apps/nwt]
                         [--scenario data/catamaran.yaml] [--out runs/phase_map] [--jobs 2]
+                        [--set KEY=VALUE ...]
 Cost: about 54 s of simulated time per (d, height), 40 s of CPU on the README's machine.
 """
 import argparse
@@ -34,7 +35,7 @@ import nwt_phase  # noqa: E402
 CASES = {0.6: (10.0, (6.0, 10.0), 0.0), 0.8: (12.6, None, 180.0), 1.0: (15.8, None, 180.0), 1.2: (16.0, None, 0.0)}
 
 
-def run_case(nwt, scenario, out, x1, d, height, f):
+def run_case(nwt, scenario, out, x1, d, height, f, extra=()):
     a = (d - 1.4) / 2.0
     cmd = [nwt, "run", scenario, "--out", out, "-f", "-q",
            "--set", f"wavemaker.frequency={f}", "--set", f"time.end={CASES[f][0]}",
@@ -42,6 +43,8 @@ def run_case(nwt, scenario, out, x1, d, height, f):
            "--set", f"bodies.1.position=[{x1 + d:.6f},0]",
            "--set", f"beams.0.from_point=[{a:.6f},{height:.6f}]",
            "--set", f"beams.0.to_point=[{-a:.6f},{height:.6f}]"]
+    for kv in extra:
+        cmd += ["--set", kv]
     # A run that goes bad (e.g. a breaking wave) still leaves its bodies.csv up to the stop.
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, check=False)
     return out
@@ -56,12 +59,10 @@ def phase(run, f, depth, length, ramp):
     t = data[:, 0]
     omega, T = 2.0 * math.pi * f, 1.0 / f
     x1, x2 = data[0, head.index("hull1.x")], data[0, head.index("hull2.x")]
-    cg = nwt_phase.group_speed(omega, depth)
     if CASES[f][1] is not None:
         t0, t1 = CASES[f][1]
     else:
-        t0 = ramp + x1 / cg + 2.0 * T
-        t1 = min(t0 - 2.0 * T + 2.0 * x1 / cg, ramp + (2.0 * length - x2) / cg)
+        t0, t1 = nwt_phase.default_window(f, x1, x2, ramp, depth, length)
     t1 = min(t1, t[-1])
     sel = (t >= t0) & (t <= t1)
     if t1 - t0 < 2.0 * T:
@@ -83,6 +84,8 @@ def main():
     ap.add_argument("--depth", type=float, default=1.0, help="water depth [m]")
     ap.add_argument("--length", type=float, default=9.0, help="tank length [m]")
     ap.add_argument("--ramp", type=float, default=2.0, help="wavemaker ramp [s]")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="passed on to every nwt run (e.g. another hull section)")
     a = ap.parse_args()
     for d in a.spacing:
         if not 0.6 < d < 3.0:
@@ -93,7 +96,7 @@ def main():
             for f in CASES:
                 jobs.append((d, h, f, os.path.join(a.out, f"d{d:g}_h{h:g}", f"f{f:g}")))
     with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-        list(pool.map(lambda j: run_case(a.nwt, a.scenario, j[3], a.x1, j[0], j[1], j[2]), jobs))
+        list(pool.map(lambda j: run_case(a.nwt, a.scenario, j[3], a.x1, j[0], j[1], j[2], a.set), jobs))
     print("| d [m] | beam height [m] | 0.6 Hz | 0.8 Hz | 1.0 Hz | 1.2 Hz | distance from the seed [deg] |")
     print("|---|---|---|---|---|---|---|")
     for d in a.spacing:
