@@ -34,7 +34,6 @@ import csv
 import math
 import os
 import subprocess
-import sys
 
 import numpy as np
 
@@ -171,9 +170,9 @@ def main():
     ap.add_argument("--out", default="runs/hull_fit")
     a = ap.parse_args()
     if not a.knuckle < 0:
-        sys.exit(f"nwt_hull_fit: --knuckle {a.knuckle} m: give a depth below the waterline (< 0)")
+        ap.error(f"--knuckle {a.knuckle} m: give a depth below the waterline (< 0)")
     if not a.beam > 0:
-        sys.exit(f"nwt_hull_fit: --beam {a.beam} m: give a positive beam")
+        ap.error(f"--beam {a.beam} m: give a positive beam")
     n = [0]
 
     def heave(w):

@@ -77,7 +77,7 @@ def main():
     ap.add_argument("--trend", type=int, default=0, help="degree of the polynomial trend fitted with the harmonic")
     a = ap.parse_args()
     if a.trend < 0:
-        sys.exit(f"nwt_phase: --trend {a.trend}: give a degree >= 0")
+        ap.error(f"--trend {a.trend}: give a degree >= 0")
     if len(a.frequency) not in (1, len(a.runs)):
         sys.exit("nwt_phase: give one --frequency, or one per run")
     print("| run | f [Hz] | window [s] | phi1 amplitude [deg] | phi7 amplitude [deg] | phase phi7 - phi1 [deg] |")

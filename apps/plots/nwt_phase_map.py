@@ -89,7 +89,7 @@ def main():
     a = ap.parse_args()
     for d in a.spacing:
         if not 0.6 < d < 3.0:
-            sys.exit(f"nwt_phase_map: --spacing {d} m: give 0.6 m < d < 3 m (hulls 0.6 m wide, beam 1.4 m)")
+            ap.error(f"--spacing {d} m: give 0.6 m < d < 3 m (hulls 0.6 m wide, beam 1.4 m)")
     jobs = []
     for d in a.spacing:
         for h in a.height:
