@@ -18,9 +18,12 @@ absolute phase errors [deg].
 usage: nwt_phase_map.py --spacing D [D...] --height H [H...] [--nwt build/apps/nwt]
                         [--scenario data/catamaran.yaml] [--out runs/phase_map] [--jobs 2]
                         [--set KEY=VALUE ...]
-Cost: about 54 s of simulated time per (d, height), 40 s of CPU on the README's machine.
+Cost: 54 s of simulated time per (d, height): 44 s of CPU, 27 s of wall time with --jobs 2
+on the README's 2-core machine.
 """
 import argparse
+import csv
+import math
 import os
 import subprocess
 import sys
@@ -45,14 +48,14 @@ def run_case(nwt, scenario, out, x1, d, height, f, extra=()):
            "--set", f"beams.0.to_point=[{-a:.6f},{height:.6f}]"]
     for kv in extra:
         cmd += ["--set", kv]
-    # A run that goes bad (e.g. a breaking wave) still leaves its bodies.csv up to the stop.
+    # A run that goes bad (e.g. crossing free-surface nodes) still leaves its bodies.csv up to the stop.
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, check=False)
     return out
 
 
 def phase(run, f, depth, length, ramp):
-    import csv
-    import math
+    """(phi1 amplitude [deg], phi7 amplitude [deg], phi7 - phi1 [deg]) of one run, or None
+    if its window is under two periods."""
     with open(f"{run}/bodies.csv") as fh:
         rows = list(csv.reader(fh))
     head, data = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
