@@ -30,12 +30,15 @@ usage: nwt_hull_fit.py --knuckle YK --beam B [--w0 0.2] [--heave 0.5471] [--roll
                        [--spacing 1.85] [--nwt build/apps/nwt] [--data data] [--out runs/hull_fit]
 """
 import argparse
-import csv
 import math
 import os
 import subprocess
+import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import nwt_phase  # noqa: E402
 
 RHO, MASS, OUTBOARD, BEAM_MASS, DEADRISE, DECK = 1000.0, 237.3, 0.006, 6.3, 0.06, 0.2
 
@@ -107,10 +110,8 @@ def crossing_frequency(t, x, n=8):
 
 
 def column(run, name):
-    with open(os.path.join(run, "bodies.csv")) as fh:
-        rows = list(csv.reader(fh))
-    d = np.array([[float(v) for v in r] for r in rows[1:]])
-    return d[:, 0], d[:, rows[0].index(name)]
+    head, d = nwt_phase.read_csv(os.path.join(run, "bodies.csv"))
+    return d[:, 0], d[:, head.index(name)]
 
 
 def nwt(a, scenario, out, sets):

@@ -64,6 +64,33 @@ def fit(t, y, omega, trend=0):
     return amp, phase
 
 
+def read_csv(path):
+    """(header, rows as a float array) of an nwt CSV file (bodies.csv, joints.csv)."""
+    with open(path) as fh:
+        rows = list(csv.reader(fh))
+    return rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
+
+
+def calc_phase(run, f, hulls=("hull1", "hull2"), t0=None, t1=None, ramp=2.0, depth=1.0, length=9.0, trend=0):
+    """Roll of two hulls of RUN/bodies.csv at flap frequency f [Hz] over [t0, t1] [s]
+    (default_window where None; t1 cut at the run's end). Returns (t0, t1, A1, A2, dphi):
+    the amplitudes [deg] and phi2 - phi1 [deg] in (-180, 180], or A1 = A2 = dphi = None
+    where the window is shorter than two periods."""
+    omega, T = 2.0 * math.pi * f, 1.0 / f
+    head, data = read_csv(f"{run}/bodies.csv")
+    t = data[:, 0]
+    w0, w1 = default_window(f, data[0, head.index(hulls[0] + ".x")], data[0, head.index(hulls[1] + ".x")],
+                            ramp, depth, length)
+    t0 = w0 if t0 is None else t0
+    t1 = min(w1 if t1 is None else t1, t[-1])
+    sel = (t >= t0) & (t <= t1)
+    if t1 - t0 < 2.0 * T or sel.sum() < 10:
+        return t0, t1, None, None, None
+    A1, p1 = fit(t[sel], data[sel, head.index(hulls[0] + ".roll")], omega, trend)
+    A2, p2 = fit(t[sel], data[sel, head.index(hulls[1] + ".roll")], omega, trend)
+    return t0, t1, math.degrees(A1), math.degrees(A2), math.degrees(math.remainder(p2 - p1, 2.0 * math.pi))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
@@ -84,28 +111,11 @@ def main():
     print("|---|---|---|---|---|---|")
     for i, run in enumerate(a.runs):
         f = a.frequency[i if len(a.frequency) > 1 else 0]
-        omega, T = 2.0 * math.pi * f, 1.0 / f
-        with open(f"{run}/bodies.csv") as fh:
-            rows = list(csv.reader(fh))
-        head, data = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
-        t = data[:, 0]
-        x1 = data[0, head.index(a.hulls[0] + ".x")]
-        x2 = data[0, head.index(a.hulls[1] + ".x")]
-        w0, w1 = default_window(f, x1, x2, a.ramp, a.depth, a.length)
-        t0 = a.t0 if a.t0 is not None else w0
-        t1 = a.t1 if a.t1 is not None else w1
-        t1 = min(t1, t[-1])
-        sel = (t >= t0) & (t <= t1)
-        if t1 - t0 < 2.0 * T or sel.sum() < 10:
+        t0, t1, A1, A2, dphi = calc_phase(run, f, a.hulls, a.t0, a.t1, a.ramp, a.depth, a.length, a.trend)
+        if dphi is None:
             print(f"| {run} | {f:g} | [{t0:.2f}, {t1:.2f}] | window shorter than 2 periods | | |")
             continue
-        r1 = data[sel, head.index(a.hulls[0] + ".roll")]
-        r2 = data[sel, head.index(a.hulls[1] + ".roll")]
-        A1, p1 = fit(t[sel], r1, omega, a.trend)
-        A2, p2 = fit(t[sel], r2, omega, a.trend)
-        dphi = math.degrees(math.remainder(p2 - p1, 2.0 * math.pi))
-        print(f"| {run} | {f:g} | [{t0:.2f}, {t1:.2f}] | {math.degrees(A1):.3f} | {math.degrees(A2):.3f} | {dphi:+.1f} |")
-
+        print(f"| {run} | {f:g} | [{t0:.2f}, {t1:.2f}] | {A1:.3f} | {A2:.3f} | {dphi:+.1f} |")
 
 if __name__ == "__main__":
     main()

@@ -22,14 +22,11 @@ Cost: 54 s of simulated time per (d, height): 44 s of CPU, 27 s of wall time wit
 on the README's 2-core machine.
 """
 import argparse
-import csv
-import math
 import os
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import nwt_phase  # noqa: E402
@@ -54,25 +51,11 @@ def run_case(nwt, scenario, out, x1, d, height, f, extra=()):
 
 
 def phase(run, f, depth, length, ramp):
-    """(phi1 amplitude [deg], phi7 amplitude [deg], phi7 - phi1 [deg]) of one run, or None
-    if its window is under two periods."""
-    with open(f"{run}/bodies.csv") as fh:
-        rows = list(csv.reader(fh))
-    head, data = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
-    t = data[:, 0]
-    omega, T = 2.0 * math.pi * f, 1.0 / f
-    x1, x2 = data[0, head.index("hull1.x")], data[0, head.index("hull2.x")]
-    if CASES[f][1] is not None:
-        t0, t1 = CASES[f][1]
-    else:
-        t0, t1 = nwt_phase.default_window(f, x1, x2, ramp, depth, length)
-    t1 = min(t1, t[-1])
-    sel = (t >= t0) & (t <= t1)
-    if t1 - t0 < 2.0 * T:
-        return None
-    A1, p1 = nwt_phase.fit(t[sel], data[sel, head.index("hull1.roll")], omega, 3)
-    A2, p2 = nwt_phase.fit(t[sel], data[sel, head.index("hull2.roll")], omega, 3)
-    return math.degrees(A1), math.degrees(A2), math.degrees(math.remainder(p2 - p1, 2.0 * math.pi))
+    """(phi1 amplitude [deg], phi7 amplitude [deg], phi7 - phi1 [deg]) of one run with the
+    cubic trend, or None if its window is under two periods."""
+    t0, t1 = CASES[f][1] if CASES[f][1] is not None else (None, None)
+    _, _, A1, A2, dphi = nwt_phase.calc_phase(run, f, t0=t0, t1=t1, ramp=ramp, depth=depth, length=length, trend=3)
+    return None if dphi is None else (A1, A2, dphi)
 
 
 def main():
