@@ -35,6 +35,11 @@ import nwt_phase  # noqa: E402
 CASES = {0.6: (10.0, (6.0, 10.0), 0.0), 0.8: (12.6, None, 180.0), 1.0: (15.8, None, 180.0), 1.2: (16.0, None, 0.0)}
 
 
+def case_dir(out, d, height, f):
+    """The output folder of one run of the map."""
+    return os.path.join(out, f"d{d:g}_h{height:g}", f"f{f:g}")
+
+
 def run_case(nwt, scenario, out, x1, d, height, f, extra=()):
     a = (d - 1.4) / 2.0
     cmd = [nwt, "run", scenario, "--out", out, "-f", "-q",
@@ -47,7 +52,6 @@ def run_case(nwt, scenario, out, x1, d, height, f, extra=()):
         cmd += ["--set", kv]
     # A run that goes bad (e.g. crossing free-surface nodes) still leaves its bodies.csv up to the stop.
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, check=False)
-    return out
 
 
 def phase(run, f, depth, length, ramp):
@@ -80,7 +84,7 @@ def main():
     for d in a.spacing:
         for h in a.height:
             for f in CASES:
-                jobs.append((d, h, f, os.path.join(a.out, f"d{d:g}_h{h:g}", f"f{f:g}")))
+                jobs.append((d, h, f, case_dir(a.out, d, h, f)))
     with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         list(pool.map(lambda j: run_case(a.nwt, a.scenario, j[3], a.x1, j[0], j[1], j[2], a.set), jobs))
     print("| d [m] | beam height [m] | 0.6 Hz | 0.8 Hz | 1.0 Hz | 1.2 Hz | distance from the seed [deg] |")
@@ -90,7 +94,7 @@ def main():
             cells, dist = [], 0.0
             for f in CASES:
                 try:
-                    r = phase(os.path.join(a.out, f"d{d:g}_h{h:g}", f"f{f:g}"), f, a.depth, a.length, a.ramp)
+                    r = phase(case_dir(a.out, d, h, f), f, a.depth, a.length, a.ramp)
                 except (OSError, ValueError, IndexError):
                     r = None
                 if r is None:
