@@ -2,9 +2,13 @@
 
 #include <fmt/format.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +16,7 @@
 
 #include "nwt/bem/bem_solver.h"
 #include "nwt/bem/profile.h"
+#include "nwt/plots.h"
 #include "nwt/run.h"
 
 namespace fs = std::filesystem;
@@ -33,6 +38,24 @@ double denseLuSeconds(int n, int reps) {
   return best;
 }
 
+/// Seconds since this process started (/proc/self/stat field 22 against
+/// /proc/uptime; 10 ms resolution); NaN where /proc is not readable.
+double processSeconds() {
+  std::ifstream stat("/proc/self/stat"), up("/proc/uptime");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  double uptime = NAN;
+  up >> uptime;
+  const std::size_t close = text.rfind(')');  // the command name may hold spaces
+  if (close == std::string::npos || !std::isfinite(uptime)) return NAN;
+  std::istringstream rest(text.substr(close + 2));
+  std::string field;
+  for (int k = 3; k < 22 && rest >> field; ++k) {
+  }
+  unsigned long long start = 0;
+  if (!(rest >> start)) return NAN;
+  return uptime - double(start) / double(sysconf(_SC_CLK_TCK));
+}
+
 }  // namespace
 
 int runBench(Scenario sc, int threads) {
@@ -46,6 +69,13 @@ int runBench(Scenario sc, int threads) {
   ro.quiet = true;
   bem::profile() = {};
   const int code = runScenario(sc, ro);
+  // What the user waits for: the process from its start to the end of runScenario
+  // (nwt run exits there; its plots are drawn in the background). The plots, drawn
+  // here and waited for, are timed apart.
+  const double process = processSeconds();
+  const auto p0 = std::chrono::steady_clock::now();
+  const PlotLaunch plots = drawPlots(dir.string(), true);
+  const double plotSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
   nlohmann::json j;
   std::ifstream(dir / "summary.json") >> j;
   fs::remove_all(tmpl);
@@ -71,7 +101,14 @@ int runBench(Scenario sc, int threads) {
   fmt::print("\n| per step | ms | / LU |\n|---|---|---|\n");
   for (const char* k : {"assembly", "factorisation", "solves", "structure_substeps", "output", "other"})
     fmt::print("| {} | {:.3f} | {:.2f} |\n", k, ms(k), ms(k) / (1e3 * lu));
-  fmt::print("| total | {:.3f} | {:.2f} |\n", total, total / (1e3 * lu));
+  fmt::print("| total (the time loop) | {:.3f} | {:.2f} |\n", total, total / (1e3 * lu));
+  const double whole = 1e3 * process / steps, plot = 1e3 * plotSeconds / steps;
+  fmt::print("| whole process, start to exit (nwt run) | {:.3f} | {:.2f} |\n", whole, whole / (1e3 * lu));
+  if (plots.ok)
+    fmt::print("| plots (a background process after the run; {:.2f} s) | {:.3f} | {:.2f} |\n", plotSeconds, plot,
+               plot / (1e3 * lu));
+  else
+    fmt::print("| plots | not drawn (python3 with matplotlib needed) | |\n");
   return code;
 }
 

@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_options.out_dir, "output folder (default: runs/<scenario name>)");
   run->add_flag("--quiet,-q", run_options.quiet, "no progress output and no warnings");
   run->add_flag("--force,-f", run_options.force, "overwrite an existing output folder");
+  run->add_flag("--wait-plots", run_options.wait_plots,
+                "draw the plots before exiting (default: in the background, after the run's outputs are complete)");
   int threads = 1;
   run->add_option("--threads", threads, "threads of the BEM assembly (OpenMP; default 1)")->check(CLI::PositiveNumber);
   CLI::App* check = app.add_subcommand("check", "validate a scenario and print it resolved (YAML)");

@@ -27,6 +27,7 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
+#include "nwt/plots.h"
 #include "nwt/structure.h"
 #include "output/atomic_file.h"
 #include "output/checkpoint_file.h"
@@ -491,20 +492,11 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   if (initial) extra["initial_state"] = initialPath.string();
   const nlohmann::json j = rec.finish(status, code, sim.steps(), sim.evaluations(), view.time(), extra);
 
+  // The plots last: in a background process unless asked to wait (docs/benchmarks.md).
   const bool plotted = sc.output.plots && status == "completed";
-  if (plotted) {
-    // Installed: <prefix>/share/multihull-nwt/nwt_plot.py beside <prefix>/bin/nwt; else the source tree.
-    std::string script = (fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "share" /
-                          "multihull-nwt" / "nwt_plot.py").string();
-    if (!fs::exists(script)) script = std::string(NWT_SOURCE_DIR) + "/apps/plots/nwt_plot.py";
-    if (fs::exists(script)) {
-      // Debian's matplotlib lives with /usr/bin/python3; prefer it over a python3 earlier on PATH.
-      const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-      const std::string cmd = fmt::format("{} '{}' '{}' > /dev/null 2>&1", py, script, out.string());
-      if (std::system(cmd.c_str()) != 0 && !ro.quiet)
-        fmt::print(stderr, "nwt: warning: plots not written (python3 with matplotlib needed)\n");
-    }
-  }
+  const PlotLaunch plots = plotted ? drawPlots(out.string(), ro.wait_plots) : PlotLaunch{};
+  if (plotted && !plots.ok && !ro.quiet)
+    fmt::print(stderr, "nwt: warning: plots not written (python3 with matplotlib needed)\n");
   if (code) fmt::print(stderr, "nwt: {}\n", failure);  // errors (and interruptions) print even with --quiet
   if (status == "interrupted")
     fmt::print(stderr, "nwt: checkpoint {}; continue with: nwt run --restart {}\n", lastCheckpoint,
@@ -542,7 +534,10 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     for (const auto& f : rec.files()) r += fmt::format("    {}\n", (out / f).string());
     r += fmt::format("    {}\n", (out / "summary.json").string());
     r += fmt::format("    {}/ (ParaView snapshots, listed in tank.pvd)\n", (out / "snapshots").string());
-    if (plotted && fs::exists(out / "plots")) r += fmt::format("    {}/\n", (out / "plots").string());
+    if (plots.ok && ro.wait_plots) r += fmt::format("    {}/\n", (out / "plots").string());
+    if (plots.ok && !ro.wait_plots)
+      r += fmt::format("    {}/ (being drawn in the background by pid {}, a few seconds; log {})\n",
+                       (out / "plots").string(), plots.pid, plots.log);
     if (!lastCheckpoint.empty())
       r += fmt::format("    {} (restart: nwt run --restart {})\n", lastCheckpoint, (ckptDir / "LATEST").string());
     fmt::print(stderr, "{}", r);

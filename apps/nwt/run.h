@@ -17,6 +17,9 @@ struct RunOptions {
   bool checkpoint_every_set = false;  ///< given on the command line (a restart keeps the checkpoint's value otherwise)
   std::string restart;          ///< a checkpoint to continue (file, checkpoint/LATEST, its folder or the run folder)
   std::string initial_state;    ///< a checkpoint whose fluid and bodies start this run (at t = 0)
+  /// Draw the plots (output.plots) before returning; false: in a detached background
+  /// process that starts as the run ends (the report says where they will appear).
+  bool wait_plots = false;
 };
 
 /// The scenario saved in a checkpoint (`path` as for RunOptions::restart), with

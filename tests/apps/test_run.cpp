@@ -2,6 +2,7 @@
 // complete rows left behind), and an existing output folder (exit 2, untouched).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -262,4 +263,32 @@ TEST(Run, ExampleAppsMatchTheScenarioRuns) {
     EXPECT_NE(vtp.find("Name=\"body\""), std::string::npos);
     EXPECT_NE(slurp(app / "tank.pvd").find("snapshots/tank_000001.vtp"), std::string::npos);
   }
+}
+
+// Plots (output.plots) come last and off the critical path: by default nwt returns as
+// soon as the CSVs and summary.json are complete, and nwt_plot.py draws plots/ in a
+// detached process (its pid and log in the report); --wait-plots draws them first.
+TEST(Run, PlotsAreDrawnInTheBackgroundOrAwaited) {
+  fs::create_directories(kWork);
+  const std::string opts = " --set time.end=0.1 --set output.snapshot_every=0";
+  const fs::path waited = kWork / "plots_waited", background = kWork / "plots_background";
+  fs::remove_all(waited);
+  fs::remove_all(background);
+  ASSERT_EQ(nwt("run " + kFlap + " --out " + waited.string() + opts + " --quiet --wait-plots"), 0)
+      << slurp(nwt_test::errPath(kWork));
+  EXPECT_TRUE(fs::exists(waited / "plots" / "gauges.png"));
+  ASSERT_EQ(nwt("run " + kFlap + " --out " + background.string() + opts), 0) << slurp(nwt_test::errPath(kWork));
+  const std::string report = slurp(nwt_test::errPath(kWork));
+  EXPECT_NE(report.find("being drawn in the background by pid"), std::string::npos) << report;
+  EXPECT_NE(report.find((background / "plots" / "plot.log").string()), std::string::npos) << report;
+  EXPECT_TRUE(fs::exists(background / "summary.json"));  // complete before nwt returned
+  // The drawing process finishes on its own (a few seconds; generous on a loaded CI machine).
+  bool drawn = false;
+  for (int i = 0; i < 600 && !drawn; ++i) {
+    const std::string log = fs::exists(background / "plots" / "plot.log") ? slurp(background / "plots" / "plot.log") : "";
+    drawn = log.find("gauges.png") != std::string::npos;
+    if (!drawn) ::usleep(100000);
+  }
+  ASSERT_TRUE(drawn) << slurp(background / "plots" / "plot.log");
+  EXPECT_EQ(slurp(background / "plots" / "gauges.png").substr(0, 4), std::string("\x89PNG", 4));
 }

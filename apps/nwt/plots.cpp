@@ -1,0 +1,87 @@
+#include "nwt/plots.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace nwt::app {
+
+std::string findPlotScript(const std::string& name) {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "multihull-nwt" / name;
+    if (fs::exists(installed)) return installed.string();
+  }
+  const fs::path source = fs::path(NWT_SOURCE_DIR) / "apps" / "plots" / name;
+  return fs::exists(source) ? source.string() : "";
+}
+
+std::string plotPython() { return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
+
+PlotLaunch drawPlots(const std::string& run_dir, bool wait) {
+  PlotLaunch r;
+  const std::string script = findPlotScript("nwt_plot.py");
+  if (script.empty()) return r;
+  const std::string py = plotPython();
+  if (wait) {
+    const std::string cmd = fmt::format("'{}' '{}' '{}' > /dev/null 2>&1", py, script, run_dir);
+    r.started = true;
+    r.ok = std::system(cmd.c_str()) == 0;
+    return r;
+  }
+  std::error_code ec;
+  fs::create_directories(fs::path(run_dir) / "plots", ec);
+  r.log = (fs::path(run_dir) / "plots" / "plot.log").string();
+  std::vector<std::string> args{py, script, run_dir};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int fds[2];
+  if (::pipe(fds) != 0) return r;
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    return r;
+  }
+  if (pid == 0) {
+    // The child: its own session, no terminal; a second fork so that nwt's parent (a
+    // shell, a sweep) never has to reap the drawing process. The grandchild's pid goes
+    // back through the pipe.
+    ::close(fds[0]);
+    ::setsid();
+    const pid_t grandchild = ::fork();
+    if (grandchild != 0) {
+      const long g = grandchild;
+      const bool sent = ::write(fds[1], &g, sizeof g) == static_cast<ssize_t>(sizeof g);
+      ::_exit(grandchild > 0 && sent ? 0 : 1);
+    }
+    ::close(fds[1]);
+    const int in = ::open("/dev/null", O_RDONLY);
+    const int out = ::open(r.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in >= 0) ::dup2(in, STDIN_FILENO);
+    if (out >= 0) ::dup2(out, STDOUT_FILENO), ::dup2(out, STDERR_FILENO);
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  long g = 0;
+  const bool got = ::read(fds[0], &g, sizeof g) == static_cast<ssize_t>(sizeof g);
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  r.started = r.ok = got && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  r.pid = g;
+  return r;
+}
+
+}  // namespace nwt::app
