@@ -42,6 +42,12 @@ add_dependencies(test_restart nwt)
 nwt_add_test(test_sweep SOURCES apps/test_sweep.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sweep PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_sweep nwt)
+nwt_add_test(test_analyze SOURCES apps/test_analyze.cpp)
+target_compile_definitions(test_analyze PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_analyze nwt)
+# nwt_analyze.py on synthetic run folders (Debian's python3-pytest, -numpy, -scipy, -matplotlib, -yaml).
+add_test(NAME nwt_analyze_py COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_analyze.py)
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
 nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
 

@@ -6,12 +6,15 @@
 //   nwt modes SCENARIO.yaml [--set KEY=VALUE]...   dry natural frequencies [Hz]
 //   nwt bench [SCENARIO.yaml] [--set KEY=VALUE]... [--threads N]   timed run, cost split (docs/benchmarks.md)
 //   nwt sweep SWEEP.yaml [--jobs N] [--out DIR] [--case-index K] [--list] [--force] [--quiet]
+//   nwt analyze RUN [--from T] [--reference NAME] [--segment S]   spectra, RAOs, extremes (docs/waves.md)
 // Exit codes: 0 ok, 1 internal error, 2 bad input (nothing written), 3 the run went bad,
-// 130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written).
+// 130 / 143 interrupted by SIGINT / SIGTERM (a checkpoint was written). nwt analyze: the exit
+// code of nwt_analyze.py (2: bad arguments, or a folder that is not a run).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "nwt/analyze.h"
 #include "nwt/bem/bem_solver.h"
 #include "nwt/bench.h"
 #include "nwt/bem/error.h"
@@ -66,6 +69,8 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", benchThreads, "threads of the BEM assembly (default 1)")->check(CLI::PositiveNumber);
   nwt::app::SweepOptions sweep_options;
   CLI::App* sweep = nwt::app::addSweepCommand(app, sweep_options);
+  nwt::app::AnalyzeOptions analyze_options;
+  CLI::App* analyze = nwt::app::addAnalyzeCommand(app, analyze_options);
 
   try {
     app.parse(argc, argv);
@@ -75,6 +80,7 @@ int main(int argc, char** argv) {
 
   try {
     if (sweep->parsed()) return nwt::app::runSweep(sweep_options);
+    if (analyze->parsed()) return nwt::app::runAnalyze(analyze_options);
     if (bench->parsed()) return nwt::app::runBench(nwt::app::loadScenario(benchFile, sets), benchThreads);
     run_options.checkpoint_every_set = run->count("--checkpoint-every") > 0;
     if (run->parsed() && file.empty() && run_options.restart.empty())

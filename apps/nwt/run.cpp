@@ -27,6 +27,7 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
+#include "nwt/python_script.h"
 #include "nwt/structure.h"
 #include "output/atomic_file.h"
 #include "output/checkpoint_file.h"
@@ -493,14 +494,9 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
 
   const bool plotted = sc.output.plots && status == "completed";
   if (plotted) {
-    // Installed: <prefix>/share/multihull-nwt/nwt_plot.py beside <prefix>/bin/nwt; else the source tree.
-    std::string script = (fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "share" /
-                          "multihull-nwt" / "nwt_plot.py").string();
-    if (!fs::exists(script)) script = std::string(NWT_SOURCE_DIR) + "/apps/plots/nwt_plot.py";
-    if (fs::exists(script)) {
-      // Debian's matplotlib lives with /usr/bin/python3; prefer it over a python3 earlier on PATH.
-      const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-      const std::string cmd = fmt::format("{} '{}' '{}' > /dev/null 2>&1", py, script, out.string());
+    const std::string script = plotScript("nwt_plot.py");
+    if (!script.empty()) {
+      const std::string cmd = fmt::format("{} '{}' '{}' > /dev/null 2>&1", pythonExe(), script, out.string());
       if (std::system(cmd.c_str()) != 0 && !ro.quiet)
         fmt::print(stderr, "nwt: warning: plots not written (python3 with matplotlib needed)\n");
     }

@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "nwt/bem/error.h"
+#include "nwt/python_script.h"
 #include "output/atomic_file.h"
 #include "nwt/scenario/scenario.h"
 
@@ -410,22 +411,12 @@ int coresAvailable() {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-/// The installed script <prefix>/share/multihull-nwt/NAME beside <prefix>/bin/nwt, else
-/// the source tree's apps/plots/NAME; "" if neither exists.
-std::string plotScript(const std::string& name) {
-  const fs::path exe = fs::read_symlink("/proc/self/exe");
-  for (const fs::path& p : {exe.parent_path().parent_path() / "share" / "multihull-nwt" / name,
-                            fs::path(NWT_SOURCE_DIR) / "apps" / "plots" / name})
-    if (fs::exists(p)) return p.string();
-  return "";
-}
-
 /// OUT/compare.png over the cases that completed: nwt_compare.py, its printout in
 /// OUT/compare.txt. Returns "" when drawn (or fewer than two cases to draw), else why not.
 std::string drawComparison(const fs::path& out, const Sweep& sw, const std::vector<CaseState>& st) {
   const std::string script = plotScript("nwt_compare.py");
   if (script.empty()) return "nwt_compare.py not found";
-  std::vector<std::string> args{fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3", script};
+  std::vector<std::string> args{pythonExe(), script};
   std::vector<std::string> labels;
   for (std::size_t i = 0; i < sw.cases.size(); ++i)
     if (st[i].status == "completed" || st[i].status == "skipped") {

@@ -1,0 +1,34 @@
+#include "nwt/analyze.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "nwt/python_script.h"
+
+namespace nwt::app {
+
+CLI::App* addAnalyzeCommand(CLI::App& app, AnalyzeOptions& o) {
+  CLI::App* a = app.add_subcommand(
+      "analyze", "spectra, transfer functions from a gauge and extremes of a run folder (docs/waves.md)");
+  a->add_option("run", o.run, "the run folder (the output folder of nwt run)")->required();
+  a->add_option("--from", o.from, "start of the analysed record [s] (default: after the ramp and the first "
+                                  "arrival at the farthest gauge or body)");
+  a->add_option("--reference", o.reference, "the gauge of the transfer functions (default: the first gauge)");
+  a->add_option("--segment", o.segment, "Welch segment length [s] (default: the record / 4.5)");
+  return a;
+}
+
+int runAnalyze(const AnalyzeOptions& o) {
+  const std::string script = plotScript("nwt_analyze.py");
+  if (script.empty()) throw std::runtime_error("nwt_analyze.py not found (neither installed nor in the source tree)");
+  std::vector<std::string> args{o.run};
+  if (o.from) args.insert(args.end(), {"--from", fmt::format("{}", *o.from)});
+  if (o.reference) args.insert(args.end(), {"--reference", *o.reference});
+  if (o.segment) args.insert(args.end(), {"--segment", fmt::format("{}", *o.segment)});
+  return runPythonScript(script, args);
+}
+
+}  // namespace nwt::app

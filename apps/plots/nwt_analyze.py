@@ -1,0 +1,461 @@
+#!/usr/bin/env python3
+"""nwt analyze: spectra, transfer functions and extremes of a run folder (docs/waves.md,
+"What nwt analyze computes").
+
+usage: nwt_analyze.py RUN [--from T] [--reference NAME] [--segment S] [--scenario FILE]
+
+Signals: every gauge of gauges.csv [m], every body dof of bodies.csv (<body>.x, .y [m],
+.roll [rad]) and every joint moment of joints.csv (<joint>.moment [N m]), over
+[--from, end of the record]. Writes into RUN:
+  spectra.csv    f [Hz] and the one-sided PSD of every signal [unit^2/Hz]: Welch, Hann
+                 window, segments of --segment S [s] overlapping by half, the mean of each
+                 segment removed; integral S df (rectangle rule) = the record's variance;
+  transfer.csv   f [Hz] and, for every body dof and joint moment y, H = S_xy / S_xx from the
+                 reference gauge x: |H| [unit/m], phase [rad] in (-pi, pi] (a response that
+                 lags the gauge by tau has phase -2 pi f tau) and the coherence
+                 |S_xy|^2 / (S_xx S_yy) [-];
+  extremes.csv   per signal: max, min, mean, the significant value (4 sqrt(m0) for a gauge;
+                 the mean of the highest third of the peaks above the mean otherwise), the
+                 number of zero up-crossings about the mean and their mean period [s];
+  analysis.json  the window, the segment, the reference and how --from was chosen;
+  plots/spectra.png, plots/transfer.png.
+Defaults: --from = ramp + x_max / c_g(f_p), the end of the ramp plus the travel time at
+the linear group speed of the peak frequency (1/tp, or wavemaker.frequency) from the paddle
+at x = 0 to the farthest gauge or body; --segment = the record / 4.5 (8 half-overlapping
+segments); --reference = the first gauge. The scenario: --scenario FILE (a resolved one, as
+`nwt check` prints), else the one saved in RUN/checkpoint/LATEST, else summary.json's
+scenario_file. Exit codes: 0 ok, 2 bad arguments or a run folder without gauges.csv and
+summary.json (the message names the value).
+"""
+import argparse
+import json
+import math
+import os
+import re
+import struct
+import sys
+
+import numpy as np
+from scipy import integrate, signal
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from nwt_phase import group_speed  # noqa: E402
+from nwt_plot import read_csv  # noqa: E402
+
+G = 9.81  # [m/s^2] when the scenario does not say
+
+
+class InputError(Exception):
+    """Bad input: exit code 2 with the message."""
+
+
+# ---------------------------------------------------------------- the run folder
+
+
+def read_checkpoint_scenario(path):
+    """The records 'scenario.yaml' and 'scenario.path' (text) of an nwt checkpoint file
+    (layout: apps/output/checkpoint_file.h), or None when the file is not one."""
+    with open(path, "rb") as fh:
+        b = fh.read()
+    if b[:8] != b"NWTCKPT1":
+        return None
+    (count,), pos, out = struct.unpack_from("<Q", b, 8), 16, {}
+    size = {"d": 8, "i": 8, "s": 1}
+    for _ in range(count):
+        (n,) = struct.unpack_from("<I", b, pos)
+        name = b[pos + 4:pos + 4 + n].decode()
+        kind = chr(b[pos + 4 + n])
+        (m,) = struct.unpack_from("<Q", b, pos + 5 + n)
+        pos += 13 + n
+        if kind == "s":
+            out[name] = b[pos:pos + m].decode()
+        pos += m * size.get(kind, 8)
+    return out.get("scenario.yaml"), out.get("scenario.path", "")
+
+
+def load_scenario(run, path=None):
+    """(scenario dict, its file [for relative paths]) of the run; ({}, '') when none is found."""
+    import yaml
+    if path:
+        if not os.path.isfile(path):
+            raise InputError(f"--scenario {path}: no such file")
+        with open(path) as fh:
+            return yaml.safe_load(fh) or {}, path
+    latest = os.path.join(run, "checkpoint", "LATEST")
+    if os.path.isfile(latest):
+        with open(latest) as fh:
+            ck = os.path.join(run, "checkpoint", fh.read().strip())
+        got = read_checkpoint_scenario(ck) if os.path.isfile(ck) else None
+        if got and got[0]:
+            return yaml.safe_load(got[0]) or {}, got[1]
+    with open(os.path.join(run, "summary.json")) as fh:
+        src = json.load(fh).get("scenario_file", "")
+    if src and os.path.isfile(src):
+        with open(src) as fh:
+            return yaml.safe_load(fh) or {}, src
+    return {}, ""
+
+
+def unit_of(name):
+    """The unit of a signal column: gauges [m], body x, y [m], roll [rad], moments [N m]."""
+    if name.endswith(".roll"):
+        return "rad"
+    if name.endswith(".moment"):
+        return "N m"
+    return "m"
+
+
+def load_signals(run):
+    """(t [s], {name: values}, gauge names, response names) of a run folder: the gauges,
+    the body dofs (.x, .y, .roll) and the joint moments, on the time rows of gauges.csv."""
+    if not os.path.isdir(run):
+        raise InputError(f"RUN {run}: no such folder")
+    for need in ("gauges.csv", "summary.json"):
+        if not os.path.isfile(os.path.join(run, need)):
+            raise InputError(f"RUN {run}: no {need} (not an nwt run folder)")
+    try:
+        tables = {n: read_csv(os.path.join(run, n + ".csv")) for n in ("gauges", "bodies", "joints")}
+    except ValueError as e:
+        raise InputError(str(e)) from None
+    head, rows = tables["gauges"]
+    if len(head) < 2 or len(rows) < 2:
+        raise InputError(f"RUN {run}: gauges.csv has no gauge or fewer than 2 rows")
+    g = increasing(np.array(rows))
+    t, sig = g[:, 0], {h: g[:, i] for i, h in enumerate(head) if i}
+    gauges, responses = list(sig), []
+    for name, pick in (("bodies", r"\.(x|y|roll)$"), ("joints", r"\.moment$")):
+        if tables[name] is None or not tables[name][1]:
+            continue
+        h, d = tables[name][0], increasing(np.array(tables[name][1]))
+        for i, c in enumerate(h):
+            if i and re.search(pick, c):
+                sig[c] = np.interp(t, d[:, 0], d[:, i])  # same rows as gauges.csv (a no-op on them)
+                responses.append(c)
+    return t, sig, gauges, responses
+
+
+def increasing(d):
+    """The rows of a table (time in column 0) whose time is above every earlier one."""
+    return d[np.concatenate(([True], d[1:, 0] > np.maximum.accumulate(d[:, 0])[:-1]))]
+
+
+def uniform(t, sig):
+    """The rows on a uniform time grid, resampled linearly where the step varies by more
+    than 1e-6 of its median. Returns (t, sig, dt [s], resampled?)."""
+    dt = float(np.median(np.diff(t)))
+    if np.max(np.abs(np.diff(t) - dt)) <= 1e-6 * dt:
+        return t, sig, dt, False
+    tu = t[0] + dt * np.arange(int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1)
+    return tu, {k: np.interp(tu, t, v) for k, v in sig.items()}, dt, True
+
+
+# ---------------------------------------------------------------- the sea asked for
+
+
+def spectrum_target(sc, base):
+    """(f [Hz], S [m^2/Hz]) of the scenario's irregular/focused sea at the paddle, or None:
+    JONSWAP / Pierson-Moskowitz scaled so that m0 = hs^2/16, or the CSV of spectrum_file."""
+    w = sc.get("wavemaker") or {}
+    if w.get("signal", "regular") not in ("irregular", "focused"):
+        return None
+    kind = w.get("spectrum", "jonswap")
+    if kind == "file":
+        p = str(w.get("spectrum_file", ""))
+        if not os.path.isabs(p) and base:
+            p = os.path.join(os.path.dirname(os.path.abspath(base)), p)
+        d = np.genfromtxt(p, delimiter=",", comments="#", ndmin=2)  # a header row reads as NaN
+        d = d[np.isfinite(d[:, :2]).all(axis=1)]
+        return d[:, 0], d[:, 1]
+    hs, tp = float(w["hs"]), float(w["tp"])
+    gamma = float(w.get("gamma", 3.3)) if kind == "jonswap" else 1.0
+    f = np.linspace(0.2 / tp, 5.0 / tp, 2000)
+    return f, jonswap(f, hs, tp, gamma, float((sc.get("fluid") or {}).get("gravity", G)))
+
+
+def jonswap(f, hs, tp, gamma=3.3, g=G):
+    """JONSWAP S(f) [m^2/Hz] = alpha g^2 (2 pi)^-4 f^-5 exp(-5/4 (fp/f)^4) gamma^r,
+    r = exp(-(f - fp)^2 / (2 sigma^2 fp^2)), sigma = 0.07 (f <= fp) or 0.09, fp = 1/tp [Hz];
+    alpha such that m0 = int_0^inf S df = hs^2/16 (hs [m], tp [s]); gamma = 1: Pierson-Moskowitz."""
+    fp = 1.0 / tp
+
+    def shape(x):
+        x = np.asarray(x, dtype=float)
+        out = np.zeros_like(x)
+        p = x > 0
+        s = np.where(x[p] <= fp, 0.07, 0.09)
+        r = np.exp(-((x[p] - fp) ** 2) / (2.0 * s * s * fp * fp))
+        out[p] = g * g * (2 * math.pi) ** -4 * x[p] ** -5 * np.exp(-1.25 * (fp / x[p]) ** 4) * gamma ** r
+        return out
+
+    def one(x):
+        return float(shape(np.array([x]))[0])
+
+    m0 = sum(integrate.quad(one, a, b, limit=200)[0] for a, b in ((0.0, fp), (fp, 10.0 * fp), (10.0 * fp, np.inf)))
+    return hs * hs / 16.0 / m0 * shape(f)
+
+
+def peak_frequency(sc):
+    """The frequency [Hz] that sets the default --from: 1/tp, else wavemaker.frequency; None
+    when the wavemaker does not move."""
+    w = sc.get("wavemaker") or {}
+    if w.get("type", "flap") == "none":
+        return None
+    if w.get("tp"):
+        return 1.0 / float(w["tp"])
+    return float(w["frequency"]) if w.get("frequency") else None
+
+
+def default_from(sc):
+    """(t [s], how): ramp + x_max / c_g(f_p), x_max the farthest gauge or body from the paddle."""
+    fp = peak_frequency(sc)
+    if fp is None:
+        return 0.0, "the wavemaker does not move: from the start"
+    w, g = sc.get("wavemaker") or {}, float((sc.get("fluid") or {}).get("gravity", G))
+    depth = float((sc.get("tank") or {}).get("depth", 1.0))
+    xs = [float(x["x"]) for x in sc.get("gauges") or []]
+    xs += [float(b.get("position", [0, 0])[0]) for b in sc.get("bodies") or []]
+    x, ramp = max(xs + [0.0]), float(w.get("ramp", 2.0))
+    cg = group_speed(2 * math.pi * fp, depth, g)
+    return ramp + x / cg, (f"ramp {ramp:g} s + arrival at x = {x:g} m with c_g({fp:.4g} Hz) = {cg:.4g} m/s "
+                           f"in {depth:g} m of water")
+
+
+# ---------------------------------------------------------------- estimates
+
+
+def welch_args(fs, n):
+    return dict(fs=fs, window="hann", nperseg=n, noverlap=n // 2, detrend="constant")
+
+
+def extremes(x, is_elevation, m0, dt):
+    """Max, min, mean, significant value, zero up-crossings about the mean and their mean
+    period [s] (NaN with fewer than 2) of one record. Significant: 4 sqrt(m0) for an
+    elevation; else the mean of the highest third of the peaks (the largest x - mean
+    between two up-crossings)."""
+    y = x - x.mean()
+    up = np.nonzero((y[:-1] < 0) & (y[1:] >= 0))[0]
+    tc = (up + (-y[up]) / (y[up + 1] - y[up])) * dt  # linear interpolation of each crossing
+    tz = (tc[-1] - tc[0]) / (len(tc) - 1) if len(tc) > 1 else float("nan")
+    if is_elevation:
+        sig = 4.0 * math.sqrt(m0)
+    else:
+        peaks = np.sort([y[a:b + 1].max() for a, b in zip(up[:-1], up[1:])])[::-1]
+        n3 = len(peaks) // 3
+        sig = float(peaks[:n3].mean()) if n3 else float("nan")
+    return dict(max=float(x.max()), min=float(x.min()), mean=float(x.mean()), significant=sig,
+                upcrossings=int(len(up)), tz=float(tz))
+
+
+def analyse(t, sig, gauges, responses, reference, segment):
+    """Welch spectra, transfer functions from `reference` and extremes. Returns
+    (f, {name: S}, {name: (H, coherence)}, {name: extremes dict}, samples per segment)."""
+    dt = t[1] - t[0]
+    n = int(round(segment / dt))
+    kw = welch_args(1.0 / dt, n)
+    spectra = {}
+    for k, v in sig.items():
+        f, spectra[k] = signal.welch(v, scaling="density", **kw)
+    df = f[1] - f[0]
+    x = sig[reference]
+    transfer = {}
+    for k in responses:
+        _, pxy = signal.csd(x, sig[k], **kw)
+        _, coh = signal.coherence(x, sig[k], **kw)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            transfer[k] = (pxy / spectra[reference], coh)
+    ext = {k: extremes(v, k in gauges, float(np.sum(spectra[k]) * df), dt) for k, v in sig.items()}
+    return f, spectra, transfer, ext, n
+
+
+# ---------------------------------------------------------------- writing
+
+
+def fmt(v):
+    return "nan" if not np.isfinite(v) else f"{v:.10g}"
+
+
+def write_table(path, comments, header, rows):
+    with open(path, "w") as fh:
+        for c in comments:
+            fh.write(f"# {c}\n")
+        fh.write(",".join(header) + "\n")
+        for r in rows:
+            fh.write(",".join(r) + "\n")
+
+
+def numeric_rows(columns):
+    return [[fmt(v) for v in r] for r in np.column_stack(columns)]
+
+
+def write_tables(run, f, spectra, transfer, ext, gauges, meta):
+    note = [f"nwt analyze of {run}: {meta['window_note']}"]
+    names = list(spectra)
+    write_table(os.path.join(run, "spectra.csv"), note + ["one-sided PSD [unit^2/Hz]; units: " +
+                ", ".join(f"{k} {unit_of(k)}" for k in names)], ["f"] + names,
+                numeric_rows([f] + [spectra[k] for k in names]))
+    cols, head = [f], ["f"]
+    for k, (h, coh) in transfer.items():
+        cols += [np.abs(h), np.angle(h), coh]
+        head += [f"{k}.mag", f"{k}.phase_rad", f"{k}.coherence"]
+    write_table(os.path.join(run, "transfer.csv"), note + [
+        f"H = S_xy / S_xx, x = gauge {meta['reference']} [m], y = the response; mag [unit/m], "
+        "phase [rad] in (-pi, pi] (lag tau: -2 pi f tau), coherence |S_xy|^2/(S_xx S_yy) [-]"],
+        head, numeric_rows(cols))
+    rows = []
+    for k, e in ext.items():
+        kind = "4 sqrt(m0)" if k in gauges else "mean of highest 1/3 peaks above mean"
+        rows.append([k, unit_of(k)] + [fmt(e[c]) for c in ("max", "min", "mean", "significant")] +
+                    [kind, str(e["upcrossings"]), fmt(e["tz"])])
+    write_table(os.path.join(run, "extremes.csv"), note, ["signal", "unit", "max", "min", "mean", "significant",
+                "significant_definition", "upcrossings", "tz_s"], rows)
+    with open(os.path.join(run, "analysis.json"), "w") as fh:
+        json.dump(meta, fh, indent=2, sort_keys=True)
+
+
+# ---------------------------------------------------------------- plots
+
+
+def plotted(names):
+    """Signals drawn: all but the links of the beams (<beam>.linkN.*)."""
+    return [k for k in names if not re.search(r"\.link\d+\.", k)]
+
+
+def groups(names):
+    """(title, unit, names): translations, rolls, joint moments."""
+    out = [("translations x, y", "m", [k for k in names if re.search(r"\.(x|y)$", k)]),
+           ("roll", "rad", [k for k in names if k.endswith(".roll")]),
+           ("joint moments", "N m", [k for k in names if k.endswith(".moment")])]
+    return [g for g in out if g[2]]
+
+
+def f_limit(f, s, fp):
+    """Upper frequency of the plots [Hz]: 3 f_p, else 1.5 x where 99.5 % of m0 lies."""
+    if fp:
+        return min(f[-1], 3.0 * fp)
+    c = np.cumsum(s)
+    return min(f[-1], 1.5 * f[np.searchsorted(c, 0.995 * c[-1])]) if c[-1] > 0 else f[-1]
+
+
+def plot_spectra(plt, out, f, spectra, gauges, responses, target, fmax):
+    gs = groups(plotted(responses))
+    fig, axes = plt.subplots(1 + len(gs), 1, figsize=(8, 2.8 * (1 + len(gs))), squeeze=False)
+    ax = axes[0, 0]
+    for k in gauges:
+        ax.plot(f, spectra[k], label=k)
+    if target is not None:
+        ax.plot(target[0], target[1], "k--", label=f"target ({gauges[0]})")
+    ax.set_ylabel("S [m^2/Hz]")
+    ax.set_title("gauges")
+    for ax, (title, unit, names) in zip(axes[1:, 0], gs):
+        for k in names:
+            ax.plot(f, spectra[k], label=k)
+        ax.set_ylabel(f"S [{unit}^2/Hz]")
+        ax.set_title(title)
+    for ax in axes[:, 0]:
+        ax.set_xlim(0, fmax)
+        ax.legend(fontsize=7, ncol=3)
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("f [Hz]")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def plot_transfer(plt, out, f, transfer, reference, fmax):
+    gs = groups(plotted(list(transfer)))
+    fig, axes = plt.subplots(3, max(1, len(gs)), figsize=(4.5 * max(1, len(gs)), 8), squeeze=False)
+    for j, (title, unit, names) in enumerate(gs):
+        for k in names:
+            h, coh = transfer[k]
+            axes[0, j].plot(f, np.abs(h), label=k)
+            axes[1, j].plot(f, np.angle(h), label=k)
+            axes[2, j].plot(f, coh, label=k)
+        axes[0, j].set_title(f"{title} / {reference}")
+        axes[0, j].set_ylabel(f"|H| [{unit}/m]")
+        axes[1, j].set_ylabel("phase [rad]")
+        axes[2, j].set_ylabel("coherence [-]")
+        axes[2, j].set_ylim(0, 1.05)
+        axes[2, j].set_xlabel("f [Hz]")
+        axes[0, j].legend(fontsize=7)
+    for ax in axes.ravel():
+        ax.set_xlim(0, fmax)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- main
+
+
+def parse(argv):
+    ap = argparse.ArgumentParser(prog="nwt analyze", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", metavar="RUN", help="the output folder of nwt run")
+    ap.add_argument("--from", dest="t_from", type=float, metavar="T", help="start of the analysed record [s]")
+    ap.add_argument("--reference", metavar="NAME", help="the gauge of the transfer functions (default: the first)")
+    ap.add_argument("--segment", type=float, metavar="S", help="Welch segment length [s] (default: record / 4.5)")
+    ap.add_argument("--scenario", metavar="FILE", help="the run's scenario (default: its checkpoint's)")
+    a = ap.parse_args(argv)
+    for name, v in (("--from", a.t_from), ("--segment", a.segment)):
+        if v is not None and not math.isfinite(v):
+            ap.error(f"{name} {v}: give a finite number of seconds")
+    if a.segment is not None and a.segment <= 0:
+        ap.error(f"--segment {a.segment:g} s: must be > 0")
+    return ap, a
+
+
+def window(ap, a, t, sc):
+    """(t0 [s], segment [s], note) of the analysed record; ap.error (exit 2) when it does not fit."""
+    t0, how = (a.t_from, "--from given") if a.t_from is not None else default_from(sc)
+    dt = t[1] - t[0]
+    if t0 > t[-1] - 16 * dt:
+        ap.error(f"--from {t0:g} s ({how}): the record ends at {t[-1]:g} s; give an earlier --from "
+                 "(at least 16 steps before the end)")
+    length = t[-1] - max(t0, t[0])
+    seg = a.segment if a.segment is not None else length / 4.5
+    if seg > length + 0.5 * dt or seg < 4 * dt:
+        ap.error(f"--segment {seg:g} s: must lie in [{4 * dt:g}, {length:g}] s (4 steps to the record "
+                 f"from {max(t0, t[0]):g} s)")
+    return max(t0, t[0]), seg, how
+
+
+def main(argv):
+    ap, a = parse(argv)
+    try:
+        t, sig, gauges, responses = load_signals(a.run)
+        sc, base = load_scenario(a.run, a.scenario)
+    except InputError as e:
+        ap.error(str(e))
+    ref = a.reference if a.reference is not None else gauges[0]
+    if ref not in gauges:
+        ap.error(f"--reference {ref}: no such gauge (gauges: {', '.join(gauges)})")
+    t, sig, dt, resampled = uniform(t, sig)
+    t0, seg, how = window(ap, a, t, sc)
+    sel = t >= t0 - 1e-9 * dt
+    f, spectra, transfer, ext, n = analyse(t[sel], {k: v[sel] for k, v in sig.items()}, gauges, responses,
+                                           ref, seg)
+    fp = peak_frequency(sc)
+    note = (f"Welch, Hann window, segment {n * dt:g} s ({n} samples, 50 % overlap, mean removed), df = "
+            f"{f[1] - f[0]:.6g} Hz, record {t[sel][0]:g} to {t[-1]:g} s (from: {how}), dt = {dt:g} s" +
+            (" (resampled to a uniform step)" if resampled else ""))
+    meta = dict(t_from_s=float(t[sel][0]), t_end_s=float(t[-1]), from_note=how, segment_s=n * dt,
+                segment_samples=n, overlap=0.5, window="hann", df_hz=float(f[1] - f[0]), dt_s=dt,
+                reference=ref, resampled=resampled, peak_frequency_hz=fp, window_note=note)
+    write_tables(a.run, f, spectra, transfer, ext, gauges, meta)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(os.path.join(a.run, "plots"), exist_ok=True)
+    fmax = f_limit(f, spectra[ref], fp)
+    plot_spectra(plt, os.path.join(a.run, "plots", "spectra.png"), f, spectra, gauges, responses,
+                 spectrum_target(sc, base), fmax)
+    if transfer:
+        plot_transfer(plt, os.path.join(a.run, "plots", "transfer.png"), f, transfer, ref, fmax)
+    for name in ("spectra.csv", "transfer.csv", "extremes.csv", "analysis.json"):
+        print(os.path.join(a.run, name))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
