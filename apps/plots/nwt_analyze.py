@@ -142,7 +142,7 @@ def increasing(d):
 def uniform(t, sig):
     """The rows on a uniform time grid, resampled linearly where the step varies by more
     than 1e-6 of its median. Returns (t, sig, dt [s], resampled?)."""
-    dt = float(np.median(np.diff(t)))
+    dt = float(f"{np.median(np.diff(t)):.12g}")  # the output step, without the rounding of t
     if np.max(np.abs(np.diff(t) - dt)) <= 1e-6 * dt:
         return t, sig, dt, False
     tu = t[0] + dt * np.arange(int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1)
@@ -336,7 +336,7 @@ def f_limit(f, s, fp):
     return min(f[-1], 1.5 * f[np.searchsorted(c, 0.995 * c[-1])]) if c[-1] > 0 else f[-1]
 
 
-def plot_spectra(plt, out, f, spectra, gauges, responses, target, fmax):
+def plot_spectra(plt, out, f, spectra, gauges, responses, target, fp, fmax):
     gs = groups(plotted(responses))
     fig, axes = plt.subplots(1 + len(gs), 1, figsize=(8, 2.8 * (1 + len(gs))), squeeze=False)
     ax = axes[0, 0]
@@ -344,12 +344,14 @@ def plot_spectra(plt, out, f, spectra, gauges, responses, target, fmax):
         ax.plot(f, spectra[k], label=k)
     if target is not None:
         ax.plot(target[0], target[1], "k--", label=f"target ({gauges[0]})")
+    elif fp:
+        ax.axvline(fp, color="k", ls=":", lw=0.8, label=f"wavemaker {fp:g} Hz")
     ax.set_ylabel("S [m^2/Hz]")
     ax.set_title("gauges")
     for ax, (title, unit, names) in zip(axes[1:, 0], gs):
         for k in names:
             ax.plot(f, spectra[k], label=k)
-        ax.set_ylabel(f"S [{unit}^2/Hz]")
+        ax.set_ylabel(f"S [{squared(unit)}/Hz]")
         ax.set_title(title)
     for ax in axes[:, 0]:
         ax.set_xlim(0, fmax)
@@ -361,16 +363,22 @@ def plot_spectra(plt, out, f, spectra, gauges, responses, target, fmax):
     plt.close(fig)
 
 
-def plot_transfer(plt, out, f, transfer, reference, fmax):
+def squared(unit):
+    return f"({unit})^2" if " " in unit else f"{unit}^2"
+
+
+def plot_transfer(plt, out, f, transfer, reference, sxx, fmax):
+    """|H|, phase and coherence where the reference gauge holds energy, S_xx >= 1 % of its peak."""
     gs = groups(plotted(list(transfer)))
     fig, axes = plt.subplots(3, max(1, len(gs)), figsize=(4.5 * max(1, len(gs)), 8), squeeze=False)
+    hide = (sxx < 0.01 * sxx.max()) | (f > fmax)
     for j, (title, unit, names) in enumerate(gs):
         for k in names:
-            h, coh = transfer[k]
-            axes[0, j].plot(f, np.abs(h), label=k)
-            axes[1, j].plot(f, np.angle(h), label=k)
-            axes[2, j].plot(f, coh, label=k)
-        axes[0, j].set_title(f"{title} / {reference}")
+            h, coh = (np.where(hide, np.nan, v) for v in transfer[k])
+            axes[0, j].plot(f, np.abs(h), ".-", label=k)
+            axes[1, j].plot(f, np.angle(h), ".-", label=k)
+            axes[2, j].plot(f, coh, ".-", label=k)
+        axes[0, j].set_title(f"{title} / {reference} (where S_{reference} >= 1 % of its peak)", fontsize=9)
         axes[0, j].set_ylabel(f"|H| [{unit}/m]")
         axes[1, j].set_ylabel("phase [rad]")
         axes[2, j].set_ylabel("coherence [-]")
@@ -439,7 +447,7 @@ def main(argv):
     note = (f"Welch, Hann window, segment {n * dt:g} s ({n} samples, 50 % overlap, mean removed), df = "
             f"{f[1] - f[0]:.6g} Hz, record {t[sel][0]:g} to {t[-1]:g} s (from: {how}), dt = {dt:g} s" +
             (" (resampled to a uniform step)" if resampled else ""))
-    meta = dict(t_from_s=float(t[sel][0]), t_end_s=float(t[-1]), from_note=how, segment_s=n * dt,
+    meta = dict(t_from_s=float(t[sel][0]), t_end_s=float(t[-1]), from_note=how, segment_s=float(f"{n * dt:.12g}"),
                 segment_samples=n, overlap=0.5, window="hann", df_hz=float(f[1] - f[0]), dt_s=dt,
                 reference=ref, resampled=resampled, peak_frequency_hz=fp, window_note=note)
     write_tables(a.run, f, spectra, transfer, ext, gauges, meta)
@@ -449,9 +457,9 @@ def main(argv):
     os.makedirs(os.path.join(a.run, "plots"), exist_ok=True)
     fmax = f_limit(f, spectra[ref], fp)
     plot_spectra(plt, os.path.join(a.run, "plots", "spectra.png"), f, spectra, gauges, responses,
-                 spectrum_target(sc, base), fmax)
+                 spectrum_target(sc, base), fp, fmax)
     if transfer:
-        plot_transfer(plt, os.path.join(a.run, "plots", "transfer.png"), f, transfer, ref, fmax)
+        plot_transfer(plt, os.path.join(a.run, "plots", "transfer.png"), f, transfer, ref, spectra[ref], fmax)
     for name in ("spectra.csv", "transfer.csv", "extremes.csv", "analysis.json"):
         print(os.path.join(a.run, name))
     return 0
