@@ -195,26 +195,33 @@ def jonswap(f, hs, tp, gamma=3.3, g=G):
 
 
 def peak_frequency(sc):
-    """The frequency [Hz] that sets the default --from: 1/tp, else wavemaker.frequency; None
-    when the wavemaker does not move."""
+    """The frequency [Hz] of the asked sea: 1/tp for an irregular or focused signal, else
+    wavemaker.frequency; None when the wavemaker does not move or the scenario gives neither."""
     w = sc.get("wavemaker") or {}
     if w.get("type", "flap") == "none":
         return None
-    if w.get("tp"):
+    if w.get("signal", "regular") in ("irregular", "focused") and w.get("tp"):
         return 1.0 / float(w["tp"])
     return float(w["frequency"]) if w.get("frequency") else None
 
 
 def default_from(sc):
-    """(t [s], how): ramp + x_max / c_g(f_p), x_max the farthest gauge or body from the paddle."""
+    """(t [s], how) of the default --from: ramp + x_max / c_g(f_p), x_max the farthest gauge
+    or body from the paddle at x = 0; 0 for a focused group (a transient) or a wavemaker at
+    rest; the ramp alone without a peak frequency."""
+    w, g = sc.get("wavemaker") or {}, float((sc.get("fluid") or {}).get("gravity", G))
+    ramp = float(w.get("ramp", 2.0))
+    if w.get("type", "flap") == "none":
+        return 0.0, "the wavemaker does not move: from the start"
+    if w.get("signal", "regular") == "focused":
+        return 0.0, "a focused group is a transient: the whole record"
     fp = peak_frequency(sc)
     if fp is None:
-        return 0.0, "the wavemaker does not move: from the start"
-    w, g = sc.get("wavemaker") or {}, float((sc.get("fluid") or {}).get("gravity", G))
+        return ramp, f"the end of the ramp ({ramp:g} s; no peak frequency in the scenario)"
     depth = float((sc.get("tank") or {}).get("depth", 1.0))
     xs = [float(x["x"]) for x in sc.get("gauges") or []]
     xs += [float(b.get("position", [0, 0])[0]) for b in sc.get("bodies") or []]
-    x, ramp = max(xs + [0.0]), float(w.get("ramp", 2.0))
+    x = max(xs + [0.0])
     cg = group_speed(2 * math.pi * fp, depth, g)
     return ramp + x / cg, (f"ramp {ramp:g} s + arrival at x = {x:g} m with c_g({fp:.4g} Hz) = {cg:.4g} m/s "
                            f"in {depth:g} m of water")

@@ -144,6 +144,54 @@ def test_jonswap_target_integrates_to_hs_squared_over_16():
         5 / 16 * hs * hs * tp * math.exp(-1.25), rel=1e-8)
 
 
+def test_jonswap_sea_gives_its_target_and_hs(tmp_path):
+    # A linear JONSWAP sea (hs 0.05 m, tp 1.4 s) at the first gauge: 200 components of amplitude
+    # a_i = sqrt(2 S(f_i) df_c) on 0.5-3 fp, random phases (seed 3), 1200 s at 0.05 s. Its variance is
+    # sum a_i^2 / 2 (the cross terms average out over the record: < 1/(pi df_c T) = 1e-3 each, random
+    # in sign): 4 sqrt(m0) within 1 % of that value's, and within 2 % of hs (the tails below 0.5 fp and
+    # above 3 fp hold 1.0 % of m0, lowering Hm0 by 0.5 %). The Welch estimate of 60 s segments (39
+    # averages) lies on the target from 0.8 to 1.3 fp: a chi^2 estimate of 2 x 39 degrees of freedom
+    # scatters by 2 sqrt(1/39) = 32 % per bin at 2 sigma and 7 % over the mean of those 21 bins (random
+    # amplitudes; these deterministic ones scatter less: seeds 3-5 measured <= 6 % and <= 1 %). The peak
+    # bin lies within 1.5 bins of fp.
+    hs, tp, dt = 0.05, 1.4, 0.05
+    fc = np.linspace(0.5 / tp, 3.0 / tp, 200)
+    dfc = fc[1] - fc[0]
+    amp = np.sqrt(2.0 * na.jonswap(fc, hs, tp, 3.3) * dfc)
+    ph = np.random.default_rng(3).uniform(0, 2 * math.pi, fc.size)
+    t = np.arange(0, 1200 + dt / 2, dt)
+    eta = np.zeros_like(t)
+    for a, f, p in zip(amp, fc, ph):
+        eta += a * np.cos(2 * math.pi * f * t + p)
+    sc = dict(SCENARIO, wavemaker={"type": "flap", "signal": "irregular", "spectrum": "jonswap", "hs": hs,
+                                   "tp": tp, "gamma": 3.3, "ramp": 0.0})
+    run, scf = make_run(tmp_path, t, {"g1": eta}, scenario=sc)
+    assert na.main([run, "--segment", "60", "--scenario", scf]) == 0
+    meta = json.load(open(os.path.join(run, "analysis.json")))
+    assert meta["t_from_s"] == pytest.approx(4.0 / na.group_speed(2 * math.pi / tp, 1.0), abs=dt)  # no ramp
+    s = numeric(os.path.join(run, "spectra.csv"))
+    df = s["f"][1] - s["f"][0]
+    head, rows = read_table(os.path.join(run, "extremes.csv"))
+    hm0 = float(dict(zip(head, rows[0]))["significant"])
+    assert hm0 == pytest.approx(4 * math.sqrt(np.sum(amp ** 2) / 2), rel=1e-2)
+    assert hm0 == pytest.approx(hs, rel=2e-2)
+    assert abs(s["f"][np.argmax(s["g1"])] - 1 / tp) <= 1.5 * df
+    band = (s["f"] > 0.8 / tp) & (s["f"] < 1.3 / tp)
+    ratio = s["g1"][band] / na.jonswap(s["f"][band], hs, tp, 3.3)
+    assert np.all(np.abs(ratio - 1) < 0.32) and abs(ratio.mean() - 1) < 0.07
+    assert os.path.getsize(os.path.join(run, "plots", "spectra.png")) > 1000
+
+
+def test_restart_overlap_is_dropped_and_an_uneven_step_resampled():
+    t = np.array([0.0, 0.1, 0.2, 0.3, 0.2, 0.3, 0.4])  # a restart from 0.2 s repeats two rows
+    d = na.increasing(np.column_stack([t, 10 * t]))
+    np.testing.assert_array_equal(d[:, 0], [0.0, 0.1, 0.2, 0.3, 0.4])
+    tu, sig, dt, resampled = na.uniform(np.array([0.0, 0.1, 0.25, 0.3]), {"g": np.array([0.0, 1.0, 2.5, 3.0])})
+    assert resampled and dt == pytest.approx(0.1) and len(tu) == 4
+    np.testing.assert_allclose(sig["g"], 10 * tu)  # linear in t: exact
+    assert not na.uniform(np.arange(5) * 0.01, {"g": np.zeros(5)})[3]
+
+
 def test_default_from_is_the_ramp_plus_the_arrival_at_the_peak_group_speed():
     # Deep water (f_p = 3 Hz in 1 m: k h = 36): c_g = g / (2 omega) = 9.81 / (12 pi) = 0.26021 m/s;
     # the farthest of the gauge (2 m) and the body (4 m) is 4 m away: from = 2 + 4 / 0.26021 s.
@@ -152,6 +200,7 @@ def test_default_from_is_the_ramp_plus_the_arrival_at_the_peak_group_speed():
     assert t0 == pytest.approx(2.0 + 4.0 / (9.81 / (12 * math.pi)), rel=1e-9)
     assert "ramp 2 s" in how
     assert na.default_from(dict(SCENARIO, wavemaker={"type": "none"}))[0] == 0.0
+    assert na.default_from(dict(SCENARIO, wavemaker={"type": "flap", "signal": "focused", "tp": 1.0}))[0] == 0.0
 
 
 def test_spectrum_file_is_the_target(tmp_path):
