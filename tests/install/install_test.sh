@@ -9,6 +9,7 @@ rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 test -x "$work/prefix/bin/nwt"
 test -f "$work/prefix/share/multihull-nwt/nwt_plot.py" && test -f "$work/prefix/share/multihull-nwt/nwt_compare.py"
+test -f "$work/prefix/share/multihull-nwt/nwt_analyze.py"
 test -f "$work/prefix/include/nwt/scenario/scenario.h"
 cmake -S "$src/tests/install/outside" -B "$work/outside" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$work/prefix" -DNWT_EXAMPLE="$src/apps/examples/02_floating_box.cpp" \
@@ -25,6 +26,9 @@ rows=$(wc -l < "$work/scenario_gauges.csv")
 test "$rows" -eq 82  # header, t = 0 and 80 steps of 0.025 s
 diff "$work/nwt_run/gauges.csv" "$work/scenario_gauges.csv"
 echo "outside_scenario: $((rows - 2)) steps, gauge rows equal to nwt run's gauges.csv"
+# The installed nwt analyze runs the installed nwt_analyze.py (beside nwt_plot.py, nwt_phase.py).
+"$work/prefix/bin/nwt" analyze "$work/nwt_run" --from 0.5 --segment 0.5 > "$work/analyze.log"
+grep -q "^$work/nwt_run/spectra.csv$" "$work/analyze.log" && test -f "$work/nwt_run/extremes.csv"
 # A bad file must fail as nwt does: exit code 2 and file:line in the message.
 printf 'tank: {length: -1, depth: 1}\ntime: {dt: 0.1, end: 1}\n' > "$work/bad.yaml"
 set +e
