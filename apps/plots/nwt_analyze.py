@@ -36,6 +36,7 @@ import struct
 import sys
 
 import numpy as np
+import yaml
 from scipy import integrate, signal
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -54,46 +55,61 @@ class InputError(Exception):
 
 def read_checkpoint_scenario(path):
     """The records 'scenario.yaml' and 'scenario.path' (text) of an nwt checkpoint file
-    (layout: apps/output/checkpoint_file.h), or None when the file is not one."""
+    (layout: apps/output/checkpoint_file.h), or None when the file is not one or is damaged."""
     with open(path, "rb") as fh:
         b = fh.read()
     if b[:8] != b"NWTCKPT1":
         return None
-    (count,), pos, out = struct.unpack_from("<Q", b, 8), 16, {}
-    size = {"d": 8, "i": 8, "s": 1}
-    for _ in range(count):
-        (n,) = struct.unpack_from("<I", b, pos)
-        name = b[pos + 4:pos + 4 + n].decode()
-        kind = chr(b[pos + 4 + n])
-        (m,) = struct.unpack_from("<Q", b, pos + 5 + n)
-        pos += 13 + n
-        if kind == "s":
-            out[name] = b[pos:pos + m].decode()
-        pos += m * size.get(kind, 8)
+    out, pos, size = {}, 16, {"d": 8, "i": 8, "s": 1}
+    try:
+        for _ in range(struct.unpack_from("<Q", b, 8)[0]):
+            (n,) = struct.unpack_from("<I", b, pos)
+            name, kind = b[pos + 4:pos + 4 + n].decode(), chr(b[pos + 4 + n])
+            (m,) = struct.unpack_from("<Q", b, pos + 5 + n)
+            pos += 13 + n
+            if kind == "s":
+                out[name] = b[pos:pos + m].decode()
+            pos += m * size.get(kind, 8)
+    except (struct.error, IndexError, UnicodeDecodeError):
+        return None
     return out.get("scenario.yaml"), out.get("scenario.path", "")
 
 
 def load_scenario(run, path=None):
-    """(scenario dict, its file [for relative paths]) of the run; ({}, '') when none is found."""
-    import yaml
+    """(scenario dict, its file [for relative paths]) of the run: `path`, else the scenario of
+    RUN/checkpoint/LATEST, else summary.json's scenario_file; ({}, '') when none is found.
+    Raises InputError for a file that is no YAML mapping."""
+    text, origin = None, ""
     if path:
         if not os.path.isfile(path):
             raise InputError(f"--scenario {path}: no such file")
-        with open(path) as fh:
-            return yaml.safe_load(fh) or {}, path
-    latest = os.path.join(run, "checkpoint", "LATEST")
-    if os.path.isfile(latest):
-        with open(latest) as fh:
-            ck = os.path.join(run, "checkpoint", fh.read().strip())
-        got = read_checkpoint_scenario(ck) if os.path.isfile(ck) else None
-        if got and got[0]:
-            return yaml.safe_load(got[0]) or {}, got[1]
-    with open(os.path.join(run, "summary.json")) as fh:
-        src = json.load(fh).get("scenario_file", "")
-    if src and os.path.isfile(src):
-        with open(src) as fh:
-            return yaml.safe_load(fh) or {}, src
-    return {}, ""
+        origin = path
+    else:
+        latest = os.path.join(run, "checkpoint", "LATEST")
+        if os.path.isfile(latest):
+            with open(latest) as fh:
+                ck = os.path.join(run, "checkpoint", fh.read().strip())
+            got = read_checkpoint_scenario(ck) if os.path.isfile(ck) else None
+            if got and got[0]:
+                text, origin = got
+        if text is None:
+            try:
+                with open(os.path.join(run, "summary.json")) as fh:
+                    origin = json.load(fh).get("scenario_file", "")
+            except ValueError as e:
+                raise InputError(f"RUN {run}: summary.json is no JSON ({e})") from None
+            if not origin or not os.path.isfile(origin):
+                return {}, ""
+    try:
+        if text is None:
+            with open(origin) as fh:
+                text = fh.read()
+        sc = yaml.safe_load(text) or {}
+    except yaml.YAMLError as e:
+        raise InputError(f"scenario {origin}: {e}") from None
+    if not isinstance(sc, dict):
+        raise InputError(f"scenario {origin}: not a YAML mapping")
+    return sc, origin
 
 
 def unit_of(name):
@@ -121,12 +137,17 @@ def load_signals(run):
     if len(head) < 2 or len(rows) < 2:
         raise InputError(f"RUN {run}: gauges.csv has no gauge or fewer than 2 rows")
     g = increasing(np.array(rows))
+    more = {n: (tables[n][0], increasing(np.array(tables[n][1])))
+            for n in ("bodies", "joints") if tables[n] is not None and tables[n][1]}
+    g = g[g[:, 0] <= min([g[-1, 0]] + [d[-1, 0] for _, d in more.values()])]  # the rows all files hold
+    if len(g) < 2:
+        raise InputError(f"RUN {run}: fewer than 2 rows of increasing time that every CSV holds")
     t, sig = g[:, 0], {h: g[:, i] for i, h in enumerate(head) if i}
     gauges, responses = list(sig), []
     for name, pick in (("bodies", r"\.(x|y|roll)$"), ("joints", r"\.moment$")):
-        if tables[name] is None or not tables[name][1]:
+        if name not in more:
             continue
-        h, d = tables[name][0], increasing(np.array(tables[name][1]))
+        h, d = more[name]
         for i, c in enumerate(h):
             if i and re.search(pick, c):
                 sig[c] = np.interp(t, d[:, 0], d[:, i])  # same rows as gauges.csv (a no-op on them)

@@ -252,3 +252,13 @@ def test_folder_that_is_no_run_exits_2(tmp_path, capsys):
         with pytest.raises(SystemExit) as e:
             na.main([str(run)])
         assert e.value.code == 2 and says in capsys.readouterr().err
+
+
+def test_scenario_that_is_no_yaml_mapping_exits_2(tmp_path, capsys):
+    t = np.arange(0, 20.001, 0.01)
+    run, _ = make_run(tmp_path, t, {"g1": np.sin(t)})
+    for text in ("wavemaker: [unclosed\n", "- a list\n"):
+        (tmp_path / "bad.yaml").write_text(text)
+        with pytest.raises(SystemExit) as e:
+            na.main([run, "--scenario", str(tmp_path / "bad.yaml")])
+        assert e.value.code == 2 and "bad.yaml" in capsys.readouterr().err
