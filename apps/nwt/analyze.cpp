@@ -17,7 +17,7 @@ CLI::App* addAnalyzeCommand(CLI::App& app, AnalyzeOptions& o) {
   a->add_option("--from", o.from, "start of the analysed record [s] (default: after the ramp and the first "
                                   "arrival at the farthest gauge or body)");
   a->add_option("--reference", o.reference, "the gauge of the transfer functions (default: the first gauge)");
-  a->add_option("--segment", o.segment, "Welch segment length [s] (default: the record / 4.5)");
+  a->add_option("--segment", o.segment, "Welch segment length [s] (default: the record / 4.5, at most 32 / the peak frequency)");
   return a;
 }
 

@@ -16,7 +16,7 @@ struct AnalyzeOptions {
   std::string run;                 ///< the run folder (the output folder of nwt run)
   std::optional<double> from;      ///< [s] start of the analysed record; default: ramp + first arrival
   std::optional<std::string> reference;  ///< the gauge of the transfer functions; default: the first
-  std::optional<double> segment;   ///< [s] Welch segment length; default: the record / 4.5
+  std::optional<double> segment;   ///< [s] Welch segment length; default: the record / 4.5, at most 32 / f_p
 };
 
 /// Adds the `analyze` subcommand, its options stored in `o`.

@@ -22,7 +22,7 @@ Signals: every gauge of gauges.csv [m], every body dof of bodies.csv (<body>.x, 
 Defaults: --from = ramp + x_max / c_g(f_p), the end of the ramp plus the travel time at
 the linear group speed of the peak frequency (1/tp, or wavemaker.frequency) from the paddle
 at x = 0 to the farthest gauge or body; --segment = the record / 4.5 (8 half-overlapping
-segments); --reference = the first gauge. The scenario: --scenario FILE (a resolved one, as
+segments), at most 32 / f_p (32 bins from 0 to f_p: more averages in a long record); --reference = the first gauge. The scenario: --scenario FILE (a resolved one, as
 `nwt check` prints), else the one saved in RUN/checkpoint/LATEST, else summary.json's
 scenario_file. Exit codes: 0 ok, 2 bad arguments or a run folder without gauges.csv and
 summary.json (the message names the value).
@@ -430,7 +430,7 @@ def parse(argv):
     ap.add_argument("run", metavar="RUN", help="the output folder of nwt run")
     ap.add_argument("--from", dest="t_from", type=float, metavar="T", help="start of the analysed record [s]")
     ap.add_argument("--reference", metavar="NAME", help="the gauge of the transfer functions (default: the first)")
-    ap.add_argument("--segment", type=float, metavar="S", help="Welch segment length [s] (default: record / 4.5)")
+    ap.add_argument("--segment", type=float, metavar="S", help="Welch segment length [s] (default: record / 4.5, at most 32 / f_p)")
     ap.add_argument("--scenario", metavar="FILE", help="the run's scenario (default: its checkpoint's)")
     a = ap.parse_args(argv)
     for name, v in (("--from", a.t_from), ("--segment", a.segment)):
@@ -442,14 +442,16 @@ def parse(argv):
 
 
 def window(ap, a, t, sc):
-    """(t0 [s], segment [s], note) of the analysed record; ap.error (exit 2) when it does not fit."""
+    """(t0 [s], segment [s], note) of the analysed record (default segment: the record / 4.5,
+    at most 32 / f_p); ap.error (exit 2) when it does not fit."""
     t0, how = (a.t_from, "--from given") if a.t_from is not None else default_from(sc)
     dt = t[1] - t[0]
     if t0 > t[-1] - 16 * dt:
         ap.error(f"--from {t0:g} s ({how}): the record ends at {t[-1]:g} s; give an earlier --from "
                  "(at least 16 steps before the end)")
     length = t[-1] - max(t0, t[0])
-    seg = a.segment if a.segment is not None else length / 4.5
+    fp = peak_frequency(sc)
+    seg = a.segment if a.segment is not None else min(length / 4.5, 32.0 / fp if fp else math.inf)
     if seg > length + 0.5 * dt or seg < 4 * dt:
         ap.error(f"--segment {seg:g} s: must lie in [{4 * dt:g}, {length:g}] s (4 steps to the record "
                  f"from {max(t0, t[0]):g} s)")

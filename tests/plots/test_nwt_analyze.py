@@ -262,3 +262,15 @@ def test_scenario_that_is_no_yaml_mapping_exits_2(tmp_path, capsys):
         with pytest.raises(SystemExit) as e:
             na.main([run, "--scenario", str(tmp_path / "bad.yaml")])
         assert e.value.code == 2 and "bad.yaml" in capsys.readouterr().err
+
+
+def test_default_segment_is_the_record_over_4_5_at_most_32_over_fp(tmp_path):
+    # 1 Hz in SCENARIO: 32 s at most; 200 s from 0: min(200 / 4.5, 32) = 32 s; 100 s: 22.2 s.
+    for end, want in ((200.0, 32.0), (100.0, 100.0 / 4.5)):
+        t = np.arange(0, end + 0.005, 0.01)
+        sub = tmp_path / f"r{end:g}"
+        sub.mkdir()
+        run, sc = make_run(sub, t, {"g1": np.sin(2 * math.pi * t)})
+        assert na.main([run, "--from", "0", "--scenario", sc]) == 0
+        meta = json.load(open(os.path.join(run, "analysis.json")))
+        assert meta["segment_s"] == pytest.approx(want, abs=0.005)
