@@ -302,10 +302,8 @@ def fmt(v):
     return "nan" if not np.isfinite(v) else f"{v:.10g}"
 
 
-def write_table(path, comments, header, rows):
+def write_table(path, header, rows):
     with open(path, "w") as fh:
-        for c in comments:
-            fh.write(f"# {c}\n")
         fh.write(",".join(header) + "\n")
         for r in rows:
             fh.write(",".join(r) + "\n")
@@ -316,26 +314,26 @@ def numeric_rows(columns):
 
 
 def write_tables(run, f, spectra, transfer, ext, gauges, meta):
-    note = [f"nwt analyze of {run}: {meta['window_note']}"]
+    """spectra.csv, transfer.csv, extremes.csv and analysis.json (meta, with the units and
+    the definitions) in `run`."""
     names = list(spectra)
-    write_table(os.path.join(run, "spectra.csv"), note + ["one-sided PSD [unit^2/Hz]; units: " +
-                ", ".join(f"{k} {unit_of(k)}" for k in names)], ["f"] + names,
-                numeric_rows([f] + [spectra[k] for k in names]))
+    write_table(os.path.join(run, "spectra.csv"), ["f"] + names, numeric_rows([f] + [spectra[k] for k in names]))
     cols, head = [f], ["f"]
     for k, (h, coh) in transfer.items():
         cols += [np.abs(h), np.angle(h), coh]
         head += [f"{k}.mag", f"{k}.phase_rad", f"{k}.coherence"]
-    write_table(os.path.join(run, "transfer.csv"), note + [
-        f"H = S_xy / S_xx, x = gauge {meta['reference']} [m], y = the response; mag [unit/m], "
-        "phase [rad] in (-pi, pi] (lag tau: -2 pi f tau), coherence |S_xy|^2/(S_xx S_yy) [-]"],
-        head, numeric_rows(cols))
+    write_table(os.path.join(run, "transfer.csv"), head, numeric_rows(cols))
     rows = []
     for k, e in ext.items():
         kind = "4 sqrt(m0)" if k in gauges else "mean of highest 1/3 peaks above mean"
         rows.append([k, unit_of(k)] + [fmt(e[c]) for c in ("max", "min", "mean", "significant")] +
                     [kind, str(e["upcrossings"]), fmt(e["tz"])])
-    write_table(os.path.join(run, "extremes.csv"), note, ["signal", "unit", "max", "min", "mean", "significant",
+    write_table(os.path.join(run, "extremes.csv"), ["signal", "unit", "max", "min", "mean", "significant",
                 "significant_definition", "upcrossings", "tz_s"], rows)
+    meta = dict(meta, units={k: unit_of(k) for k in names},
+                spectra="one-sided PSD [unit^2/Hz] of each signal, f [Hz]; m0 = sum S df",
+                transfer=(f"H = S_xy / S_xx, x = gauge {meta['reference']} [m], y = the response: mag [unit/m], "
+                          "phase_rad in (-pi, pi] (a lag tau gives -2 pi f tau), coherence |S_xy|^2/(S_xx S_yy) [-]"))
     with open(os.path.join(run, "analysis.json"), "w") as fh:
         json.dump(meta, fh, indent=2, sort_keys=True)
 
@@ -364,7 +362,7 @@ def f_limit(f, s, fp):
     return min(f[-1], 1.5 * f[np.searchsorted(c, 0.995 * c[-1])]) if c[-1] > 0 else f[-1]
 
 
-def plot_spectra(plt, out, f, spectra, gauges, responses, target, fp, fmax):
+def plot_spectra(plt, out, f, spectra, gauges, responses, target, fp, fmax, note):
     gs = groups(plotted(responses))
     fig, axes = plt.subplots(1 + len(gs), 1, figsize=(8, 2.8 * (1 + len(gs))), squeeze=False)
     ax = axes[0, 0]
@@ -386,6 +384,7 @@ def plot_spectra(plt, out, f, spectra, gauges, responses, target, fp, fmax):
         ax.legend(fontsize=7, ncol=3)
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("f [Hz]")
+    fig.suptitle(note, fontsize=7, wrap=True)
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)
@@ -487,7 +486,7 @@ def main(argv):
     os.makedirs(os.path.join(a.run, "plots"), exist_ok=True)
     fmax = f_limit(f, spectra[ref], fp)
     plot_spectra(plt, os.path.join(a.run, "plots", "spectra.png"), f, spectra, gauges, responses,
-                 spectrum_target(sc, base), fp, fmax)
+                 spectrum_target(sc, base), fp, fmax, note)
     if transfer:
         plot_transfer(plt, os.path.join(a.run, "plots", "transfer.png"), f, transfer, ref, spectra[ref], fmax)
     for name in ("spectra.csv", "transfer.csv", "extremes.csv", "analysis.json"):

@@ -16,12 +16,10 @@ const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_analyze";
 int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
 using nwt_test::slurp;
 
-/// The first line of `path` that does not start with '#' (the column names).
+/// The first line of `path` (the column names).
 std::string columns(const fs::path& path) {
   const std::string s = slurp(path);
-  std::size_t at = 0;
-  while (at < s.size() && s[at] == '#') at = s.find('\n', at) + 1;
-  return s.substr(at, s.find('\n', at) - at);
+  return s.substr(0, s.find('\n'));
 }
 }  // namespace
 
@@ -42,7 +40,7 @@ TEST(Analyze, ShortRunGivesTablesAndPlots) {
             "f,box.x.mag,box.x.phase_rad,box.x.coherence,box.y.mag,box.y.phase_rad,box.y.coherence,"
             "box.roll.mag,box.roll.phase_rad,box.roll.coherence");
   EXPECT_EQ(columns(out / "extremes.csv"), "signal,unit,max,min,mean,significant,significant_definition,upcrossings,tz_s");
-  EXPECT_NE(slurp(out / "spectra.csv").find("segment 0.4 s (20 samples"), std::string::npos);
+  EXPECT_NE(slurp(out / "analysis.json").find("segment 0.4 s (20 samples"), std::string::npos);
   for (const char* png : {"spectra.png", "transfer.png"}) EXPECT_GT(fs::file_size(out / "plots" / png), 1000u) << png;
 }
 

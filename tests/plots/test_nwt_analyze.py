@@ -42,15 +42,15 @@ def make_run(tmp, t, gauges, bodies=None, joints=None, scenario=None):
 
 def read_table(path):
     with open(path) as fh:
-        lines = [ln for ln in fh if not ln.startswith("#")]
+        lines = fh.readlines()
     head = lines[0].strip().split(",")
     return head, [ln.strip().split(",") for ln in lines[1:]]
 
 
 def numeric(path):
-    head, rows = read_table(path)
-    d = np.array(rows, dtype=float)
-    return {h: d[:, i] for i, h in enumerate(head)}
+    """The columns of a numeric table, read as a user would (numpy, names from the first line)."""
+    d = np.genfromtxt(path, delimiter=",", names=True, deletechars="")
+    return {h: d[h] for h in d.dtype.names}
 
 
 def test_sine_gives_its_peak_and_variance(tmp_path):
@@ -75,7 +75,7 @@ def test_sine_gives_its_peak_and_variance(tmp_path):
     assert float(e["significant"]) == pytest.approx(2 * math.sqrt(2) * a, rel=6e-4)  # sqrt of the above
     assert float(e["max"]) == pytest.approx(a, rel=1e-3) and float(e["min"]) == pytest.approx(-a, rel=1e-3)
     meta = json.load(open(os.path.join(run, "analysis.json")))
-    assert meta["segment_samples"] == 2000 and meta["window"] == "hann"
+    assert meta["segment_samples"] == 2000 and meta["window"] == "hann" and meta["units"] == {"g1": "m"}
 
 
 def test_zero_upcrossings_are_counted_and_peaks_give_the_significant_value(tmp_path):
