@@ -259,9 +259,11 @@ def extremes(x, is_elevation, m0, dt):
     """Max, min, mean, significant value, zero up-crossings about the mean and their mean
     period [s] (NaN with fewer than 2) of one record. Significant: 4 sqrt(m0) for an
     elevation; else the mean of the highest third of the peaks (the largest x - mean
-    between two up-crossings)."""
+    between two up-crossings). A record constant to 1e-12 of its size (a fixed body, in the
+    CSV's 10 digits) has no crossings."""
     y = x - x.mean()
-    up = np.nonzero((y[:-1] < 0) & (y[1:] >= 0))[0]
+    flat = np.ptp(x) <= 1e-12 * max(1.0, float(np.max(np.abs(x))))
+    up = np.array([], dtype=int) if flat else np.nonzero((y[:-1] < 0) & (y[1:] >= 0))[0]
     tc = (up + (-y[up]) / (y[up + 1] - y[up])) * dt  # linear interpolation of each crossing
     tz = (tc[-1] - tc[0]) / (len(tc) - 1) if len(tc) > 1 else float("nan")
     if is_elevation:
@@ -287,9 +289,9 @@ def analyse(t, sig, gauges, responses, reference, segment):
     x = sig[reference]
     transfer = {}
     for k in responses:
-        _, pxy = signal.csd(x, sig[k], **kw)
-        _, coh = signal.coherence(x, sig[k], **kw)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore"):  # a response at rest: coherence 0/0 = NaN
+            _, pxy = signal.csd(x, sig[k], **kw)
+            _, coh = signal.coherence(x, sig[k], **kw)
             transfer[k] = (pxy / spectra[reference], coh)
     ext = {k: extremes(v, k in gauges, float(np.sum(spectra[k]) * df), dt) for k, v in sig.items()}
     return f, spectra, transfer, ext, n

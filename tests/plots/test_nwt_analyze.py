@@ -5,6 +5,7 @@ import math
 import os
 import struct
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -87,11 +88,14 @@ def test_zero_upcrossings_are_counted_and_peaks_give_the_significant_value(tmp_p
     a, f0, dt = 0.05, 0.7, 0.01
     t = np.arange(0, 100 + dt / 2, dt)
     y = a * np.sin(2 * math.pi * f0 * t + 1.0)
-    run, sc = make_run(tmp_path, t, {"g1": y}, bodies={"hull.x": 3.5 + y, "hull.fx": 0 * y})
-    assert na.main([run, "--from", "0", "--scenario", sc]) == 0
+    run, sc = make_run(tmp_path, t, {"g1": y}, bodies={"hull.x": 3.5 + y, "hull.fx": 0 * y, "fixed.y": 0 * y})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the body at rest: no 0/0 warning either
+        assert na.main([run, "--from", "0", "--scenario", sc]) == 0
     head, rows = read_table(os.path.join(run, "extremes.csv"))
     e = {r[0]: dict(zip(head, r)) for r in rows}
-    assert set(e) == {"g1", "hull.x"}  # forces are no dof
+    assert set(e) == {"g1", "hull.x", "fixed.y"}  # forces are no dof
+    assert e.pop("fixed.y")["upcrossings"] == "0"
     for k in e:
         assert int(e[k]["upcrossings"]) == 70
         assert float(e[k]["tz_s"]) == pytest.approx(1 / f0, rel=1e-4)
