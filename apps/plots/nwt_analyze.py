@@ -22,9 +22,10 @@ Signals: every gauge of gauges.csv [m], every body dof of bodies.csv (<body>.x, 
 Defaults: --from = ramp + x_max / c_g(f_p), the end of the ramp plus the travel time at
 the linear group speed of the peak frequency (1/tp, or wavemaker.frequency) from the paddle
 at x = 0 to the farthest gauge or body; --segment = the record / 4.5 (8 half-overlapping
-segments), at most 32 / f_p (32 bins from 0 to f_p: more averages in a long record); --reference = the first gauge. The scenario: --scenario FILE (a resolved one, as
-`nwt check` prints), else the one saved in RUN/checkpoint/LATEST, else summary.json's
-scenario_file. Exit codes: 0 ok, 2 bad arguments or a run folder without gauges.csv and
+segments), at most 32 / f_p (32 bins from 0 to f_p: more averages in a long record);
+--reference = the first gauge. A focused group is analysed from 0. The scenario: --scenario
+FILE (a resolved one, as `nwt check` prints), else the one saved in RUN/checkpoint/LATEST,
+else summary.json's scenario_file. Exit codes: 0 ok, 2 bad arguments or a run folder without gauges.csv and
 summary.json (the message names the value).
 """
 import argparse
