@@ -10,28 +10,17 @@
 #include <filesystem>
 #include <vector>
 
+#include "nwt/python_script.h"
+
 namespace fs = std::filesystem;
 
 namespace nwt::app {
 
-std::string findPlotScript(const std::string& name) {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "multihull-nwt" / name;
-    if (fs::exists(installed)) return installed.string();
-  }
-  const fs::path source = fs::path(NWT_SOURCE_DIR) / "apps" / "plots" / name;
-  return fs::exists(source) ? source.string() : "";
-}
-
-std::string plotPython() { return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
-
 PlotLaunch drawPlots(const std::string& run_dir, bool wait) {
   PlotLaunch r;
-  const std::string script = findPlotScript("nwt_plot.py");
+  const std::string script = plotScript("nwt_plot.py");
   if (script.empty()) return r;
-  const std::string py = plotPython();
+  const std::string py = pythonExe();
   if (wait) {
     const std::string cmd = fmt::format("'{}' '{}' '{}' > /dev/null 2>&1", py, script, run_dir);
     r.started = true;

@@ -8,14 +8,6 @@
 
 namespace nwt::app {
 
-/// The plot script: <prefix>/share/multihull-nwt/NAME beside <prefix>/bin/nwt when
-/// installed, else the source tree's apps/plots/NAME; "" if neither exists.
-std::string findPlotScript(const std::string& name);
-
-/// The Python interpreter for the plot scripts: /usr/bin/python3 (Debian's
-/// matplotlib lives with it) when it exists, else `python3` from PATH.
-std::string plotPython();
-
 struct PlotLaunch {
   bool started = false;  ///< the script was found and started (background) or ran (wait)
   bool ok = false;       ///< wait: it exited 0; background: started

@@ -23,8 +23,8 @@
 #include <thread>
 
 #include "nwt/bem/error.h"
+#include "nwt/python_script.h"
 #include "output/atomic_file.h"
-#include "nwt/plots.h"
 #include "nwt/scenario/scenario.h"
 
 extern char** environ;
@@ -414,9 +414,9 @@ int coresAvailable() {
 /// OUT/compare.png over the cases that completed: nwt_compare.py, its printout in
 /// OUT/compare.txt. Returns "" when drawn (or fewer than two cases to draw), else why not.
 std::string drawComparison(const fs::path& out, const Sweep& sw, const std::vector<CaseState>& st) {
-  const std::string script = findPlotScript("nwt_compare.py");
+  const std::string script = plotScript("nwt_compare.py");
   if (script.empty()) return "nwt_compare.py not found";
-  std::vector<std::string> args{plotPython(), script};
+  std::vector<std::string> args{pythonExe(), script};
   std::vector<std::string> labels;
   for (std::size_t i = 0; i < sw.cases.size(); ++i)
     if (st[i].status == "completed" || st[i].status == "skipped") {
