@@ -27,6 +27,7 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
+#include "nwt/runner.h"
 #include "nwt/structure.h"
 #include "output/atomic_file.h"
 #include "output/checkpoint_file.h"
@@ -91,134 +92,6 @@ class Progress {
  private:
   bool quiet_, tty_;
   double start_, end_, nextLog_ = 0.0;
-};
-
-/// "1, 2, 3"
-std::string joined(const std::vector<int>& v) {
-  std::string s;
-  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
-  return s;
-}
-
-// --- the integrator state of either runner, as checkpoint records "sim.*" --------
-struct Stepping {
-  std::string kind;  // "tank" or "coupled"
-  double t = 0.0;
-  long steps = 0, evaluations = 0;
-  Eigen::VectorXd y;
-  std::vector<Eigen::VectorXd> history;  // newest first
-  std::vector<int> segments;             // free-surface node count per segment
-
-  static std::vector<double> vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
-  static Eigen::VectorXd eig(const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  }
-  void save(CheckpointFile& c) const {
-    c.putString("sim.kind", kind);
-    c.putDouble("sim.t", t);
-    c.putInts("sim.counts", {steps, evaluations});
-    c.putDoubles("sim.y", vec(y));
-    c.putInt("sim.history", static_cast<long long>(history.size()));
-    for (size_t k = 0; k < history.size(); ++k) c.putDoubles(fmt::format("sim.history.{}", k), vec(history[k]));
-    c.putInts("sim.segments", {segments.begin(), segments.end()});
-  }
-  static Stepping load(const CheckpointFile& c) {
-    Stepping s;
-    s.kind = c.getString("sim.kind");
-    s.t = c.getDouble("sim.t");
-    const auto& n = c.getInts("sim.counts");
-    if (n.size() != 2) throw InputError("restart", "checkpoint record `sim.counts` is damaged");
-    s.steps = static_cast<long>(n[0]);
-    s.evaluations = static_cast<long>(n[1]);
-    s.y = eig(c.getDoubles("sim.y"));
-    for (long long k = 0; k < c.getInt("sim.history"); ++k)
-      s.history.push_back(eig(c.getDoubles(fmt::format("sim.history.{}", k))));
-    for (long long g : c.getInts("sim.segments")) s.segments.push_back(static_cast<int>(g));
-    return s;
-  }
-};
-
-// One simulated system: the tank alone, or the tank with bodies through Simbody.
-class Runner {
- public:
-  virtual ~Runner() = default;
-  virtual void step() = 0;
-  virtual long steps() const = 0;
-  virtual long evaluations() const = 0;
-  virtual Stepping stepping() const = 0;
-  /// Throws InputError when `s` is not of this system.
-  virtual void setStepping(const Stepping& s) = 0;
-  /// What the recorder reads.
-  virtual RecordedSystem& view() = 0;
-  /// Wall time [s] of the structure sub-steps so far (coupled runs).
-  virtual double substepTime() const { return 0.0; }
-};
-
-class TankRunner : public Runner, public RecordedSystem {
- public:
-  explicit TankRunner(const bem::Tank& tank) : sim_(tank) {}
-  void step() override { sim_.step(); }
-  double time() const override { return sim_.time(); }
-  long steps() const override { return sim_.steps(); }
-  long evaluations() const override { return sim_.stepper().evaluations(); }
-  const bem::TankEvaluation& evaluation() override { return sim_.current(true); }
-  bem::FreeSurfaceState surface() const override { return sim_.state(); }
-  RecordedSystem& view() override { return *this; }
-  Stepping stepping() const override {
-    const bem::TankSteppingState s = sim_.getSteppingState();
-    return {"tank", s.t, s.steps, s.evaluations, s.y, s.history, s.segments};
-  }
-  void setStepping(const Stepping& s) override {
-    sim_.setSteppingState({s.t, s.steps, s.evaluations, s.y, s.segments, s.history});
-  }
-
- private:
-  bem::TankSimulation sim_;
-};
-
-class CoupledRunner : public Runner {
- public:
-  CoupledRunner(const bem::Tank& tank, const Scenario& sc, const bem::TankOptions& o)
-      : matter_(system_), forces_(system_) {
-    const Structure structure = buildStructure(sc, matter_, forces_);
-    std::vector<double> linkLength;
-    for (const auto& b : sc.beams) linkLength.push_back(b.link_length);
-    std::vector<bem::BodyState> initial;
-    for (const auto& b : sc.bodies) initial.push_back(b.initialState());
-    SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, o.fluid.gravity);
-    hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
-    force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, structure.hulls);
-    SimTK::State s = system_.realizeTopology();
-    sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator, *force_,
-                                                         o.time.structure_substeps);
-    view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,
-                                               linkLength);
-  }
-  void step() override { sim_->step(); }
-  long steps() const override { return sim_->getNumSteps(); }
-  long evaluations() const override { return sim_->getNumEvaluations(); }
-  double substepTime() const override { return sim_->getSubstepTime(); }
-  RecordedSystem& view() override { return *view_; }
-  Stepping stepping() const override {
-    const coupling::SteppingState s = sim_->getSteppingState();
-    return {"coupled", s.t, s.steps, s.evaluations, s.y, s.history, view_->surface().segments};
-  }
-  void setStepping(const Stepping& s) override {
-    const std::vector<int> segments = view_->surface().segments;
-    if (s.segments != segments)
-      throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
-                                              "tank [{}]", joined(s.segments), joined(segments)));
-    sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
-  }
-
- private:
-  SimTK::MultibodySystem system_;
-  SimTK::SimbodyMatterSubsystem matter_;
-  SimTK::GeneralForceSubsystem forces_;
-  std::unique_ptr<coupling::TankHydro> hydro_;
-  std::unique_ptr<coupling::HydroForce> force_;
-  std::unique_ptr<coupling::CoupledSimulation> sim_;
-  std::unique_ptr<CoupledRecording> view_;
 };
 
 // --- checkpoint files and scenario comparison ------------------------------------

@@ -1,0 +1,68 @@
+// The runners of `nwt run` (runner.h): checkpoint records of the integrator state
+// and the Simbody model of a coupled run.
+#include "nwt/runner.h"
+
+#include <fmt/format.h>
+
+#include "nwt/bem/error.h"
+#include "nwt/structure.h"
+
+namespace nwt::app {
+
+std::string joined(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s;
+}
+
+void Stepping::save(CheckpointFile& c) const {
+  c.putString("sim.kind", kind);
+  c.putDouble("sim.t", t);
+  c.putInts("sim.counts", {steps, evaluations});
+  c.putDoubles("sim.y", vec(y));
+  c.putInt("sim.history", static_cast<long long>(history.size()));
+  for (size_t k = 0; k < history.size(); ++k) c.putDoubles(fmt::format("sim.history.{}", k), vec(history[k]));
+  c.putInts("sim.segments", {segments.begin(), segments.end()});
+}
+
+Stepping Stepping::load(const CheckpointFile& c) {
+  Stepping s;
+  s.kind = c.getString("sim.kind");
+  s.t = c.getDouble("sim.t");
+  const auto& n = c.getInts("sim.counts");
+  if (n.size() != 2) throw InputError("restart", "checkpoint record `sim.counts` is damaged");
+  s.steps = static_cast<long>(n[0]);
+  s.evaluations = static_cast<long>(n[1]);
+  s.y = eig(c.getDoubles("sim.y"));
+  for (long long k = 0; k < c.getInt("sim.history"); ++k)
+    s.history.push_back(eig(c.getDoubles(fmt::format("sim.history.{}", k))));
+  for (long long g : c.getInts("sim.segments")) s.segments.push_back(static_cast<int>(g));
+  return s;
+}
+
+CoupledRunner::CoupledRunner(const bem::Tank& tank, const Scenario& sc, const bem::TankOptions& o)
+    : matter_(system_), forces_(system_) {
+  const Structure structure = buildStructure(sc, matter_, forces_);
+  std::vector<double> linkLength;
+  for (const auto& b : sc.beams) linkLength.push_back(b.link_length);
+  std::vector<bem::BodyState> initial;
+  for (const auto& b : sc.bodies) initial.push_back(b.initialState());
+  SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, o.fluid.gravity);
+  hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
+  force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, structure.hulls);
+  SimTK::State s = system_.realizeTopology();
+  sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator, *force_,
+                                                       o.time.structure_substeps);
+  view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,
+                                             linkLength);
+}
+
+void CoupledRunner::setStepping(const Stepping& s) {
+  const std::vector<int> segments = view_->surface().segments;
+  if (s.segments != segments)
+    throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
+                                            "tank [{}]", joined(s.segments), joined(segments)));
+  sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
+}
+
+}  // namespace nwt::app
