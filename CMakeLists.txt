@@ -54,6 +54,25 @@ add_subdirectory(bodies)
 add_subdirectory(coupling)
 add_subdirectory(apps)
 
+# The Python module multihull_nwt (python/, docs/python.md): built when pybind11
+# (Debian's pybind11-dev) and the Python headers are found; not in sanitizer or
+# fuzzing builds (an instrumented module cannot load into an uninstrumented python3).
+# Debian's /usr/bin/python3 is preferred: its numpy and pandas are the packaged ones.
+option(NWT_PYTHON "Build the Python module multihull_nwt (needs pybind11-dev)" ON)
+if(NWT_PYTHON AND NOT NWT_SANITIZE AND NOT NWT_FUZZ)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python of the module multihull_nwt")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "multihull_nwt: pybind11 or the Python headers not found, the Python module is not built "
+                   "(apt-get install pybind11-dev python3-dev)")
+  endif()
+endif()
+
 if(NWT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -18,8 +18,17 @@ target_link_libraries(nwt_output PUBLIC nwt::bem fmt::fmt nlohmann_json::nlohman
 target_compile_options(nwt_output PRIVATE -Wall -Wextra)
 
 # The command line tool: `nwt run|check|modes SCENARIO.yaml`, `nwt sweep SWEEP.yaml`.
-add_executable(nwt nwt/main.cpp nwt/run.cpp nwt/runner.cpp nwt/structure.cpp nwt/sweep.cpp nwt/bench.cpp)
-target_link_libraries(nwt PRIVATE nwt_scenario nwt_output nwt_coupling CLI11::CLI11 fmt::fmt)
+# Everything but main() is the static library nwt_cli, which the Python module
+# (python/) links too: runScenario, the runners, the structure, sweeps, bench.
+# Position-independent (CMAKE_POSITION_INDEPENDENT_CODE) so that a shared module can
+# link it; -UNDEBUG for its Simbody includes comes with nwt_coupling's usage requirements.
+add_library(nwt_cli STATIC nwt/run.cpp nwt/runner.cpp nwt/structure.cpp nwt/sweep.cpp nwt/bench.cpp)
+target_link_libraries(nwt_cli PUBLIC nwt_scenario nwt_output nwt_coupling fmt::fmt PRIVATE CLI11::CLI11)
+target_compile_definitions(nwt_cli PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(nwt_cli PRIVATE -Wall -Wextra)
+set_target_properties(nwt_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_executable(nwt nwt/main.cpp)
+target_link_libraries(nwt PRIVATE nwt_cli CLI11::CLI11 fmt::fmt)
 target_compile_definitions(nwt PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                        NWT_VERSION="${PROJECT_VERSION}")
 target_compile_options(nwt PRIVATE -Wall -Wextra)

@@ -15,7 +15,6 @@
 #include "nwt/bem/bem_solver.h"
 #include "nwt/bench.h"
 #include "nwt/bem/error.h"
-#include "nwt/bodies/dry_modes.h"
 #include "nwt/run.h"
 #include "nwt/scenario/scenario.h"
 #include "nwt/structure.h"
@@ -89,13 +88,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (modes->parsed()) {
-      if (scenario.bodies.empty()) throw nwt::InputError("bodies", "nwt modes: the scenario has no bodies");
-      SimTK::MultibodySystem system;
-      SimTK::SimbodyMatterSubsystem matter(system);
-      SimTK::GeneralForceSubsystem forces(system);
-      nwt::app::buildStructure(scenario, matter, forces);
-      const SimTK::State s = system.realizeTopology();
-      for (double f : nwt::bodies::calcDryModes(system, s)) std::cout << f << "\n";
+      for (double f : nwt::app::dryModes(scenario)) std::cout << f << "\n";
       return 0;
     }
     nwt::bem::BemSolver::setNumThreads(threads);

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -69,9 +70,11 @@ class SignalGuard {
 
 class Progress {
  public:
-  Progress(bool quiet, double start, double end)
-      : quiet_(quiet), tty_(isatty(STDERR_FILENO)), start_(start), end_(end) {}
+  /// `report` (RunOptions::progress): called instead of the progress line.
+  Progress(bool quiet, double start, double end, std::function<void(double, double)> report)
+      : quiet_(quiet), tty_(isatty(STDERR_FILENO)), start_(start), end_(end), report_(std::move(report)) {}
   void update(double t, long steps, double wall, double volErr) {
+    if (report_) return report_(t, end_);
     if (quiet_) return;
     const double frac = end_ > start_ ? (t - start_) / (end_ - start_) : 1.0;
     const double eta = frac > 0 ? std::max(0.0, wall * (1.0 - frac) / frac) : 0.0;
@@ -86,12 +89,13 @@ class Progress {
     }
   }
   void done() {
-    if (!quiet_ && tty_) fmt::print(stderr, "\n");
+    if (!quiet_ && tty_ && !report_) fmt::print(stderr, "\n");
   }
 
  private:
   bool quiet_, tty_;
   double start_, end_, nextLog_ = 0.0;
+  std::function<void(double, double)> report_;
 };
 
 // --- checkpoint files and scenario comparison ------------------------------------
@@ -210,12 +214,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                                    ro.initial_state, d));
   }
 
-  std::vector<bem::HullSection> sections;
-  for (const auto& b : sc.bodies) sections.push_back(b.section);
-  const bem::Tank tank(o, sections);  // validates before anything is written
-  std::unique_ptr<Runner> runner;
-  if (sc.bodies.empty()) runner = std::make_unique<TankRunner>(tank);
-  else runner = std::make_unique<CoupledRunner>(tank, sc, o);
+  const bem::Tank tank(o, sc.hullSections());  // validates before anything is written
+  const std::unique_ptr<Runner> runner = makeRunner(tank, sc);
   Runner& sim = *runner;
   RecordedSystem& view = sim.view();
   if (resume) sim.setStepping(Stepping::load(*resume));
@@ -265,12 +265,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   ropt.scenario_file = sc.path;
   ropt.output_every = sc.output.output_every;
   ropt.snapshot_every = sc.output.snapshot_every;
-  for (const auto& b : sc.bodies) ropt.bodies.push_back(b.name);
-  for (const auto& b : sc.beams) {
-    const auto links = beamLinkNames(b.name, b.links), joints = beamJointNames(b.name, b.links);
-    ropt.bodies.insert(ropt.bodies.end(), links.begin(), links.end());
-    ropt.joints.insert(ropt.joints.end(), joints.begin(), joints.end());
-  }
+  ropt.bodies = recordedBodies(sc);
+  ropt.joints = recordedJoints(sc);
   RunRecorder rec(tank, out, ropt, resume ? &*resume : nullptr);
   const fs::path ckptDir = out / "checkpoint";
   fs::create_directories(ckptDir);
@@ -281,7 +277,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                                                                    : resume->getDouble("run.checkpoint_every");
   const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
   const double wallBefore = resume ? resume->getDouble("run.wall_s") : 0.0;
-  Progress progress(ro.quiet, view.time(), o.time.end);
+  Progress progress(ro.quiet, view.time(), o.time.end, ro.progress);
   double outputTime = 0.0;  // [s] in the recorder (rows, snapshots, their evaluations)
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] {

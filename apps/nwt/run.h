@@ -2,6 +2,7 @@
 // checkpoints, restarts and initial states from a checkpoint: docs/restart.md.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct RunOptions {
   bool checkpoint_every_set = false;  ///< given on the command line (a restart keeps the checkpoint's value otherwise)
   std::string restart;          ///< a checkpoint to continue (file, checkpoint/LATEST, its folder or the run folder)
   std::string initial_state;    ///< a checkpoint whose fluid and bodies start this run (at t = 0)
+  /// Called after every step with the simulated time t [s] and time.end [s]
+  /// instead of the progress line (the Python module's progress bar); empty = the line.
+  std::function<void(double t, double end)> progress;
 };
 
 /// The scenario saved in a checkpoint (`path` as for RunOptions::restart), with

@@ -65,4 +65,28 @@ void CoupledRunner::setStepping(const Stepping& s) {
   sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
 }
 
+std::unique_ptr<Runner> makeRunner(const bem::Tank& tank, const Scenario& sc) {
+  if (sc.bodies.empty()) return std::make_unique<TankRunner>(tank);
+  return std::make_unique<CoupledRunner>(tank, sc, sc.tank);
+}
+
+std::vector<std::string> recordedBodies(const Scenario& sc) {
+  std::vector<std::string> names;
+  for (const auto& b : sc.bodies) names.push_back(b.name);
+  for (const auto& b : sc.beams) {
+    const auto links = beamLinkNames(b.name, b.links);
+    names.insert(names.end(), links.begin(), links.end());
+  }
+  return names;
+}
+
+std::vector<std::string> recordedJoints(const Scenario& sc) {
+  std::vector<std::string> names;
+  for (const auto& b : sc.beams) {
+    const auto joints = beamJointNames(b.name, b.links);
+    names.insert(names.end(), joints.begin(), joints.end());
+  }
+  return names;
+}
+
 }  // namespace nwt::app

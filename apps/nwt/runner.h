@@ -107,4 +107,13 @@ class CoupledRunner : public Runner {
   std::unique_ptr<CoupledRecording> view_;
 };
 
+/// The runner of `sc` in `tank` (built from sc.tank and sc.hullSections(), which
+/// must outlive it): a TankRunner without bodies, else a CoupledRunner.
+std::unique_ptr<Runner> makeRunner(const bem::Tank& tank, const Scenario& sc);
+
+/// The bodies.csv column groups of `sc`: its bodies, then the links of every beam.
+std::vector<std::string> recordedBodies(const Scenario& sc);
+/// The joints.csv column groups of `sc`: the joints of every beam.
+std::vector<std::string> recordedJoints(const Scenario& sc);
+
 }  // namespace nwt::app

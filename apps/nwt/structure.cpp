@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "nwt/bem/error.h"
+#include "nwt/bodies/dry_modes.h"
 #include "nwt/bodies/hull_builder.h"
 
 namespace nwt::app {
@@ -69,6 +70,16 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
   for (size_t i = 0; i < sc.beams.size(); ++i)
     NWT_ASSERT(done[i], "beam tree bookkeeping (the loader rejects loops)");
   return out;
+}
+
+std::vector<double> dryModes(const Scenario& sc) {
+  if (sc.bodies.empty()) throw InputError("bodies", "nwt modes: the scenario has no bodies");
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  buildStructure(sc, matter, forces);
+  const SimTK::State s = system.realizeTopology();
+  return bodies::calcDryModes(system, s);
 }
 
 }  // namespace nwt::app

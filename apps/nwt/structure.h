@@ -22,4 +22,9 @@ struct Structure {
 Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matter,
                          SimTK::GeneralForceSubsystem& forces);
 
+/// The natural frequencies [Hz] of the dry structure of `sc` (no water, no gravity;
+/// bodies::calcDryModes), lowest first, rigid-body modes as 0: `nwt modes`.
+/// Throws nwt::InputError (key "bodies") for a scenario without bodies.
+std::vector<double> dryModes(const Scenario& sc);
+
 }  // namespace nwt::app
