@@ -62,3 +62,15 @@ add_test(NAME install_outside_project
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_outside_project PROPERTIES TIMEOUT 600)
 nwt_add_test(test_seed_hull SOURCES coupling/test_seed_hull.cpp LIBS nwt_coupling LABELS validation)
+
+# --- the Python module (python/, docs/python.md): pytest files under tests/python,
+# run with the module of this build tree (PYTHONPATH=build/python) ---
+if(TARGET multihull_nwt_core)
+  foreach(name scenario stepping interrupt sweep import notebook)
+    add_test(NAME python_${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
+                         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NWT_EXE=$<TARGET_FILE:nwt>;NWT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
