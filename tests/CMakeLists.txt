@@ -59,7 +59,8 @@ add_test(NAME example_wave_tank COMMAND example_wave_tank)
 add_test(NAME example_floating_box COMMAND example_floating_box)
 add_test(NAME example_scenario_file COMMAND example_scenario_file ${PROJECT_SOURCE_DIR}/data/flap_tank.yaml time.end=0.5)
 add_test(NAME install_outside_project
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 "$<$<TARGET_EXISTS:multihull_nwt_core>:${Python3_EXECUTABLE}>")
 set_tests_properties(install_outside_project PROPERTIES TIMEOUT 600)
 nwt_add_test(test_seed_hull SOURCES coupling/test_seed_hull.cpp LIBS nwt_coupling LABELS validation)
 

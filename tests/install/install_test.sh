@@ -3,8 +3,10 @@
 # runs an outside project against it (find_package(multihull_nwt)): example 2 (a
 # floating box, nwt::coupling) and example 5 (a tank from a scenario file,
 # nwt::scenario), whose gauge rows must equal those of the installed `nwt run`.
+# With a third argument (the Python of a build with the module multihull_nwt), the
+# installed module must import from the prefix's site-packages and run.
 set -euo pipefail
-build="$1"; src="$2"; work="$build/install_test"
+build="$1"; src="$2"; python="${3:-}"; work="$build/install_test"
 rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 test -x "$work/prefix/bin/nwt"
@@ -32,3 +34,20 @@ set +e
 set -e
 test "$rc" -eq 2
 grep -q "bad.yaml:1:.*tank.length = -1 m" "$work/bad.log"
+
+# The Python module, from the prefix only (no PYTHONPATH to the build tree).
+if [ -n "$python" ]; then
+  init=$(find "$work/prefix" -path '*/multihull_nwt/__init__.py' | head -n 1)
+  test -n "$init"
+  site=$(dirname "$(dirname "$init")")
+  (cd "$work" && env -u PYTHONPATH PYTHONPATH="$site" "$python" - "$src/data/floating_box.yaml" "$work/py_run" <<'PY'
+import os, sys
+import multihull_nwt as nwt
+assert nwt.__file__.startswith(os.environ["PYTHONPATH"] + "/"), nwt.__file__  # the prefix's, not the build tree's
+sc = nwt.load_scenario(sys.argv[1], set={"time.end": 0.1, "output.plots": False})
+run = nwt.run(sc, out=sys.argv[2], progress=False)
+assert run.summary["status"] == "completed" and len(run.bodies) == 6, run.summary
+print("installed module", nwt.__file__, "ran", sc.name)
+PY
+  )
+fi
