@@ -30,3 +30,13 @@ def test_stepping_matches_nwt_run(data, tmp_path):
     s = sim.surface()
     assert len(s["x"]) == len(s["y"]) == len(s["phi"]) == sum(s["segments"])
     assert np.all(np.diff(s["x"][: s["segments"][0]]) > 0)
+
+
+def test_tank_without_bodies_steps_and_has_no_rows(data):
+    sim = nwt.Simulation(nwt.load_scenario(data / "flap_tank.yaml"))
+    dt = sim.dt
+    sim.step(3)
+    assert sim.steps == 3 and abs(sim.time - 3 * dt) < 1e-12
+    assert sim.bodies.shape == (0, 6) and sim.joints.shape == (0, 5) and sim.body_names == []
+    s = sim.surface()
+    assert s["segments"] == [len(s["x"])] and np.all(np.isfinite(s["phi"]))
