@@ -3,6 +3,7 @@
 import os
 import sys
 import time as _time
+import warnings
 from pathlib import Path
 
 from . import _core
@@ -76,7 +77,8 @@ def run(scenario, out=None, *, progress=True, force=False, report=False, checkpo
         out: output folder (default runs/<scenario name>; a restart: the checkpoint's).
         progress: a progress bar (tqdm where installed, else a line on stderr).
         force: overwrite an existing output folder.
-        report: print the CLI's warnings and one-screen report on stderr.
+        report: print the CLI's warnings and one-screen report on stderr (without it
+            the scenario's warnings come as Python warnings).
         checkpoint_every: [s] simulated time between checkpoints (default: only at the end).
         restart: a checkpoint to continue (docs/restart.md); ``scenario`` must match it.
         initial_state: a checkpoint whose fluid and bodies start this run at t = 0.
@@ -90,6 +92,9 @@ def run(scenario, out=None, *, progress=True, force=False, report=False, checkpo
     """
     from ._results import open_run
 
+    if not report:
+        for w in scenario.warnings:  # the CLI prints them unless --quiet
+            warnings.warn(f"nwt: {w}", stacklevel=2)
     bar = _Progress(scenario.end) if progress else None
     try:
         code = _core.run_scenario(

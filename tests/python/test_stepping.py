@@ -40,3 +40,30 @@ def test_tank_without_bodies_steps_and_has_no_rows(data):
     assert sim.bodies.shape == (0, 6) and sim.joints.shape == (0, 5) and sim.body_names == []
     s = sim.surface()
     assert s["segments"] == [len(s["x"])] and np.all(np.isfinite(s["phi"]))
+
+
+def test_step_releases_the_gil(data):
+    """A Python thread keeps running while step() computes: its longest pause is
+    far shorter than the step() call (with the GIL held it would span the call)."""
+    import threading
+    import time
+
+    sim = nwt.Simulation(nwt.load_scenario(data / "floating_box.yaml"))
+    stamps, stop = [], threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            stamps.append(time.perf_counter())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=spin)
+    thread.start()
+    time.sleep(0.05)
+    t0 = time.perf_counter()
+    sim.step(40)
+    t1 = time.perf_counter()
+    stop.set()
+    thread.join()
+    inside = [t for t in stamps if t0 <= t <= t1]
+    gaps = np.diff([t0] + inside + [t1])
+    assert t1 - t0 > 0.05 and gaps.max() < 0.5 * (t1 - t0), (t1 - t0, gaps.max())
