@@ -55,3 +55,9 @@ def test_sigint_writes_a_checkpoint_and_raises_keyboard_interrupt(data, tmp_path
     ckpt = nwt.read_checkpoint(out)
     assert 0 < ckpt["t"] < 20.0 and ckpt["kind"] == "coupled"
     assert run.bodies.index[-1] == ckpt["t"]  # the rows end where the checkpoint is
+    # Continued from the checkpoint by run(restart=...): a few more steps, in the same folder.
+    end = round(ckpt["t"] + 0.05, 6)
+    sc = nwt.load_scenario(data / "catamaran.yaml", set={"time.end": end, "output.plots": False})
+    more = nwt.run(sc, restart=out, progress=False)
+    assert more.path == out and more.summary["status"] == "completed"
+    assert abs(more.bodies.index[-1] - end) < 1e-9 and more.bodies.index.is_monotonic_increasing
