@@ -17,7 +17,13 @@ void ScenarioHandle::load() {
 }
 
 ScenarioHandle ScenarioHandle::withSets(const std::vector<std::pair<std::string, std::string>>& changes) const {
-  ScenarioHandle h = *this;
+  // Not a copy of *this: a copied Scenario shares its YAML::Node `resolved`, and the
+  // assignment in load() would write the new tree into this one's too.
+  ScenarioHandle h;
+  h.path = path;
+  h.text = text;
+  h.from_text = from_text;
+  h.sets = sets;
   for (const auto& change : changes) {
     bool replaced = false;
     for (auto& s : h.sets)

@@ -71,3 +71,16 @@ def test_modes_are_those_of_nwt_modes(data):
     assert f[0] == 0.0 and math.isclose(f[-1], cli[-1], rel_tol=1e-5)
     with pytest.raises(nwt.InputError):
         nwt.modes(nwt.load_scenario(data / "flap_tank.yaml"))
+
+
+def test_scenario_from_yaml_and_changed(data):
+    text = (data / "flap_tank.yaml").read_text()
+    sc = nwt.scenario_from_yaml(text, origin="tank.yaml", set={"time.end": 1.0})
+    assert sc.path == "tank.yaml" and sc["time.end"] == 1.0
+    other = sc.changed({"wavemaker.frequency": 0.65, "gauges.0.x": 2.5})
+    assert other["wavemaker.frequency"] == 0.65 and other["gauges.0.x"] == 2.5
+    assert sc["wavemaker.frequency"] != 0.65 and "wavemaker.frequency" not in sc.sets
+    assert "  end: 1  # [s]" in other.yaml() and other.to_dict()["time"]["end"] == 1.0
+    with pytest.raises(nwt.InputError) as e:
+        nwt.scenario_from_yaml("tank: {length: -1, depth: 1}\ntime: {dt: 0.1, end: 1}\n", origin="bad.yaml")
+    assert (e.value.file, e.value.line, e.value.key) == ("bad.yaml", 1, "tank.length")
