@@ -23,6 +23,7 @@ foreach(src ${NWT_PYTHON_SOURCES})
                      DEPENDS ${src} COMMENT "multihull_nwt/${name}")
   list(APPEND NWT_PYTHON_COPIES ${NWT_PYTHON_PACKAGE_DIR}/${name})
 endforeach()
+configure_file(multihull_nwt/_version.py.in ${NWT_PYTHON_PACKAGE_DIR}/_version.py @ONLY)
 add_custom_target(multihull_nwt_python ALL DEPENDS ${NWT_PYTHON_COPIES})
 add_dependencies(multihull_nwt_core multihull_nwt_python)
 
@@ -36,4 +37,5 @@ execute_process(
 set(NWT_PYTHON_INSTALL_DIR "${NWT_PYTHON_SITE}" CACHE STRING
     "where cmake --install puts the Python package multihull_nwt, relative to the prefix")
 install(TARGETS multihull_nwt_core LIBRARY DESTINATION ${NWT_PYTHON_INSTALL_DIR}/multihull_nwt)
-install(FILES ${NWT_PYTHON_SOURCES} DESTINATION ${NWT_PYTHON_INSTALL_DIR}/multihull_nwt)
+install(FILES ${NWT_PYTHON_SOURCES} ${NWT_PYTHON_PACKAGE_DIR}/_version.py
+        DESTINATION ${NWT_PYTHON_INSTALL_DIR}/multihull_nwt)

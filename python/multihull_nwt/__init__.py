@@ -14,8 +14,7 @@ from ._errors import InputError, RunError
 from ._results import Run, Snapshot, Sweep, open_run, open_sweep
 from ._run import Simulation, read_checkpoint, run
 from ._scenario import Scenario, load_scenario, modes, scenario_from_yaml
-
-__version__ = "0.1.0"
+from ._version import __version__
 
 __all__ = ["InputError", "RunError", "Run", "Snapshot", "Sweep", "open_run", "open_sweep", "Simulation",
            "read_checkpoint", "run", "Scenario", "load_scenario", "modes", "scenario_from_yaml"]

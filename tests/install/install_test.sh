@@ -40,13 +40,14 @@ if [ -n "$python" ]; then
   init=$(find "$work/prefix" -path '*/multihull_nwt/__init__.py' | head -n 1)
   test -n "$init"
   site=$(dirname "$(dirname "$init")")
-  (cd "$work" && env -u PYTHONPATH PYTHONPATH="$site" "$python" - "$src/data/floating_box.yaml" "$work/py_run" <<'PY'
+  (cd "$work" && env -u PYTHONPATH PYTHONPATH="$site" "$python" - "$src/data/floating_box.yaml" "$work/py_run" "$("$work/prefix/bin/nwt" --version | cut -d" " -f2)" <<'PY'
 import os, sys
 import multihull_nwt as nwt
 assert nwt.__file__.startswith(os.environ["PYTHONPATH"] + "/"), nwt.__file__  # the prefix's, not the build tree's
 sc = nwt.load_scenario(sys.argv[1], set={"time.end": 0.1, "output.plots": False})
 run = nwt.run(sc, out=sys.argv[2], progress=False)
 assert run.summary["status"] == "completed" and len(run.bodies) == 6, run.summary
+assert nwt.__version__ == sys.argv[3], nwt.__version__
 print("installed module", nwt.__file__, "ran", sc.name)
 PY
   )
