@@ -2,6 +2,7 @@
 // checkpoints, restarts and initial states from a checkpoint: docs/restart.md.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct RunOptions {
   /// Draw the plots (output.plots) before returning; false: in a detached background
   /// process that starts as the run ends (the report says where they will appear).
   bool wait_plots = false;
+  /// Called after every step with the simulated time t [s] and time.end [s]
+  /// instead of the progress line (the Python module's progress bar); empty = the line.
+  std::function<void(double t, double end)> progress;
 };
 
 /// The scenario saved in a checkpoint (`path` as for RunOptions::restart), with
