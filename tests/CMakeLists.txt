@@ -62,3 +62,4 @@ add_test(NAME install_outside_project
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_outside_project PROPERTIES TIMEOUT 600)
 nwt_add_test(test_seed_hull SOURCES coupling/test_seed_hull.cpp LIBS nwt_coupling LABELS validation)
+nwt_add_test(test_statics SOURCES coupling/test_statics.cpp LIBS nwt_coupling)
