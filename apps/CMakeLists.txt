@@ -18,7 +18,7 @@ target_link_libraries(nwt_output PUBLIC nwt::bem fmt::fmt nlohmann_json::nlohman
 target_compile_options(nwt_output PRIVATE -Wall -Wextra)
 
 # The command line tool: `nwt run|check|modes SCENARIO.yaml`, `nwt sweep SWEEP.yaml`.
-add_executable(nwt nwt/main.cpp nwt/run.cpp nwt/structure.cpp nwt/sweep.cpp nwt/bench.cpp)
+add_executable(nwt nwt/main.cpp nwt/run.cpp nwt/structure.cpp nwt/statics.cpp nwt/sweep.cpp nwt/bench.cpp)
 target_link_libraries(nwt PRIVATE nwt_scenario nwt_output nwt_coupling CLI11::CLI11 fmt::fmt)
 target_compile_definitions(nwt PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                        NWT_VERSION="${PROJECT_VERSION}")

@@ -20,6 +20,7 @@
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
+#include "nwt/coupling/statics.h"
 #include "nwt/coupling/tank_hydro.h"
 #include "output/coupled_recording.h"
 #include "output/run_recorder.h"
@@ -65,14 +66,21 @@ int main(int argc, char** argv) {
   const bodies::Beam beam = bodies::addBeam(matter, forces, hull1, {0.225, 0.2}, 0.0, beamOptions, &hull2Mass, &X_EB);
   const SimTK::MobilizedBody hull2 = beam.endBody;
 
-  // --- gravity, then the tank as a force element (last) ------------------------------
+  // --- gravity, the static equilibrium in still water (docs/statics.md), then the tank
+  // as a force element (last), its free surface cut by the hulls at equilibrium -----
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, o.fluid.gravity);
   bem::BodyState b1, b2;
   b1.p_WB = {x1, 0.0};
   b2.p_WB = {x2, 0.0};
-  coupling::TankHydro hydro(tank, {b1, b2});
+  SimTK::State eq = system.realizeTopology();
+  const coupling::StaticsResult statics = coupling::solveStatics(
+      system, eq, {{hull1, section, "hull1", b1}, {hull2, section, "hull2", b2}}, {o.fluid.density, o.fluid.gravity});
+  std::printf("statics: %d iterations, residual %.1e, heels %+.4f %+.4f rad\n", statics.iterations, statics.residual,
+              statics.bodies[0].heel, statics.bodies[1].heel);
+  coupling::TankHydro hydro(tank, {statics.bodies[0].pose, statics.bodies[1].pose});
   coupling::HydroForce force(system, hydro, {hull1, hull2});
-  const SimTK::State s0 = system.realizeTopology();
+  SimTK::State s0 = system.realizeTopology();
+  s0.updQ() = eq.getQ();
 
   // --- outputs: those of nwt run, by the same recorder ---------------------------------
   coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);

@@ -4,6 +4,7 @@
 //   nwt run --restart CHECKPOINT [SCENARIO.yaml] [--set time.end=...]   (docs/restart.md)
 //   nwt check SCENARIO.yaml [--set KEY=VALUE]...
 //   nwt modes SCENARIO.yaml [--set KEY=VALUE]...   dry natural frequencies [Hz]
+//   nwt statics SCENARIO.yaml [--set KEY=VALUE]...   static equilibrium in still water (docs/statics.md)
 //   nwt bench [SCENARIO.yaml] [--set KEY=VALUE]... [--threads N]   timed run, cost split (docs/benchmarks.md)
 //   nwt sweep SWEEP.yaml [--jobs N] [--out DIR] [--case-index K] [--list] [--force] [--quiet]
 // Exit codes: 0 ok, 1 internal error, 2 bad input (nothing written), 3 the run went bad,
@@ -18,6 +19,7 @@
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/run.h"
 #include "nwt/scenario/scenario.h"
+#include "nwt/statics.h"
 #include "nwt/structure.h"
 #include "nwt/sweep.h"
 
@@ -57,6 +59,10 @@ int main(int argc, char** argv) {
       "modes", "print the natural frequencies [Hz] of the dry structure (no water, no gravity), lowest first, "
                "rigid-body modes as 0");
   add_common(modes);
+  CLI::App* statics = app.add_subcommand(
+      "statics", "solve and print the static equilibrium in still water (each body's draft, heel and offset from "
+                 "its given pose, the residual and the iterations) without running");
+  add_common(statics);
   CLI::App* bench = app.add_subcommand(
       "bench", "time a run (default: data/catamaran.yaml) and split its cost per step against a dense LU");
   std::string benchFile = std::string(NWT_SOURCE_DIR) + "/data/catamaran.yaml";
@@ -96,6 +102,11 @@ int main(int argc, char** argv) {
       nwt::app::buildStructure(scenario, matter, forces);
       const SimTK::State s = system.realizeTopology();
       for (double f : nwt::bodies::calcDryModes(system, s)) std::cout << f << "\n";
+      return 0;
+    }
+    if (statics->parsed()) {
+      if (scenario.bodies.empty()) throw nwt::InputError("bodies", "nwt statics: the scenario has no bodies");
+      std::cout << nwt::app::staticsReport(nwt::app::solveScenarioStatics(scenario));
       return 0;
     }
     nwt::bem::BemSolver::setNumThreads(threads);

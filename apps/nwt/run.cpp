@@ -27,6 +27,7 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
+#include "nwt/statics.h"
 #include "nwt/structure.h"
 #include "output/atomic_file.h"
 #include "output/checkpoint_file.h"
@@ -152,6 +153,8 @@ class Runner {
   virtual RecordedSystem& view() = 0;
   /// Wall time [s] of the structure sub-steps so far (coupled runs).
   virtual double substepTime() const { return 0.0; }
+  /// The static equilibrium the run started from (initial.statics), if any.
+  virtual const coupling::StaticsResult* statics() const { return nullptr; }
 };
 
 class TankRunner : public Runner, public RecordedSystem {
@@ -186,9 +189,17 @@ class CoupledRunner : public Runner {
     std::vector<bem::BodyState> initial;
     for (const auto& b : sc.bodies) initial.push_back(b.initialState());
     SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, o.fluid.gravity);
+    SimTK::Vector q;  // the equilibrium (docs/statics.md), before the tank's force exists
+    if (sc.statics) {
+      SimTK::State s0 = system_.realizeTopology();
+      statics_ = solveScenarioStatics(sc, system_, s0, structure);
+      q = s0.getQ();
+      for (size_t k = 0; k < initial.size(); ++k) initial[k] = coupling::bodyPose(s0, structure.hulls[k]);
+    }
     hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
     force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, structure.hulls);
     SimTK::State s = system_.realizeTopology();
+    if (sc.statics) s.updQ() = q;
     sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator, *force_,
                                                          o.time.structure_substeps);
     view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,
@@ -199,6 +210,7 @@ class CoupledRunner : public Runner {
   long evaluations() const override { return sim_->getNumEvaluations(); }
   double substepTime() const override { return sim_->getSubstepTime(); }
   RecordedSystem& view() override { return *view_; }
+  const coupling::StaticsResult* statics() const override { return statics_ ? &*statics_ : nullptr; }
   Stepping stepping() const override {
     const coupling::SteppingState s = sim_->getSteppingState();
     return {"coupled", s.t, s.steps, s.evaluations, s.y, s.history, view_->surface().segments};
@@ -219,6 +231,7 @@ class CoupledRunner : public Runner {
   std::unique_ptr<coupling::HydroForce> force_;
   std::unique_ptr<coupling::CoupledSimulation> sim_;
   std::unique_ptr<CoupledRecording> view_;
+  std::optional<coupling::StaticsResult> statics_;
 };
 
 // --- checkpoint files and scenario comparison ------------------------------------
@@ -487,6 +500,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                               {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements}};
   }
   extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
+  if (sim.statics()) extra["statics"] = staticsJson(*sim.statics());
   if (resume) extra["restarted_from"] = resumePath.string();
   if (initial) extra["initial_state"] = initialPath.string();
   const nlohmann::json j = rec.finish(status, code, sim.steps(), sim.evaluations(), view.time(), extra);
@@ -522,6 +536,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                        tj["assembly"].get<double>(), tj["factorisation"].get<double>(), tj["solves"].get<double>(),
                        tj["structure_substeps"].get<double>(), tj["output"].get<double>(), tj["other"].get<double>());
     }
+    if (sim.statics()) r += staticsReport(*sim.statics());
     r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
     r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
     if (!j["energy_drift_after_stop_rel"].is_null())

@@ -14,7 +14,7 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
   out.hulls.resize(nb);
   std::vector<int> carrier(nb, -1);
   for (size_t i = 0; i < sc.beams.size(); ++i) carrier[sc.beams[i].to] = static_cast<int>(i);
-  auto pose = [&](int k) { return sc.bodies[k].initialState(); };
+  auto pose = [&](int k) { return sc.structurePose(k); };
   for (int k = 0; k < nb; ++k) {
     if (carrier[k] >= 0) continue;
     const BodyOptions& b = sc.bodies[k];

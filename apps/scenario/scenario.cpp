@@ -70,6 +70,7 @@ const std::vector<KeyInfo> kKeys = {
     {"initial.amplitude", "m", ""},
     {"initial.mode", "-", ""},
     {"initial.x0", "m", ""},
+    {"initial.statics", "", "true: start from the static equilibrium in still water (default when a body is free)"},
     {"bodies.#.name", "", "column prefix in bodies.csv"},
     {"bodies.#.shape", "", "circle | polygon"},
     {"bodies.#.radius", "m", "circle"},
@@ -484,6 +485,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["initial"]["amplitude"] = scalar(o.initial.amplitude);
   r["initial"]["mode"] = o.initial.mode;
   r["initial"]["x0"] = scalar(o.initial.x0);
+  r["initial"]["statics"] = s.statics;
   r["gauges"] = YAML::Node(YAML::NodeType::Sequence);
   for (const auto& g : o.gauges) {
     YAML::Node item;
@@ -763,6 +765,11 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
     }
   }
 
+  // Statics: default on when a body is free (docs/statics.md).
+  const bool anyFree = std::any_of(s.bodies.begin(), s.bodies.end(),
+                                   [](const BodyOptions& b) { return b.motion.type == BodyMotionOptions::Type::Free; });
+  s.statics = r.boolean(init, "initial.statics", anyFree);
+
   const YAML::Node beams = sec("beams");
   if (beams.IsDefined() && !beams.IsNull()) {
     if (!beams.IsSequence()) r.wrongType("beams", beams, "a list of beams");
@@ -810,9 +817,14 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       if (s.bodies[b.to].motion.type != BodyMotionOptions::Type::Free)
         r.fail(path + ".to", Reader::get(item, "to"),
                fmt::format("{}.to: body `{}` is carried by the beam, so its motion must be free", path, s.bodies[b.to].name));
+      if (s.statics && s.bodies[b.to].release != Eigen::Vector3d::Zero())
+        r.fail(path + ".to", Reader::get(item, "to"),
+               fmt::format("{}.to: body `{}` hangs on the beam, so with initial.statics its release offsets "
+                           "(bodies.{}.initial) cannot move it alone: release the beam's root body",
+                           path, s.bodies[b.to].name, b.to));
       carried[b.to] = int(i);
-      // The beam is straight at the start: its length follows from the end points.
-      auto world = [&](int k, const Eigen::Vector2d& p_B) { return s.bodies[k].initialState().toWorld(p_B); };
+      // The beam is straight in the pose it is built in: its length follows from the end points.
+      auto world = [&](int k, const Eigen::Vector2d& p_B) { return s.structurePose(k).toWorld(p_B); };
       const double dist = (world(b.to, b.to_point) - world(b.from, b.from_point)).norm();
       const Num given = r.number(item, path + ".link_length", 0.0);
       if (given.given)

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -161,13 +162,16 @@ class StaticsProblem {
 /// (leaves the water) at the last iterate, else `why` at the body of the largest residual.
 [[noreturn]] void fail(const StaticsProblem& p, const std::vector<StaticsHull>& hulls, const Eigen::VectorXd& f,
                        int iterations, const std::string& why) {
-  std::string what;
-  for (size_t k = 0; k < hulls.size() && what.empty(); ++k) {
-    if (p.areas()[k] >= p.fullAreas()[k] * (1 - 1e-9))
-      what = fmt::format("body `{}` sinks (fully submerged: its buoyancy cannot carry the weight on it)", hulls[k].name);
-    else if (p.areas()[k] <= 0.0)
-      what = fmt::format("body `{}` leaves the water (no submerged area)", hulls[k].name);
+  std::string what, sunk, dry;
+  for (size_t k = 0; k < hulls.size(); ++k) {
+    if (p.areas()[k] >= p.fullAreas()[k] * (1 - 1e-9)) sunk += (sunk.empty() ? "`" : ", `") + hulls[k].name + "`";
+    if (p.areas()[k] <= 0.0) dry += (dry.empty() ? "`" : ", `") + hulls[k].name + "`";
   }
+  if (!sunk.empty())
+    what = fmt::format("body {} sinks (fully submerged: the buoyancy cannot carry the weight)", sunk);
+  else if (!dry.empty())
+    what = fmt::format("body {} leaves the water (no submerged area)", dry);
+  if (sunk.find(',') != std::string::npos) what.replace(0, 4, "bodies"), what.replace(what.find(" sinks"), 6, " sink");
   if (what.empty()) {
     Eigen::Index i = 0;
     if (f.size() > 0) f.cwiseAbs().maxCoeff(&i);
@@ -198,6 +202,7 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
     throw InputError("initial.statics", "statics: options need tolerance > 0, max_iterations >= 1, density > 0, "
                                         "gravity > 0 and a finite level");
   if (hulls.empty()) throw InputError("initial.statics", "statics: no hulls given");
+  const auto wall0 = std::chrono::steady_clock::now();
   StaticsProblem p(system, state, hulls, o);
   const int n = p.size();
   Eigen::VectorXd scale(n);
@@ -229,8 +234,9 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
         fail(p, hulls, f, out.iterations + 1, fmt::format("body `{}` capsizes (heels past 90 deg)", hulls[k].name));
   }
   if (n > 0) {
-    // Stability: K = -(J + J^T)/2 in the scaled coordinates must be positive definite.
-    J = p.jacobian(x);
+    // Stability: K = -(J + J^T)/2 in the scaled coordinates must be positive definite
+    // (J of the last Newton iteration, one quadratic step from here, or at x).
+    if (out.iterations == 0) J = p.jacobian(x);
     const Eigen::MatrixXd K = -0.5 * (J + J.transpose());
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K);
     Eigen::Index i;
@@ -245,6 +251,7 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
   out.residual = n > 0 ? f.cwiseAbs().maxCoeff() : 0.0;
   out.evaluations = p.evaluations();
   out.free_coordinates = n;
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   system.realize(state, SimTK::Stage::Position);
   for (size_t k = 0; k < hulls.size(); ++k) {
     StaticsBodyResult b;

@@ -24,8 +24,8 @@
 // their given values; their residual is still evaluated and must vanish (the
 // horizontal forces on the structure sum to zero exactly).
 //
-// At the solution the stiffness K = -(J + J^T)/2 must be positive definite: a negative
-// eigenvalue is an unstable equilibrium (the structure capsizes).
+// At the solution the stiffness K = -(J + J^T)/2 (J of the last iteration) must be
+// positive definite: a negative eigenvalue is an unstable equilibrium (it capsizes).
 //
 // Files including this header need -UNDEBUG (linking nwt_coupling adds it).
 #pragma once
@@ -73,6 +73,7 @@ struct StaticsResult {
   double residual = 0.0;                  ///< final |f_s|_inf [-]
   int free_coordinates = 0;               ///< coordinates solved for (the sway x excluded)
   double min_stiffness = 0.0;             ///< smallest eigenvalue of K (scaled, [-]); > 0 = stable
+  double wall_s = 0.0;                    ///< wall time of the solve [s]
 };
 
 /// Finds the equilibrium starting from the q of `state` and writes it into `state`
@@ -87,7 +88,7 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
                            const std::vector<StaticsHull>& hulls, const StaticsOptions& options = {});
 
 /// The pose of a body frame in Ground at `state` (Stage::Position), as a bem::BodyState
-/// (velocities from Stage::Velocity when realized, else zero).
+/// with zero velocities.
 bem::BodyState bodyPose(const SimTK::State& state, const SimTK::MobilizedBody& body);
 
 }  // namespace nwt::coupling

@@ -46,11 +46,13 @@ struct BodyOptions {
   double roll = 0.0;                 ///< [rad]
   Eigen::Vector3d release{0, 0, 0};  ///< initial offsets dx [m], dy [m], droll [rad]
   BodyMotionOptions motion;
-  /// The pose at t = 0: the rest pose plus the release offsets (velocities zero).
-  bem::BodyState initialState() const {
+  /// The pose at t = 0 without statics: the rest pose plus the release offsets (velocities zero).
+  bem::BodyState initialState() const { return restState(release); }
+  /// The given rest pose (position, roll) plus `offset` [dx m, dy m, droll rad].
+  bem::BodyState restState(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) const {
     bem::BodyState s;
-    s.p_WB = position + release.head<2>();
-    s.theta = roll + release(2);
+    s.p_WB = position + offset.head<2>();
+    s.theta = roll + offset(2);
     return s;
   }
 };
@@ -79,6 +81,9 @@ struct Scenario {
   OutputOptions output;
   std::vector<BodyOptions> bodies;
   std::vector<BeamSpec> beams;
+  /// Key initial.statics: start from the static equilibrium in still water, the release
+  /// offsets added to it (docs/statics.md). Default: true when a body is free.
+  bool statics = false;
   /// The full tree with defaults filled in (numbers as shortest round-trip text,
   /// `wavemaker.amplitude: 0` when derived from `wave_height`, `bodies` as given).
   YAML::Node resolved;
@@ -91,6 +96,11 @@ struct Scenario {
     std::vector<bem::HullSection> sections;
     for (const auto& b : bodies) sections.push_back(b.section);
     return sections;
+  }
+  /// The pose body k's Simbody model is built in: its rest pose with statics (the
+  /// release offsets are added to the equilibrium), else its initialState.
+  bem::BodyState structurePose(int k) const {
+    return statics ? bodies[k].restState() : bodies[k].initialState();
   }
   /// The pose of every body at t = 0 (BodyOptions::initialState), in the order of
   /// `bodies`: the argument of bem::Tank::initialState.
