@@ -231,11 +231,12 @@ TEST(Restart, InitialStateFromAnotherRun) {
   EXPECT_FALSE(fs::exists(kWork / "bad"));
 }
 
-// The bodies too: a catamaran released 10 mm high, then run on from where it got.
+// The bodies too: a catamaran released 10 mm above its static equilibrium (hull 1's
+// release lifts the whole structure: hull 2 hangs on the beam), then run on from where it got.
 TEST(Restart, InitialStateCarriesTheBodies) {
   const fs::path first = fresh("cat_first"), second = fresh("cat_second");
   const std::string opts = " --set output.plots=false --set output.snapshot_every=0 --quiet";
-  ASSERT_EQ(nwt("run " + kCatamaran + opts + " --set wavemaker.type=none --set bodies.0.initial.dy=0.01 --set bodies.1.initial.dy=0.01"
+  ASSERT_EQ(nwt("run " + kCatamaran + opts + " --set wavemaker.type=none --set bodies.0.initial.dy=0.01"
                 " --set time.end=0.1 --out " + first.string()),
             0)
       << err();

@@ -108,8 +108,11 @@ TEST(Run, OverlappingBodiesAreRejected) {
 }
 
 namespace {
-// Two box hulls of the seed's mass and inertia joined by the seed's 7-link beam.
+// Two box hulls of the seed's mass and inertia joined by the seed's 7-link beam. Each
+// box has G at its waterline, above its metacentre (GM = -0.13 m), and the beam's
+// springs cannot hold it: statically unstable, so it runs from the given pose.
 const std::string kCatamaran = R"(name: cat
+initial: {statics: false}
 tank: {length: 12.0, depth: 1.0}
 wavemaker: {type: flap, hinge_height: 0, frequency: 1.0, amplitude: 0.01, wave_height: 0, ramp: 2, stop: .inf}
 beach: {enabled: true, length: 4.0}
@@ -165,6 +168,9 @@ TEST(Run, CatamaranWritesJointsAndLinks) {
   EXPECT_EQ(bh.substr(0, 13), "t,hull1.x,hul");
   EXPECT_NE(bh.find("hull2.mz,beam.link1.x"), std::string::npos);  // hulls first, then the links
   EXPECT_EQ(std::count(bh.begin(), bh.end(), ','), 9 * 6);
+  // Its statics finds the upright equilibrium unstable: exit 2 naming a hull.
+  EXPECT_EQ(nwt("statics " + file.string()), 2);
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("capsizes"), std::string::npos) << slurp(nwt_test::errPath(kWork));
 }
 
 TEST(Run, BeamEndsMustBeOnTheirHulls) {

@@ -215,7 +215,9 @@ TEST(Sweep, BadSweepFilesExitTwoAndWriteNothing) {
 namespace {
 // Two box hulls of the seed's mass and inertia on the seed's 7-link beam (as in
 // test_run.cpp), with plots and snapshots: every plot of nwt_plot.py applies.
+// Box hulls with G above the metacentre (as test_run's): statically unstable, run from the given pose.
 const std::string kCatamaran = R"(name: cat
+initial: {statics: false}
 tank: {length: 12.0, depth: 1.0}
 wavemaker: {type: flap, hinge_height: 0, frequency: 1.0, amplitude: 0.01, wave_height: 0, ramp: 2, stop: .inf}
 beach: {enabled: true, length: 4.0}
