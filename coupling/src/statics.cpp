@@ -128,6 +128,26 @@ class StaticsProblem {
   const std::vector<double>& areas() const { return areas_; }
   const std::vector<double>& fullAreas() const { return fullArea_; }
 
+  /// The hull that moves most (roll, or heave / L) along the scaled direction v from x:
+  /// the one an unstable mode tips over. Leaves the state at x.
+  std::string dominantHull(const Eigen::VectorXd& x, const Eigen::VectorXd& v) {
+    std::vector<bem::BodyState> at;
+    residual(x);
+    for (const auto& h : hulls_) at.push_back(bodyPose(s_, h.body));
+    Eigen::VectorXd xv = x;
+    for (int i = 0; i < size(); ++i) xv[i] += 1e-6 * v[i] * stepScale(i);
+    residual(xv);
+    size_t best = 0;
+    double most = -1;
+    for (size_t k = 0; k < hulls_.size(); ++k) {
+      const bem::BodyState b = bodyPose(s_, hulls_[k].body);
+      const double m = std::abs(b.theta - at[k].theta) + std::abs(b.p_WB.y() - at[k].p_WB.y()) / L_;
+      if (m > most) most = m, best = k;
+    }
+    residual(x);
+    return hulls_[best].name;
+  }
+
   /// The scenario name of the body that coordinate i moves: its hull, or the hull its
   /// beam link hangs from.
   std::string ownerName(int i) const {
@@ -172,6 +192,7 @@ class StaticsProblem {
   else if (!dry.empty())
     what = fmt::format("body {} leaves the water (no submerged area)", dry);
   if (sunk.find(',') != std::string::npos) what.replace(0, 4, "bodies"), what.replace(what.find(" sinks"), 6, " sink");
+  if (what.empty() && why.find('`') != std::string::npos) what = why;  // names its body already
   if (what.empty()) {
     Eigen::Index i = 0;
     if (f.size() > 0) f.cwiseAbs().maxCoeff(&i);
@@ -239,14 +260,11 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
     if (out.iterations == 0) J = p.jacobian(x);
     const Eigen::MatrixXd K = -0.5 * (J + J.transpose());
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K);
-    Eigen::Index i;
     out.min_stiffness = eig.eigenvalues()[0];
-    if (out.min_stiffness <= 1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff()) {
-      eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&i);
+    if (out.min_stiffness <= 1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff())
       fail(p, hulls, f, out.iterations,
            fmt::format("the equilibrium is unstable (stiffness eigenvalue {:.3e} <= 0): body `{}` capsizes",
-                       out.min_stiffness, p.ownerName(int(i))));
-    }
+                       out.min_stiffness, p.dominantHull(x, eig.eigenvectors().col(0))));
   }
   out.residual = n > 0 ? f.cwiseAbs().maxCoeff() : 0.0;
   out.evaluations = p.evaluations();
