@@ -83,7 +83,7 @@ void stillCatamaran(const std::string& end) {
 #ifdef NWT_STATICS_VALIDATION  // test_statics_validation (LABELS validation): the 20 s, ~70 s wall
 TEST(StaticsValidation, CatamaranStaysAtRestInStillWaterFor20s) { stillCatamaran("20"); }
 #else
-TEST(StaticsCli, CatamaranStaysAtRestInStillWater) { stillCatamaran("0.3"); }
+TEST(StaticsCli, CatamaranStaysAtRestInStillWater) { stillCatamaran("0.1"); }
 
 TEST(StaticsCli, PrintsTheEquilibriumOfTheTrimaran) {
   ASSERT_EQ(nwt("statics " + kData + "trimaran.yaml"), 0) << err();
