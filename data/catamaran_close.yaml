@@ -8,9 +8,10 @@
 # 6"): phi7 - phi1 = +43, -169, +142, -4 deg at 0.6, 0.8, 1.0, 1.2 Hz (the seed: in
 # phase, counter-phase, counter-phase, in phase), against +89, -42, -20, -23 deg with
 # data/catamaran.yaml (nwt_phase.py --trend 3). Its cost: the beam no longer
-# balances the 6 mm offset of the centres of mass, so from the straight start the
-# hulls heel apart and back, 0 to 4.8 deg with a period of about 7.6 s (2.7 deg on
-# average over 10-20 s in still water).
+# balances the 6 mm offset of the centres of mass; the hulls float heeled apart by
+# 2.24 deg (nwt statics data/catamaran_close.yaml), where the run starts at rest
+# (initial.statics; from the upright pose they heeled 0 to 4.8 deg and back every 7.6 s).
+# With statics: +55, -177, +141, -12 deg (docs/validation.md, "Session 7").
 #   nwt sweep data/catamaran_close_sweep.yaml     # the four frequencies
 name: catamaran_close
 tank:
