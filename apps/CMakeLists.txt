@@ -17,12 +17,12 @@ target_include_directories(nwt_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nwt_output PUBLIC nwt::bem fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(nwt_output PRIVATE -Wall -Wextra)
 
-# The command line tool: `nwt run|check|modes SCENARIO.yaml`, `nwt sweep SWEEP.yaml`, `nwt analyze RUN`.
+# The command line tool: `nwt run|check|modes|statics SCENARIO.yaml`, `nwt sweep SWEEP.yaml`, `nwt analyze RUN`.
 # Everything but main() is the static library nwt_cli, which the Python module
 # (python/) links too: runScenario, the runners, the structure, sweeps, bench.
 # Position-independent (CMAKE_POSITION_INDEPENDENT_CODE) so that a shared module can
 # link it; -UNDEBUG for its Simbody includes comes with nwt_coupling's usage requirements.
-add_library(nwt_cli STATIC nwt/run.cpp nwt/runner.cpp nwt/structure.cpp nwt/sweep.cpp nwt/bench.cpp
+add_library(nwt_cli STATIC nwt/run.cpp nwt/runner.cpp nwt/structure.cpp nwt/statics.cpp nwt/sweep.cpp nwt/bench.cpp
                           nwt/analyze.cpp nwt/python_script.cpp nwt/plots.cpp)
 target_link_libraries(nwt_cli PUBLIC nwt_scenario nwt_output nwt_coupling fmt::fmt PRIVATE CLI11::CLI11)
 target_compile_definitions(nwt_cli PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -69,6 +69,13 @@ add_test(NAME install_outside_project
                  "$<$<TARGET_EXISTS:multihull_nwt_core>:${Python3_EXECUTABLE}>")
 set_tests_properties(install_outside_project PROPERTIES TIMEOUT 600)
 nwt_add_test(test_seed_hull SOURCES coupling/test_seed_hull.cpp LIBS nwt_coupling LABELS validation)
+nwt_add_test(test_statics SOURCES coupling/test_statics.cpp LIBS nwt_coupling)
+nwt_add_test(test_statics_cli SOURCES apps/test_statics_cli.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_statics_cli PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_statics_cli nwt)
+nwt_add_test(test_statics_validation SOURCES apps/test_statics_cli.cpp LIBS nlohmann_json::nlohmann_json LABELS validation)
+target_compile_definitions(test_statics_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>" NWT_STATICS_VALIDATION)
+add_dependencies(test_statics_validation nwt)
 
 # --- the Python module (python/, docs/python.md): pytest files under tests/python,
 # run with the module of this build tree (PYTHONPATH=build/python) ---

@@ -30,6 +30,7 @@
 #include "nwt/coupling/tank_hydro.h"
 #include "nwt/plots.h"
 #include "nwt/runner.h"
+#include "nwt/statics.h"
 #include "nwt/structure.h"
 #include "output/atomic_file.h"
 #include "output/checkpoint_file.h"
@@ -357,6 +358,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                               {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements}};
   }
   extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
+  if (sim.statics()) extra["statics"] = staticsJson(*sim.statics());
   if (resume) extra["restarted_from"] = resumePath.string();
   if (initial) extra["initial_state"] = initialPath.string();
   const nlohmann::json j = rec.finish(status, code, sim.steps(), sim.evaluations(), view.time(), extra);
@@ -383,6 +385,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                        tj["assembly"].get<double>(), tj["factorisation"].get<double>(), tj["solves"].get<double>(),
                        tj["structure_substeps"].get<double>(), tj["output"].get<double>(), tj["other"].get<double>());
     }
+    if (sim.statics()) r += staticsReport(*sim.statics());
     r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
     r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
     if (!j["energy_drift_after_stop_rel"].is_null())

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "nwt/bem/error.h"
+#include "nwt/statics.h"
 #include "nwt/structure.h"
 
 namespace nwt::app {
@@ -48,9 +49,17 @@ CoupledRunner::CoupledRunner(const bem::Tank& tank, const Scenario& sc, const be
   std::vector<bem::BodyState> initial;
   for (const auto& b : sc.bodies) initial.push_back(b.initialState());
   SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, o.fluid.gravity);
+  SimTK::Vector q;  // the equilibrium (docs/statics.md), before the tank's force exists
+  if (sc.statics) {
+    SimTK::State s0 = system_.realizeTopology();
+    statics_ = solveScenarioStatics(sc, system_, s0, structure);
+    q = s0.getQ();
+    for (size_t k = 0; k < initial.size(); ++k) initial[k] = coupling::bodyPose(s0, structure.hulls[k]);
+  }
   hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
   force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, structure.hulls);
   SimTK::State s = system_.realizeTopology();
+  if (sc.statics) s.updQ() = q;
   sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator, *force_,
                                                        o.time.structure_substeps);
   view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "nwt/bem/tank.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
+#include "nwt/coupling/statics.h"
 #include "nwt/coupling/tank_hydro.h"
 #include "nwt/scenario/scenario.h"
 #include "output/checkpoint_file.h"
@@ -59,6 +61,8 @@ class Runner {
   virtual RecordedSystem& view() = 0;
   /// Wall time [s] of the structure sub-steps so far (coupled runs).
   virtual double substepTime() const { return 0.0; }
+  /// The static equilibrium the run started from (initial.statics), if any.
+  virtual const coupling::StaticsResult* statics() const { return nullptr; }
 };
 
 class TankRunner : public Runner, public RecordedSystem {
@@ -90,6 +94,7 @@ class CoupledRunner : public Runner {
   long steps() const override { return sim_->getNumSteps(); }
   long evaluations() const override { return sim_->getNumEvaluations(); }
   double substepTime() const override { return sim_->getSubstepTime(); }
+  const coupling::StaticsResult* statics() const override { return statics_ ? &*statics_ : nullptr; }
   RecordedSystem& view() override { return *view_; }
   Stepping stepping() const override {
     const coupling::SteppingState s = sim_->getSteppingState();
@@ -105,6 +110,7 @@ class CoupledRunner : public Runner {
   std::unique_ptr<coupling::HydroForce> force_;
   std::unique_ptr<coupling::CoupledSimulation> sim_;
   std::unique_ptr<CoupledRecording> view_;
+  std::optional<coupling::StaticsResult> statics_;
 };
 
 /// The runner of `sc` in `tank` (built from sc.tank and sc.hullSections(), which
