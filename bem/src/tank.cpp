@@ -36,6 +36,61 @@ void requireNodeCount(double spacing, const char* key, double length, const char
                                       length, " m, at most ", MeshOptions::kMaxNodesPerLine, " allowed"));
 }
 
+std::string pointText(const BottomPoint& b) { return detail::cat("[", b.x, ", ", b.depth, "] m"); }
+
+/// Checks TankGeometryOptions::bottom (see there) and returns the bed corners in W,
+/// (x, -d), without the points where the profile does not kink.
+std::vector<Eigen::Vector2d> checkedBottom(const TankOptions& o) {
+  const double L = o.tank.length, h = o.tank.depth;
+  const auto& B = o.tank.bottom;
+  if (B.empty()) return {{0.0, -h}, {L, -h}};
+  if (B.size() < 2)
+    throw InputError("tank.bottom", detail::cat("tank.bottom has ", B.size(),
+                                                " point: it needs at least 2, [[0, d0], ..., [tank.length, dn]] in m"));
+  for (size_t i = 0; i < B.size(); ++i) {
+    const std::string key = detail::cat("tank.bottom.", i);
+    const std::string is = detail::cat(key, " = ", pointText(B[i]), ": ");
+    if (!(B[i].depth > 0.0) || !std::isfinite(B[i].depth))
+      throw InputError(key, is + "the depth must be > 0 and finite (the bottom lies below the still water, y = 0)");
+    if (!std::isfinite(B[i].x)) throw InputError(key, is + "x must be finite");
+    if (i == 0 && B[i].x != 0.0) throw InputError(key, is + "the first point must be at x = 0 m (the wavemaker)");
+    if (i > 0 && !(B[i].x > B[i - 1].x))
+      throw InputError(key, is + detail::cat("x must be > the previous point's x = ", B[i - 1].x, " m (increasing)"));
+  }
+  if (std::abs(B.back().x - L) > 1e-9 * L)
+    throw InputError(detail::cat("tank.bottom.", B.size() - 1),
+                     detail::cat("tank.bottom.", B.size() - 1, " = ", pointText(B.back()),
+                                 ": the last point must be at x = tank.length = ", L, " m"));
+  if (B.front().depth != h)
+    throw InputError("tank.depth", detail::cat("tank.depth = ", h, " m: must equal the depth of tank.bottom.0 = ",
+                                               B.front().depth, " m (the depth at the wavemaker)"));
+  std::vector<Eigen::Vector2d> c{{0.0, -B.front().depth}};
+  for (size_t i = 1; i < B.size(); ++i) {
+    const Eigen::Vector2d p(i + 1 == B.size() ? L : B[i].x, -B[i].depth);
+    if (c.size() >= 2) {  // drop the previous corner when it is no kink
+      const Eigen::Vector2d a = c[c.size() - 2], m = c.back();
+      const Eigen::Vector2d u = m - a, v = p - m;
+      if (std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm()) c.pop_back();
+    }
+    c.push_back(p);
+  }
+  const auto& w = o.wavemaker;
+  if (w.type == WavemakerType::Piston && o.tank.bottom.size() > 0) {
+    if (c[1].y() != c[0].y())
+      throw InputError("tank.bottom.1", detail::cat("tank.bottom.1 = ", pointText(B[1]),
+                                                    ": with a piston the first piece must be level (depth = tank.depth = ",
+                                                    h, " m): the piston's foot slides along it"));
+    if (!(c[1].x() > w.amplitude + o.mesh.bottom_spacing))
+      throw InputError("tank.bottom", detail::cat("tank.bottom: the first kink (x = ", c[1].x(),
+                                                  " m) must lie beyond the piston's reach, wavemaker.amplitude + "
+                                                  "mesh.bottom_spacing = ", w.amplitude + o.mesh.bottom_spacing, " m"));
+  }
+  if (o.initial.type != InitialSurface::Still && c.size() > 2)
+    throw InputError("tank.bottom", "tank.bottom: initial.type standing_wave and solitary_wave assume a flat bottom; "
+                                    "give a flat profile (all depths equal) or initial.type: still");
+  return c;
+}
+
 }  // namespace
 
 int FreeSurfaceState::segmentStart(int g) const {
@@ -96,7 +151,9 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
   if (!(o.mesh.body_transition > 0.0 && std::isfinite(o.mesh.body_transition)))
     throw InputError("mesh.body_transition",
                      detail::cat("mesh.body_transition = ", o.mesh.body_transition, " m: must be > 0 and finite"));
-  requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", o.tank.depth, "tank.depth");
+  bed_ = checkedBottom(o);
+  requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", std::max(o.tank.depth, -bed_.back().y()),
+                   "the far wall's depth");
   requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");
   const auto& w = o.wavemaker;
   if (w.type != WavemakerType::None) {
@@ -117,11 +174,67 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
       throw InputError("beach.left_length", detail::cat("beach.left_length = ", o.beach.left_length,
                                                         " m: the two zones must fit in the tank"));
   }
-  for (size_t i = 0; i < o.gauges.size(); ++i)
-    if (!(o.gauges[i].x >= 0.0 && o.gauges[i].x <= o.tank.length))
+  // A gauge reads the free-surface spline; where the water is shallower than the
+  // elements (the larger of the free-surface and bottom spacing), the free surface
+  // and the bottom are closer than one element and the BEM's near-singular
+  // integrals between them are not resolved: such a gauge is refused.
+  const double minDepth = std::max(o.mesh.free_surface_spacing, o.mesh.bottom_spacing);
+  for (size_t i = 0; i < o.gauges.size(); ++i) {
+    const double x = o.gauges[i].x;
+    if (!(x >= 0.0 && x <= o.tank.length))
       throw InputError(detail::cat("gauges.", i, ".x"),
-                       detail::cat("gauges.", i, ".x = ", o.gauges[i].x, " m: must lie in [0, tank.length = ", o.tank.length, " m]"));
-  stillPotential_ = -o.fluid.density * o.fluid.gravity * o.tank.length * o.tank.depth * o.tank.depth / 2.0;
+                       detail::cat("gauges.", i, ".x = ", x, " m: must lie in [0, tank.length = ", o.tank.length, " m]"));
+    if (!(depthAt(x) >= minDepth))
+      throw InputError(detail::cat("gauges.", i, ".x"),
+                       detail::cat("gauges.", i, ".x = ", x, " m: the depth there, ", depthAt(x),
+                                   " m, is below the mesh's element length max(mesh.free_surface_spacing, "
+                                   "mesh.bottom_spacing) = ", minDepth, " m: the mesh cannot resolve it"));
+  }
+  for (size_t i = 0; i + 1 < bed_.size(); ++i) {
+    const double dx = bed_[i + 1].x() - bed_[i].x(), d0 = -bed_[i].y(), d1 = -bed_[i + 1].y();
+    stillVolume_ += dx * (d0 + d1) / 2.0;
+    stillPotential_ -= o.fluid.density * o.fluid.gravity * dx * (d0 * d0 + d0 * d1 + d1 * d1) / 6.0;
+  }
+}
+
+double Tank::depthAt(double x) const {
+  size_t i = 1;
+  while (i + 1 < bed_.size() && bed_[i].x() < x) ++i;
+  const Eigen::Vector2d &a = bed_[i - 1], &b = bed_[i];
+  return -(a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x()));
+}
+
+void Tank::checkClearsBottom(int k, const BodyState& b) const {
+  const HullSection& H = hulls_[k];
+  auto fail = [&](const Eigen::Vector2d& at) {
+    throw InputError(detail::cat("bodies.", k), detail::cat("body ", k, " reaches the bottom (near x = ", at.x(),
+                                                            " m, where the bottom is at y = ", -depthAt(at.x()), " m)"));
+  };
+  // distance from c to the segment [p, q] and its closest point
+  auto closest = [](const Eigen::Vector2d& c, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    const double t = std::clamp((c - p).dot(q - p) / (q - p).squaredNorm(), 0.0, 1.0);
+    return Eigen::Vector2d(p + t * (q - p));
+  };
+  if (H.shape == HullSection::Shape::Circle) {
+    const Eigen::Vector2d c = b.toWorld(H.center_B);
+    if (c.y() <= -depthAt(c.x())) fail(c);
+    for (size_t i = 0; i + 1 < bed_.size(); ++i) {
+      const Eigen::Vector2d q = closest(c, bed_[i], bed_[i + 1]);
+      if ((q - c).norm() <= H.radius) fail(q);
+    }
+    return;
+  }
+  const int n = static_cast<int>(H.vertices_B.size());
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Vector2d p = b.toWorld(H.vertices_B[j]), q = b.toWorld(H.vertices_B[(j + 1) % n]);
+    if (p.y() <= -depthAt(p.x())) fail(p);
+    for (size_t i = 0; i + 1 < bed_.size(); ++i) {  // the edge [p, q] against the bed piece [a, c]
+      const Eigen::Vector2d &a = bed_[i], &c = bed_[i + 1];
+      const double s1 = cross(c - a, p - a), s2 = cross(c - a, q - a), s3 = cross(q - p, a - p), s4 = cross(q - p, c - p);
+      if (s1 * s2 <= 0.0 && s3 * s4 <= 0.0) fail(closest(p, a, c));
+    }
+  }
 }
 
 double Tank::beachDamping(double x) const {
@@ -202,12 +315,7 @@ FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const 
                                             " (x = ", cuts.back(), " m); bodies must be listed left to right"));
     cuts.push_back(xs[0]);
     cuts.push_back(xs[1]);
-    // a body must also clear the bottom
-    double area;
-    Eigen::Vector2d cen;
-    H.calcSubmerged(bodies[k].p_WB, bodies[k].theta, -h, area, cen);
-    if (area > 0.0)
-      throw InputError(detail::cat("bodies.", k), detail::cat("body ", k, " reaches below the bottom (y = ", -h, " m)"));
+    checkClearsBottom(k, bodies[k]);  // a body must also clear the bottom
   }
   if (!(cuts.back() < L - 1e-9))
     throw InputError(detail::cat("bodies.", numBodies() - 1),
@@ -318,7 +426,7 @@ void Tank::appendBodyPieces(int k, const BodyState& b, const Eigen::Vector2d& ri
 }
 
 std::vector<Piece> Tank::buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const {
-  const double L = o_.tank.length, h = o_.tank.depth;
+  const double L = o_.tank.length, h = o_.tank.depth;  // h: the depth at the wavemaker
   const int n = s.size(), ng = s.numSegments();
   NWT_ASSERT(ng == numBodies() + 1, "one free-surface segment more than bodies");
   ev.wavemaker = wm_.motion(t);
@@ -339,16 +447,24 @@ std::vector<Piece> Tank::buildPieces(double t, const FreeSurfaceState& s, TankEv
     left.x() = 0.0;
   }
   const Eigen::Vector2d right(L, s.y(n - 1));
-  if (!(left.y() > wmLow.y() && right.y() > -h))
+  if (!(left.y() > wmLow.y() && right.y() > bed_.back().y()))
     throw RunError(t, detail::cat("free surface reached the bottom at a wall (y = ", left.y(), " m, ", right.y(), " m)"));
+  for (int j = 0; j < n; ++j)
+    if (!(s.y(j) > -depthAt(s.x(j))))
+      throw RunError(t, detail::cat("free surface reached the bottom at x = ", s.x(j), " m (y = ", s.y(j),
+                                    " m, the bottom at ", -depthAt(s.x(j)), " m)"));
   for (int k = 0; k < numBodies(); ++k) {
     const Eigen::Vector2d c = ev.bodies[k].p_WB;
-    if (!(c.x() > left.x() && c.x() < L && c.y() > -h))
+    if (!(c.x() > left.x() && c.x() < L && c.y() > -depthAt(c.x())))
       throw RunError(t, detail::cat("body ", k, " left the tank (origin at x = ", c.x(), " m, y = ", c.y(), " m)"));
   }
   std::vector<Piece> P;
-  P.push_back({PieceKind::Bottom, false, false, -1, lineNodes(bottomLeft, {L, -h}, o_.mesh.bottom_spacing)});
-  P.push_back({PieceKind::Wall, false, false, -1, lineNodes({L, -h}, right, o_.mesh.wall_spacing)});
+  // The bottom: one straight piece per linear piece of the profile (a double node
+  // at every kink); a piston's foot slides along the first (level) piece.
+  for (size_t i = 0; i + 1 < bed_.size(); ++i)
+    P.push_back({PieceKind::Bottom, false, false, -1,
+                 lineNodes(i == 0 ? bottomLeft : bed_[i], bed_[i + 1], o_.mesh.bottom_spacing)});
+  P.push_back({PieceKind::Wall, false, false, -1, lineNodes(bed_.back(), right, o_.mesh.wall_spacing)});
   ev.fsPieces.assign(ng, -1);
   for (int g = ng - 1; g >= 0; --g) {
     const int o = s.segmentStart(g), m = s.segments[g];

@@ -135,9 +135,19 @@ class Tank {
   /// nu(x) of the absorbing beach [1/s].
   double beachDamping(double x) const;
 
-  /// Potential energy of the still tank, rho g int y dA at rest [J/m].
+  /// Potential energy of the still tank, rho g int y dA at rest [J/m]:
+  /// -rho g int_0^L d(x)^2 / 2 dx, exact on each linear piece of the bottom
+  /// (dx (d0^2 + d0 d1 + d1^2) / 6 per piece).
   double stillPotential() const { return stillPotential_; }
-  double stillVolume() const { return o_.tank.length * o_.tank.depth; }
+  /// Fluid area of the still tank [m^2]: int_0^L d(x) dx (trapezoids, exact).
+  double stillVolume() const { return stillVolume_; }
+
+  /// Depth d(x) [m] of the bottom profile below y = 0 at x [m] (linear between the
+  /// points; the first and last piece extended beyond [0, L]).
+  double depthAt(double x) const;
+  /// The bottom's corners in W [m]: (x, -d) at x = 0, at every kink and at x = L
+  /// (points where the profile does not kink are dropped). Flat tank: 2 points.
+  const std::vector<Eigen::Vector2d>& bottomCorners() const { return bed_; }
 
  private:
   std::vector<Piece> buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const;
@@ -160,10 +170,13 @@ class Tank {
                                    const Eigen::MatrixXd& phitn, const CornerSingularities& cs) const;
   Eigen::VectorXd calcSurfacePhit(const TankEvaluation& ev, const Eigen::VectorXd& phis) const;
   void fillPressure(TankEvaluation& ev, const Eigen::VectorXd& phis) const;
+  /// Throws InputError when body k (pose b) touches or crosses the bottom profile.
+  void checkClearsBottom(int k, const BodyState& b) const;
   TankOptions o_;
   std::vector<HullSection> hulls_;
   Wavemaker wm_;
-  double stillPotential_ = 0;
+  double stillPotential_ = 0, stillVolume_ = 0;
+  std::vector<Eigen::Vector2d> bed_;  ///< bottomCorners()
 };
 
 }  // namespace nwt::bem

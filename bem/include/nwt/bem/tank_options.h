@@ -1,7 +1,8 @@
 // Plain options of a 2D numerical wave tank. SI units throughout; every field
 // states its unit. The tank frame W has x along the tank (the wavemaker at rest
 // stands at x = 0), y up, and y = 0 at the still-water level; the bottom is at
-// y = -depth. A TankOptions is validated by Tank's constructor (InputError).
+// y = -depth (or on the piecewise-linear profile TankGeometryOptions::bottom).
+// A TankOptions is validated by Tank's constructor (InputError).
 #pragma once
 
 #include <limits>
@@ -24,9 +25,25 @@ struct FluidOptions {
   double gravity = 9.81;    ///< g [m/s^2]
 };
 
+/// One point of a piecewise-linear bottom: the bed lies at y = -depth at x.
+struct BottomPoint {
+  double x = 0.0;      ///< [m] along the tank
+  double depth = 0.0;  ///< [m] below the still-water level, > 0
+};
+
 struct TankGeometryOptions {
   double length = 10.0;  ///< L [m], distance from the wavemaker at rest to the far wall
-  double depth = 1.0;    ///< h [m], still-water depth (flat bottom at y = -h)
+  /// h [m], still-water depth at the wavemaker (the flat bottom y = -h when `bottom`
+  /// is empty); the wavemaker's transfer function uses it.
+  double depth = 1.0;
+  /// Piecewise-linear bottom d(x) [m]: points with x strictly increasing from 0 to L,
+  /// every depth > 0 and finite, bottom.front().depth == depth; empty = flat at
+  /// `depth`. Tank puts a corner (double node) at every kink; points where the
+  /// profile does not kink (collinear neighbours) are no corners. With a piston
+  /// the first piece must be level and its kink beyond the piston's reach
+  /// (x_1 > wavemaker.amplitude + mesh.bottom_spacing); a standing or solitary
+  /// initial wave needs a flat profile. Tank throws InputError otherwise.
+  std::vector<BottomPoint> bottom;
 };
 
 /// Wavemaker at x = 0. For a flap the angle theta(t) is prescribed so that the
