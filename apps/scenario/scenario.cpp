@@ -39,7 +39,8 @@ const std::vector<KeyInfo> kKeys = {
     {"fluid.density", "kg/m^3", ""},
     {"fluid.gravity", "m/s^2", ""},
     {"tank.length", "m", ""},
-    {"tank.depth", "m", ""},
+    {"tank.depth", "m", "at the wavemaker; from tank.bottom when omitted"},
+    {"tank.bottom", "m", "[[x, depth], ...] piecewise-linear bottom, x from 0 to tank.length; omitted = flat"},
     {"wavemaker.type", "", "flap | piston | none"},
     {"wavemaker.hinge_height", "m", "above the bottom"},
     {"wavemaker.frequency", "Hz", ""},
@@ -454,6 +455,16 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["fluid"]["gravity"] = scalar(o.fluid.gravity);
   r["tank"]["length"] = scalar(o.tank.length);
   r["tank"]["depth"] = scalar(o.tank.depth);
+  if (!o.tank.bottom.empty()) {
+    YAML::Node b(YAML::NodeType::Sequence);
+    for (const auto& p : o.tank.bottom) {
+      YAML::Node pt(YAML::NodeType::Sequence);
+      pt.push_back(scalar(p.x));
+      pt.push_back(scalar(p.depth));
+      b.push_back(pt);
+    }
+    r["tank"]["bottom"] = b;
+  }
   r["wavemaker"]["type"] = nameOf(kWavemakers, w.type);
   r["wavemaker"]["hinge_height"] = scalar(w.hinge_height);
   r["wavemaker"]["frequency"] = scalar(w.frequency);
@@ -499,6 +510,39 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   return r;
 }
 
+/// The node at dotted `path` in `root` ("tank.bottom.2"), or its deepest defined
+/// ancestor: where a message about that path points.
+YAML::Node nodeAt(const YAML::Node& root, const std::string& path) {
+  YAML::Node cur = root;
+  for (const auto& part : split(path, '.')) {
+    YAML::Node next(YAML::NodeType::Undefined);
+    if (isIndex(part) && cur.IsSequence() && std::stoul(part) < cur.size()) next = cur[std::stoul(part)];
+    else if (cur.IsMap()) next = Reader::get(cur, part);
+    if (!next.IsDefined()) break;
+    cur.reset(next);
+  }
+  return cur;
+}
+
+/// tank.bottom: a list of pairs [x, depth] of numbers in m (the rules: bem::bottomCorners).
+std::vector<bem::BottomPoint> readBottom(const YAML::Node& tank, const Reader& r) {
+  const YAML::Node n = Reader::get(tank, "bottom");
+  std::vector<bem::BottomPoint> b;
+  if (!n.IsDefined() || n.IsNull()) return b;
+  if (!n.IsSequence()) r.wrongType("tank.bottom", n, "a list of pairs [x, depth] in m", tank);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string path = fmt::format("tank.bottom.{}", i);
+    const YAML::Node p = n[i];
+    double x = 0.0, d = 0.0;
+    if (!p.IsSequence() || p.size() != 2 || !p[0].IsScalar() || !p[1].IsScalar() ||
+        !YAML::convert<double>::decode(p[0], x) || !YAML::convert<double>::decode(p[1], d) || std::isnan(x) ||
+        std::isnan(d))
+      r.wrongType(path, p, "a pair of numbers [x, depth] in m");
+    b.push_back({x, d});
+  }
+  return b;
+}
+
 Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origin) {
   Scenario s;
   s.path = origin;
@@ -520,7 +564,18 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   o.fluid.density = positive(r.number(fluid, "fluid.density", 1000.0));
   o.fluid.gravity = positive(r.number(fluid, "fluid.gravity", 9.81));
   const double L = o.tank.length = positive(r.number(tank, "tank.length", std::nullopt));
-  const double h = o.tank.depth = positive(r.number(tank, "tank.depth", std::nullopt));
+  o.tank.bottom = readBottom(tank, r);
+  // tank.depth: the depth at the wavemaker, from the profile's first point when omitted
+  const Num depth = r.number(tank, "tank.depth",
+                             o.tank.bottom.empty() ? std::nullopt : std::optional<double>(o.tank.bottom[0].depth));
+  if (depth.given) positive(depth);
+  o.tank.depth = depth.v;
+  try {
+    bem::bottomCorners(o.tank);
+  } catch (const InputError& e) {
+    r.fail(e.key(), nodeAt(root, e.key()), e.what());
+  }
+  const double h = o.tank.depth;
   const std::string inL = fmt::format("[0, tank.length = {} m]", str(L));
 
   // Wavemaker: amplitude given and > 0 -> used; else wave_height > 0 -> derived.
@@ -661,6 +716,20 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       g.x = x.v;
       o.gauges.push_back(g);
     }
+  }
+
+  if (moving && w.amplitude == 0) {  // H = (H/S) * 2 a
+    const double k = bem::analytic::waveNumber(2 * kPi * w.frequency, h, o.fluid.gravity);
+    const double hs = w.type == WavemakerType::Flap ? bem::analytic::bieselFlap(k, h, w.hinge_height)
+                                                    : bem::analytic::bieselPiston(k, h);
+    w.amplitude = w.wave_height / (2 * hs);
+  }
+  // The rules that join the bottom to the wavemaker, the mesh and the gauges
+  // (bem::Tank's constructor), located at the key they name.
+  try {
+    bem::Tank{o};
+  } catch (const InputError& e) {
+    r.fail(e.key(), nodeAt(root, e.key()), e.what());
   }
 
   const YAML::Node bodies = sec("bodies");
@@ -837,11 +906,6 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
 
   if (moving) {
     const double k = bem::analytic::waveNumber(2 * kPi * w.frequency, h, o.fluid.gravity);
-    if (w.amplitude == 0) {  // H = (H/S) * 2 a
-      const double hs = w.type == WavemakerType::Flap ? bem::analytic::bieselFlap(k, h, w.hinge_height)
-                                                      : bem::analytic::bieselPiston(k, h);
-      w.amplitude = w.wave_height / (2 * hs);
-    }
     const double lambda = 2 * kPi / k, c = 2 * kPi * w.frequency / k;
     adviseResolution(s, lambda, "");
     // Linear range: the linear wave steepness k H / 2 (H by Biesel for the stroke).
@@ -924,7 +988,7 @@ void emit(YAML::Emitter& e, const YAML::Node& n, const std::string& path, const 
       emit(e, kv.second, path.empty() ? key : path + "." + key, s);
     }
     e << YAML::EndMap;
-  } else if (n.IsSequence() && n.size() > 0 && path != "bodies" && path != "beams") {
+  } else if (n.IsSequence() && n.size() > 0 && path != "bodies" && path != "beams" && path != "tank.bottom") {
     e << YAML::BeginSeq;
     for (std::size_t i = 0; i < n.size(); ++i) emit(e, n[i], fmt::format("{}.{}", path, i), s);
     e << YAML::EndSeq;

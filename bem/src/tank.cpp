@@ -38,11 +38,32 @@ void requireNodeCount(double spacing, const char* key, double length, const char
 
 std::string pointText(const BottomPoint& b) { return detail::cat("[", b.x, ", ", b.depth, "] m"); }
 
-/// Checks TankGeometryOptions::bottom (see there) and returns the bed corners in W,
-/// (x, -d), without the points where the profile does not kink.
-std::vector<Eigen::Vector2d> checkedBottom(const TankOptions& o) {
-  const double L = o.tank.length, h = o.tank.depth;
+/// The bottom rules that involve the wavemaker and the initial surface (see
+/// TankGeometryOptions::bottom); `c` = bottomCorners(o.tank).
+void checkBottomUse(const TankOptions& o, const std::vector<Eigen::Vector2d>& c) {
   const auto& B = o.tank.bottom;
+  const double h = o.tank.depth;
+  const auto& w = o.wavemaker;
+  if (w.type == WavemakerType::Piston && o.tank.bottom.size() > 0) {
+    if (c[1].y() != c[0].y())
+      throw InputError("tank.bottom.1", detail::cat("tank.bottom.1 = ", pointText(B[1]),
+                                                    ": with a piston the first piece must be level (depth = tank.depth = ",
+                                                    h, " m): the piston's foot slides along it"));
+    if (!(c[1].x() > w.amplitude + o.mesh.bottom_spacing))
+      throw InputError("tank.bottom", detail::cat("tank.bottom: the first kink (x = ", c[1].x(),
+                                                  " m) must lie beyond the piston's reach, wavemaker.amplitude + "
+                                                  "mesh.bottom_spacing = ", w.amplitude + o.mesh.bottom_spacing, " m"));
+  }
+  if (o.initial.type != InitialSurface::Still && c.size() > 2)
+    throw InputError("tank.bottom", "tank.bottom: initial.type standing_wave and solitary_wave assume a flat bottom; "
+                                    "give a flat profile (all depths equal) or initial.type: still");
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> bottomCorners(const TankGeometryOptions& tank) {
+  const double L = tank.length, h = tank.depth;
+  const auto& B = tank.bottom;
   if (B.empty()) return {{0.0, -h}, {L, -h}};
   if (B.size() < 2)
     throw InputError("tank.bottom", detail::cat("tank.bottom has ", B.size(),
@@ -74,24 +95,8 @@ std::vector<Eigen::Vector2d> checkedBottom(const TankOptions& o) {
     }
     c.push_back(p);
   }
-  const auto& w = o.wavemaker;
-  if (w.type == WavemakerType::Piston && o.tank.bottom.size() > 0) {
-    if (c[1].y() != c[0].y())
-      throw InputError("tank.bottom.1", detail::cat("tank.bottom.1 = ", pointText(B[1]),
-                                                    ": with a piston the first piece must be level (depth = tank.depth = ",
-                                                    h, " m): the piston's foot slides along it"));
-    if (!(c[1].x() > w.amplitude + o.mesh.bottom_spacing))
-      throw InputError("tank.bottom", detail::cat("tank.bottom: the first kink (x = ", c[1].x(),
-                                                  " m) must lie beyond the piston's reach, wavemaker.amplitude + "
-                                                  "mesh.bottom_spacing = ", w.amplitude + o.mesh.bottom_spacing, " m"));
-  }
-  if (o.initial.type != InitialSurface::Still && c.size() > 2)
-    throw InputError("tank.bottom", "tank.bottom: initial.type standing_wave and solitary_wave assume a flat bottom; "
-                                    "give a flat profile (all depths equal) or initial.type: still");
   return c;
 }
-
-}  // namespace
 
 int FreeSurfaceState::segmentStart(int g) const {
   int o = 0;
@@ -151,7 +156,8 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
   if (!(o.mesh.body_transition > 0.0 && std::isfinite(o.mesh.body_transition)))
     throw InputError("mesh.body_transition",
                      detail::cat("mesh.body_transition = ", o.mesh.body_transition, " m: must be > 0 and finite"));
-  bed_ = checkedBottom(o);
+  bed_ = nwt::bem::bottomCorners(o.tank);
+  checkBottomUse(o, bed_);
   requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", std::max(o.tank.depth, -bed_.back().y()),
                    "the far wall's depth");
   requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");

@@ -69,6 +69,11 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.fluid.gravity, y.fluid.gravity);
   EXPECT_EQ(x.tank.length, y.tank.length);
   EXPECT_EQ(x.tank.depth, y.tank.depth);
+  ASSERT_EQ(x.tank.bottom.size(), y.tank.bottom.size());
+  for (std::size_t i = 0; i < x.tank.bottom.size(); ++i) {
+    EXPECT_EQ(x.tank.bottom[i].x, y.tank.bottom[i].x);
+    EXPECT_EQ(x.tank.bottom[i].depth, y.tank.bottom[i].depth);
+  }
   EXPECT_EQ(x.wavemaker.type, y.wavemaker.type);
   EXPECT_EQ(x.wavemaker.hinge_height, y.wavemaker.hinge_height);
   EXPECT_EQ(x.wavemaker.frequency, y.wavemaker.frequency);
@@ -435,4 +440,43 @@ TEST(Scenario, FuzzFindingsAreInputErrors) {
   } catch (const nwt::InputError& e) {
     EXPECT_EQ(e.key(), "mesh.free_surface_spacing") << e.what();
   }
+}
+
+// tank.bottom (issue 16): read, tank.depth from its first point, round trip, and
+// every bad profile located at its line (the rules are bem::bottomCorners' and Tank's).
+TEST(Scenario, BottomProfile) {
+  const std::string bar = "depth: 1\n  bottom: [[0, 1], [4, 1], [6, 0.5], [10, 0.5]]";
+  const Scenario s = loadScenarioFromString(with("depth: 1", bar), "t.yaml");
+  ASSERT_EQ(s.tank.tank.bottom.size(), 4u);
+  EXPECT_EQ(s.tank.tank.bottom[2].x, 6.0);
+  EXPECT_EQ(s.tank.tank.bottom[2].depth, 0.5);
+  expectRoundTrip(s);
+  // tank.depth omitted: the first point's depth
+  const Scenario t = loadScenarioFromString(with("depth: 1", "bottom: [[0, 0.9], [10, 0.5]]"), "t.yaml");
+  EXPECT_EQ(t.tank.tank.depth, 0.9);
+  EXPECT_EQ(nwt::bem::Tank(t.tank).stillVolume(), 7.0);
+  // no bottom: the resolved YAML has no tank.bottom (outputs unchanged)
+  EXPECT_EQ(nwt::app::resolvedYaml(loadScenarioFromString(kBase, "t.yaml")).find("bottom:"), std::string::npos);
+
+  auto bad = [&](const std::string& profile, const std::string& key, std::initializer_list<std::string> parts) {
+    return expectError(with("depth: 1", "depth: 1\n  bottom: " + profile), key, parts);
+  };
+  bad("[[0, 1], [6, 0.5], [4, 0.5], [10, 1]]", "tank.bottom.2", {"t.yaml:5:", "tank.bottom.2 = [4, 0.5] m", "increasing"});
+  bad("[[0.5, 1], [10, 1]]", "tank.bottom.0", {"t.yaml:5:", "at x = 0 m"});
+  bad("[[0, 1], [9, 1]]", "tank.bottom.1", {"t.yaml:5:", "tank.length = 10 m"});
+  bad("[[0, 1], [5, 0], [10, 1]]", "tank.bottom.1", {"t.yaml:5:", "[5, 0] m", "> 0"});
+  bad("[[0, 1], [5, -0.2], [10, 1]]", "tank.bottom.1", {"below the still water"});
+  bad("[[0, 0.8], [10, 1]]", "tank.depth", {"t.yaml:4:", "tank.depth = 1 m: must equal the depth of tank.bottom.0 = 0.8 m"});
+  bad("[[0, 1]]", "tank.bottom", {"t.yaml:5:", "at least 2"});
+  bad("[[0, 1], [10]]", "tank.bottom.1", {"t.yaml:5:", "tank.bottom.1 = (a list): expected a pair of numbers [x, depth] in m"});
+  bad("[[0, 1], [10, deep]]", "tank.bottom.1", {"expected a pair of numbers"});
+  bad("5", "tank.bottom", {"expected a list of pairs [x, depth] in m"});
+  // a gauge over a depth the mesh cannot resolve (0.05 m < the 0.1 m bottom elements)
+  bad("[[0, 1], [4, 0.05], [10, 1]]", "gauges.1.x", {"t.yaml:", "gauges.1.x = 4 m: the depth there, 0.05 m", "cannot resolve"});
+  // a piston whose reach covers the first kink
+  expectError(with("type: flap", "type: piston", with("depth: 1", "depth: 1\n  bottom: [[0, 1], [0.1, 1], [5, 0.5], [10, 0.5]]")),
+              "tank.bottom", {"t.yaml:5:", "beyond the piston's reach"});
+  // standing waves assume a flat bottom
+  expectError(with("depth: 1", bar) + "initial: {type: standing_wave, amplitude: 0.01}\n", "tank.bottom",
+              {"t.yaml:5:", "assume a flat bottom"});
 }

@@ -76,6 +76,14 @@ struct TankMeasurements {
   double wavemakerPower = 0;  ///< int p V.n ds [W/m], rate of work done on the fluid
 };
 
+/// Checks the geometry of TankGeometryOptions::bottom (at least 2 points, x from 0
+/// increasing strictly to L, depths > 0 and finite, the first depth = `depth`) and
+/// returns the bed corners in W [m], (x, -d), without the points where the profile
+/// does not kink; an empty profile gives the flat bottom {(0, -h), (L, -h)}. Throws
+/// InputError naming `tank.bottom`, `tank.bottom.<i>` or `tank.depth`. Tank's
+/// constructor adds the rules that involve the wavemaker, the mesh and the gauges.
+std::vector<Eigen::Vector2d> bottomCorners(const TankGeometryOptions& tank);
+
 class Tank {
  public:
   /// Validates the options (InputError with key, value and unit). `hulls` are the
