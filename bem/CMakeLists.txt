@@ -14,6 +14,7 @@ add_library(nwt_bem
   src/analytic/standing_wave.cpp
   src/analytic/solitary_wave.cpp
   src/analytic/harmonic_fit.cpp
+  src/analytic/shoaling.cpp
 )
 add_library(nwt::bem ALIAS nwt_bem)
 target_include_directories(nwt_bem PUBLIC

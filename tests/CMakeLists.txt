@@ -28,7 +28,7 @@ add_dependencies(test_cli nwt)
 
 # --- bem core ---
 nwt_add_test(test_bem SOURCES bem/test_spline_quadrature.cpp bem/test_bem_solver.cpp LIBS nwt::bem)
-nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp LIBS nwt::bem)
+nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp LIBS nwt::bem)
 nwt_add_test(test_tank SOURCES bem/test_tank.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_bottom SOURCES bem/test_tank_bottom.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt::bem LABELS validation)
@@ -63,3 +63,4 @@ add_test(NAME install_outside_project
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_outside_project PROPERTIES TIMEOUT 600)
 nwt_add_test(test_seed_hull SOURCES coupling/test_seed_hull.cpp LIBS nwt_coupling LABELS validation)
+nwt_add_test(test_tank_bottom_validation SOURCES bem/test_tank_bottom_validation.cpp LIBS nwt_scenario LABELS validation)
