@@ -17,7 +17,7 @@ wavemaker:
   hinge_height: 0.0   # m (unused by a piston)
   frequency: 0.35     # Hz (T = 2.857 s)
   amplitude: 0        # m (0: derived from wave_height)
-  wave_height: 0.04   # m (linear, at the paddle's depth 0.8 m)
+  wave_height: 0.0411 # m (linear, at the paddle's depth 0.8 m): 0.04 m x 21.46 / 20.89, the measured / computed first harmonic at gauge 1
   ramp: 5.7           # s (2 periods)
   stop: .inf          # s
 beach:

@@ -62,7 +62,7 @@ TEST(TankBottomValidation, LinearShoalingFollowsTheEnergyFlux) {
   o.mesh.free_surface_spacing = 0.1;
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.15;
-  o.time.dt = T / 60;
+  o.time.dt = T / 90;  // Courant number c dt / dx = 0.93
   o.time.end = 43.0;
   o.time.integrator = Integrator::ABM4;
   o.gauges = {{"d0", 3.0}, {"d1", 4.2}, {"d2", 5.5}, {"s0", 29.0}, {"s1", 29.8}, {"s2", 30.9}};
