@@ -28,8 +28,9 @@ add_dependencies(test_cli nwt)
 
 # --- bem core ---
 nwt_add_test(test_bem SOURCES bem/test_spline_quadrature.cpp bem/test_bem_solver.cpp LIBS nwt::bem)
-nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp LIBS nwt::bem)
+nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp LIBS nwt::bem)
 nwt_add_test(test_tank SOURCES bem/test_tank.cpp LIBS nwt::bem)
+nwt_add_test(test_tank_bottom SOURCES bem/test_tank_bottom.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt::bem LABELS validation)
 nwt_add_test(test_run SOURCES apps/test_run.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
@@ -69,6 +70,7 @@ add_test(NAME install_outside_project
                  "$<$<TARGET_EXISTS:multihull_nwt_core>:${Python3_EXECUTABLE}>")
 set_tests_properties(install_outside_project PROPERTIES TIMEOUT 600)
 nwt_add_test(test_seed_hull SOURCES coupling/test_seed_hull.cpp LIBS nwt_coupling LABELS validation)
+nwt_add_test(test_tank_bottom_validation SOURCES bem/test_tank_bottom_validation.cpp LIBS nwt_scenario LABELS validation)
 nwt_add_test(test_statics SOURCES coupling/test_statics.cpp LIBS nwt_coupling)
 nwt_add_test(test_statics_cli SOURCES apps/test_statics_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_statics_cli PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
