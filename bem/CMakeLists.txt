@@ -10,6 +10,7 @@ add_library(nwt_bem
   src/body.cpp
   src/time_stepper.cpp
   src/simulation.cpp
+  src/regrid.cpp
   src/analytic/linear_waves.cpp
   src/analytic/standing_wave.cpp
   src/analytic/solitary_wave.cpp

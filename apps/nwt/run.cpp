@@ -21,6 +21,7 @@
 
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
+#include "nwt/bem/regrid.h"
 #include "nwt/bem/simulation.h"
 #include "nwt/bem/wavemaker.h"
 #include "nwt/bodies/hull_builder.h"
@@ -104,7 +105,7 @@ std::string joined(const std::vector<int>& v) {
 struct Stepping {
   std::string kind;  // "tank" or "coupled"
   double t = 0.0;
-  long steps = 0, evaluations = 0;
+  long steps = 0, evaluations = 0, regrids = 0;
   Eigen::VectorXd y;
   std::vector<Eigen::VectorXd> history;  // newest first
   std::vector<int> segments;             // free-surface node count per segment
@@ -116,7 +117,7 @@ struct Stepping {
   void save(CheckpointFile& c) const {
     c.putString("sim.kind", kind);
     c.putDouble("sim.t", t);
-    c.putInts("sim.counts", {steps, evaluations});
+    c.putInts("sim.counts", {steps, evaluations, regrids});
     c.putDoubles("sim.y", vec(y));
     c.putInt("sim.history", static_cast<long long>(history.size()));
     for (size_t k = 0; k < history.size(); ++k) c.putDoubles(fmt::format("sim.history.{}", k), vec(history[k]));
@@ -127,9 +128,10 @@ struct Stepping {
     s.kind = c.getString("sim.kind");
     s.t = c.getDouble("sim.t");
     const auto& n = c.getInts("sim.counts");
-    if (n.size() != 2) throw InputError("restart", "checkpoint record `sim.counts` is damaged");
+    if (n.size() != 2 && n.size() != 3) throw InputError("restart", "checkpoint record `sim.counts` is damaged");
     s.steps = static_cast<long>(n[0]);
     s.evaluations = static_cast<long>(n[1]);
+    s.regrids = n.size() == 3 ? static_cast<long>(n[2]) : 0;  // checkpoints before regridding: none
     s.y = eig(c.getDoubles("sim.y"));
     for (long long k = 0; k < c.getInt("sim.history"); ++k)
       s.history.push_back(eig(c.getDoubles(fmt::format("sim.history.{}", k))));
@@ -145,6 +147,8 @@ class Runner {
   virtual void step() = 0;
   virtual long steps() const = 0;
   virtual long evaluations() const = 0;
+  /// Free-surface regrids so far.
+  virtual long regrids() const = 0;
   virtual Stepping stepping() const = 0;
   /// Throws InputError when `s` is not of this system.
   virtual void setStepping(const Stepping& s) = 0;
@@ -161,15 +165,16 @@ class TankRunner : public Runner, public RecordedSystem {
   double time() const override { return sim_.time(); }
   long steps() const override { return sim_.steps(); }
   long evaluations() const override { return sim_.stepper().evaluations(); }
+  long regrids() const override { return sim_.regrids(); }
   const bem::TankEvaluation& evaluation() override { return sim_.current(true); }
   bem::FreeSurfaceState surface() const override { return sim_.state(); }
   RecordedSystem& view() override { return *this; }
   Stepping stepping() const override {
     const bem::TankSteppingState s = sim_.getSteppingState();
-    return {"tank", s.t, s.steps, s.evaluations, s.y, s.history, s.segments};
+    return {"tank", s.t, s.steps, s.evaluations, s.regrids, s.y, s.history, s.segments};
   }
   void setStepping(const Stepping& s) override {
-    sim_.setSteppingState({s.t, s.steps, s.evaluations, s.y, s.segments, s.history});
+    sim_.setSteppingState({s.t, s.steps, s.evaluations, s.regrids, s.y, s.segments, s.history});
   }
 
  private:
@@ -197,18 +202,19 @@ class CoupledRunner : public Runner {
   void step() override { sim_->step(); }
   long steps() const override { return sim_->getNumSteps(); }
   long evaluations() const override { return sim_->getNumEvaluations(); }
+  long regrids() const override { return sim_->getNumRegrids(); }
   double substepTime() const override { return sim_->getSubstepTime(); }
   RecordedSystem& view() override { return *view_; }
   Stepping stepping() const override {
     const coupling::SteppingState s = sim_->getSteppingState();
-    return {"coupled", s.t, s.steps, s.evaluations, s.y, s.history, view_->surface().segments};
+    return {"coupled", s.t, s.steps, s.evaluations, s.regrids, s.y, s.history, view_->surface().segments};
   }
   void setStepping(const Stepping& s) override {
     const std::vector<int> segments = view_->surface().segments;
     if (s.segments != segments)
       throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
                                               "tank [{}]", joined(s.segments), joined(segments)));
-    sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
+    sim_->setSteppingState({s.t, s.steps, s.evaluations, s.regrids, s.y, s.history});
   }
 
  private:
@@ -415,6 +421,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     return wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   std::string status = "completed", failure, lastCheckpoint;
+  nlohmann::json failedAt;  // summary.json "failed_at": where and when a run went bad
   int code = 0;
   long checkpointStep = resume ? sim.steps() : -1;
 
@@ -460,7 +467,11 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
       if (checkpointStep != sim.steps()) writeCheckpoint();  // the end state (or where the signal stopped it)
     } catch (const RunError& e) {
       status = "failed";
-      failure = fmt::format("run went bad at t = {:.4f} s: {}", std::isnan(e.time()) ? view.time() : e.time(), e.what());
+      const double tBad = std::isnan(e.time()) ? view.time() : e.time();
+      failure = std::isnan(e.x()) ? fmt::format("run went bad at t = {:.4f} s: {}", tBad, e.what())
+                                  : fmt::format("run went bad at t = {:.4f} s, x = {:.4f} m: {}", tBad, e.x(), e.what());
+      failedAt = {{"t_s", tBad}, {"x_m", std::isnan(e.x()) ? nlohmann::json(nullptr) : nlohmann::json(e.x())},
+                  {"message", e.what()}};
       code = 3;
       try {  // final snapshot and a checkpoint of the last good state (the step that failed was undone)
         rec.recordLastGood(view);
@@ -473,6 +484,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   const bem::TankEvaluation& ev = view.evaluation();
   nlohmann::json extra;
   if (!failure.empty()) extra["error"] = failure;
+  if (!failedAt.is_null()) extra["failed_at"] = failedAt;
+  if (bem::regridEnabled(o.mesh)) extra["regrids"] = sim.regrids();
   extra["nodes"] = {{"free_surface", view.surface().size()}, {"total", ev.mesh.numNodes()},
                     {"unknowns", ev.mesh.numLocations()}};
   extra["wall_time_s"] = wall();

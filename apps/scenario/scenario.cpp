@@ -57,6 +57,8 @@ const std::vector<KeyInfo> kKeys = {
     {"mesh.wall_spacing", "m", ""},
     {"mesh.bottom_spacing", "m", ""},
     {"mesh.smoothing_every", "steps", "0 = off"},
+    {"mesh.regrid_every", "steps", "free-surface regrid check every n steps; 0 = off (every step with regrid_ratio > 0)"},
+    {"mesh.regrid_ratio", "-", "0 = regrid at every check; > 1: only where the spacing drifted beyond this ratio"},
     {"solver.linear", "", "auto | direct | iterative (GMRES on an earlier LU)"},
     {"solver.body_loads", "", "green_identity | pressure (how the hull loads are integrated)"},
     {"solver.tolerance", "-", "GMRES relative residual"},
@@ -471,6 +473,8 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["mesh"]["body_spacing"] = scalar(o.mesh.body_spacing);
   r["mesh"]["body_transition"] = scalar(o.mesh.body_transition);
   r["mesh"]["smoothing_every"] = o.mesh.smoothing_every;
+  r["mesh"]["regrid_every"] = o.mesh.regrid_every;
+  r["mesh"]["regrid_ratio"] = scalar(o.mesh.regrid_ratio);
   r["solver"]["linear"] = nameOf(kLinearSolvers, o.solver.linear);
   r["solver"]["body_loads"] = nameOf(kBodyLoads, o.solver.body_loads);
   r["solver"]["tolerance"] = scalar(o.solver.tolerance);
@@ -591,6 +595,10 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   o.mesh.wall_spacing = spacing("mesh.wall_spacing", 0.05, h, "tank.depth");
   o.mesh.bottom_spacing = spacing("mesh.bottom_spacing", 0.1, L, "tank.length");
   o.mesh.smoothing_every = int(nonNegative(r.integer(mesh, "mesh.smoothing_every", 0)));
+  o.mesh.regrid_every = int(nonNegative(r.integer(mesh, "mesh.regrid_every", 0)));
+  const Num regridRatio = r.number(mesh, "mesh.regrid_ratio", 0.0);
+  r.check(regridRatio.v == 0.0 || regridRatio.v > 1.0, regridRatio, "must be 0 (regrid at every check) or > 1");
+  o.mesh.regrid_ratio = regridRatio.v;
   const Num bodySpacing = r.number(mesh, "mesh.body_spacing", 0.0);
   const double fs = o.mesh.free_surface_spacing;
   r.check(bodySpacing.v == 0.0 || (bodySpacing.v >= fs / 100.0 && bodySpacing.v <= fs), bodySpacing,

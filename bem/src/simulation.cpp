@@ -4,6 +4,7 @@
 #include <string>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/regrid.h"
 
 namespace nwt::bem {
 
@@ -92,10 +93,21 @@ void TankSimulation::step() {
       const char* what[] = {"x", "y", "phi"};
       const std::string msg = "non-finite free-surface " + std::string(what[i / n]) + " at node " +
                               std::to_string(i % n);
+      const double x = y0(i % n);  // where the node was at the last good step
       y_ = y0;
       t_ = t0;
-      throw RunError(t0 + tank_.options().time.dt, msg);
+      throw RunError(t0 + tank_.options().time.dt, x, msg + " (x = " + std::to_string(x) + " m at the last good step)");
     }
+  const MeshOptions& mesh = tank_.options().mesh;
+  if (regridEnabled(mesh)) {
+    FreeSurfaceState s = state();
+    if (regridIfDue(steps_, s, mesh) > 0) {
+      y_ = s.pack();
+      stepper_.reset();  // the history is of the old nodes: start up again with RK4
+      last_ = -1;
+      ++regrids_;
+    }
+  }
 }
 
 TankSteppingState TankSimulation::getSteppingState() const {
@@ -103,6 +115,7 @@ TankSteppingState TankSimulation::getSteppingState() const {
   s.t = t_;
   s.steps = steps_;
   s.evaluations = stepper_.evaluations();
+  s.regrids = regrids_;
   s.y = y_;
   s.segments = segments_;
   if (stepper_.hasCurrent())
@@ -123,6 +136,7 @@ void TankSimulation::setSteppingState(const TankSteppingState& s) {
   stepper_.restore(s.history, s.evaluations, y_.size());
   t_ = s.t;
   steps_ = s.steps;
+  regrids_ = s.regrids;
   y_ = s.y;
   last_ = -1;
   prevValid_ = false;

@@ -7,6 +7,7 @@
 #include "nwt/bem/corner_singularity.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/quadrature.h"
+#include "nwt/bem/regrid.h"
 #include "nwt/bem/spline.h"
 #include "nwt/bem/detail/str.h"
 
@@ -96,6 +97,12 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
   if (!(o.mesh.body_transition > 0.0 && std::isfinite(o.mesh.body_transition)))
     throw InputError("mesh.body_transition",
                      detail::cat("mesh.body_transition = ", o.mesh.body_transition, " m: must be > 0 and finite"));
+  if (o.mesh.regrid_every < 0)
+    throw InputError("mesh.regrid_every",
+                     detail::cat("mesh.regrid_every = ", o.mesh.regrid_every, " steps: must be >= 0 (0 = off)"));
+  if (!(o.mesh.regrid_ratio == 0.0 || (o.mesh.regrid_ratio > 1.0 && std::isfinite(o.mesh.regrid_ratio))))
+    throw InputError("mesh.regrid_ratio", detail::cat("mesh.regrid_ratio = ", o.mesh.regrid_ratio,
+                                                      " (dimensionless): must be 0 (regrid at every check) or > 1"));
   requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", o.tank.depth, "tank.depth");
   requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");
   const auto& w = o.wavemaker;
@@ -134,36 +141,7 @@ double Tank::beachDamping(double x) const {
 }
 
 std::vector<double> Tank::surfaceNodes(double a, double b, bool bodyAtA, bool bodyAtB) const {
-  const double d0 = o_.mesh.free_surface_spacing, db = o_.mesh.body_spacing, l = o_.mesh.body_transition;
-  const int minNodes = numBodies() > 0 ? 5 : 8;
-  std::vector<double> x;
-  if (db <= 0.0 || !(bodyAtA || bodyAtB)) {
-    const int n = std::max(minNodes, static_cast<int>(std::ceil((b - a) / d0 - 1e-9)) + 1);
-    for (int j = 0; j < n; ++j) x.push_back(a + (b - a) * j / (n - 1.0));
-    return x;
-  }
-  // Spacing h(x) = db + (d0 - db) min(dist / l, 1), dist to the nearest body end. The
-  // nodes sit at equal steps of the node coordinate N(x) = int_a^x dx' / h(x'),
-  // tabulated by the midpoint rule on M intervals.
-  auto h = [&](double xm) {
-    double d = INFINITY;
-    if (bodyAtA) d = std::min(d, xm - a);
-    if (bodyAtB) d = std::min(d, b - xm);
-    return db + (d0 - db) * std::min(d / l, 1.0);
-  };
-  const int M = 4096;
-  const double dx = (b - a) / M;
-  std::vector<double> N(M + 1, 0.0);
-  for (int i = 0; i < M; ++i) N[i + 1] = N[i] + dx / h(a + (i + 0.5) * dx);
-  const int n = std::max(minNodes, static_cast<int>(std::ceil(N[M] - 1e-9)) + 1);
-  x.push_back(a);
-  for (int j = 1, i = 0; j + 1 < n; ++j) {
-    const double target = N[M] * j / (n - 1.0);
-    while (i + 1 < M && N[i + 1] < target) ++i;
-    x.push_back(a + dx * (i + (target - N[i]) / (N[i + 1] - N[i])));
-  }
-  x.push_back(b);
-  return x;
+  return gradedNodes(a, b, bodyAtA, bodyAtB, o_.mesh, numBodies() > 0 ? 5 : 8);
 }
 
 FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const {
@@ -340,11 +318,11 @@ std::vector<Piece> Tank::buildPieces(double t, const FreeSurfaceState& s, TankEv
   }
   const Eigen::Vector2d right(L, s.y(n - 1));
   if (!(left.y() > wmLow.y() && right.y() > -h))
-    throw RunError(t, detail::cat("free surface reached the bottom at a wall (y = ", left.y(), " m, ", right.y(), " m)"));
+    throw RunError(t, left.y() > wmLow.y() ? L : left.x(), detail::cat("free surface reached the bottom at a wall (y = ", left.y(), " m, ", right.y(), " m)"));
   for (int k = 0; k < numBodies(); ++k) {
     const Eigen::Vector2d c = ev.bodies[k].p_WB;
     if (!(c.x() > left.x() && c.x() < L && c.y() > -h))
-      throw RunError(t, detail::cat("body ", k, " left the tank (origin at x = ", c.x(), " m, y = ", c.y(), " m)"));
+      throw RunError(t, c.x(), detail::cat("body ", k, " left the tank (origin at x = ", c.x(), " m, y = ", c.y(), " m)"));
   }
   std::vector<Piece> P;
   P.push_back({PieceKind::Bottom, false, false, -1, lineNodes(bottomLeft, {L, -h}, o_.mesh.bottom_spacing)});
@@ -386,13 +364,29 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
                     TankEvaluation& ev) const {
   NWT_ASSERT(static_cast<int>(bodies.size()) == numBodies(), "one BodyState per hull");
   const int n = s.size();
-  for (int j = 0; j < n; ++j)
-    if (!std::isfinite(s.x(j)) || !std::isfinite(s.y(j)) || !std::isfinite(s.phi(j)))
-      throw RunError(t, detail::cat("non-finite free-surface node ", j, " (x = ", s.x(j), ", y = ", s.y(j), ", phi = ", s.phi(j), ")"));
+  // Where segment g lies, for the messages: "between body 0 and body 1".
+  auto between = [&](int g) {
+    const int ng = s.numSegments();
+    return detail::cat("between ", g == 0 ? std::string("the wavemaker") : detail::cat("body ", g - 1), " and ",
+                       g + 1 == ng ? std::string("the far wall") : detail::cat("body ", g));
+  };
+  for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++])
+    for (int j = o; j < o + s.segments[g]; ++j)
+      if (!std::isfinite(s.x(j)) || !std::isfinite(s.y(j)) || !std::isfinite(s.phi(j))) {
+        // the position: the node's own x, else its nearest finite neighbour's
+        double xj = s.x(j);
+        for (int d = 1; !std::isfinite(xj) && d < n; ++d)
+          xj = j - d >= 0 && std::isfinite(s.x(j - d)) ? s.x(j - d) : (j + d < n ? s.x(j + d) : NAN);
+        throw RunError(t, xj, detail::cat("non-finite free-surface node ", j, " (x = ", s.x(j), ", y = ", s.y(j),
+                                          ", phi = ", s.phi(j), ") ", between(g)));
+      }
   for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++])
     for (int j = o + 1; j < o + s.segments[g]; ++j)
       if (!(s.x(j) > s.x(j - 1)))
-        throw RunError(t, detail::cat("free-surface nodes ", j - 1, " and ", j, " crossed (x = ", s.x(j - 1), " m, ", s.x(j), " m): the surface overturned or the mesh tangled"));
+        throw RunError(t, 0.5 * (s.x(j - 1) + s.x(j)),
+                       detail::cat("free-surface nodes ", j - 1, " and ", j, " crossed (x = ", s.x(j - 1), " m, ",
+                                   s.x(j), " m, y = ", s.y(j - 1), " m, ", s.y(j), " m) ", between(g),
+                                   ": the surface overturned (a breaking wave) or the mesh tangled"));
   for (int k = 0; k < numBodies(); ++k)
     if (!bodies[k].p_WB.allFinite() || !std::isfinite(bodies[k].theta) || !bodies[k].v_WB.allFinite() ||
         !std::isfinite(bodies[k].omega))

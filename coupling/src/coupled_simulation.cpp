@@ -179,6 +179,7 @@ SteppingState CoupledSimulation::getSteppingState() const {
   s.t = getTime();
   s.steps = steps_;
   s.evaluations = getNumEvaluations();
+  s.regrids = regrids_;
   s.y = y_;
   if (m_ > 1) {
     for (int k = 0; k < nhist_; ++k) {
@@ -206,6 +207,7 @@ void CoupledSimulation::setSteppingState(const SteppingState& s) {
       throw InputError("restart", "the checkpoint's integrator history has the wrong size");
   y_ = s.y;
   steps_ = s.steps;
+  regrids_ = s.regrids;
   state_.setTime(s.t);
   SimTK::Vector& Y = state_.updY();
   for (int i = 0; i < y_.size(); ++i) Y[i] = y_(i);
@@ -261,6 +263,7 @@ void CoupledSimulation::step() {
       throw;
     }
     ++steps_;
+    if (remapFluid()) realizeCurrent();  // f and the loads at the new nodes start the new history
     return;
   }
   auto f = [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); };
@@ -278,6 +281,7 @@ void CoupledSimulation::step() {
     throw;
   }
   ++steps_;
+  remapFluid();
   // Leave the state realised at (t, y): ABM4's last evaluation is there already;
   // after RK4 the evaluation made here is the next step's first stage.
   if (!stepper_.hasCurrent()) {
@@ -285,6 +289,20 @@ void CoupledSimulation::step() {
     rhs(t, y_, d);
     stepper_.provideCurrent(d);
   }
+}
+
+bool CoupledSimulation::remapFluid() {
+  if (!hydro_) return false;
+  Eigen::VectorXd z = y_.segment(z0_, nz_);
+  if (!hydro_->remapFluidState(steps_, z)) return false;
+  y_.segment(z0_, nz_) = z;
+  SimTK::Vector& Y = state_.updY();
+  std::copy(y_.data(), y_.data() + y_.size(), &Y[0]);
+  stepper_.reset();
+  nhist_ = 0;
+  lastEvalTime_ = NAN;
+  ++regrids_;
+  return true;
 }
 
 void CoupledSimulation::runTo(double t_end, const Observer& observer) {

@@ -270,6 +270,8 @@ const Eigen::VectorXd& HydroForce::getLastAccelerations() const { return impl_->
 const std::vector<bem::BodyState>& HydroForce::getLastBodyStates() const { return impl_->states_; }
 long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
 
+bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z) { return impl_->model_.remapFluidState(step, z); }
+
 void HydroForce::setFrozenLoads(const bem::BodyLoads* loads) { impl_->frozen_ = loads; }
 
 int HydroForce::getFluidYIndex(const State& state) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/regrid.h"
 
 namespace nwt::coupling {
 
@@ -58,6 +59,15 @@ void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
   accel_ = a;
   accelPrev_ = a;
   ev_.hasPressure = false;
+}
+
+bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
+  const bem::MeshOptions& mesh = tank_.options().mesh;
+  if (!bem::regridEnabled(mesh)) return false;
+  bem::FreeSurfaceState s = surface(z);
+  if (bem::regridIfDue(step, s, mesh) == 0) return false;
+  z = s.pack();
+  return true;
 }
 
 const bem::TankEvaluation& TankHydro::lastEvaluation() {

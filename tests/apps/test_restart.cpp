@@ -102,6 +102,24 @@ TEST(Restart, CoupledRunRestartedIsByteForByteTheSame) {
                          0.04, 8, "catamaran");
 }
 
+// Free-surface regridding every 3 steps (mesh.regrid_every): the regrids at steps 3, 6, 9
+// restart the integrator history, so the checkpoint at step 8 (tank: ABM4, dt 0.025 s;
+// coupled: multirate ABM4, dt 0.01 s) falls in the RK4 start-up after a regrid; the
+// regrid count comes back with it.
+TEST(Restart, RegriddedRunsRestartedAreByteForByteTheSame) {
+  checkRestartFromMiddle(kFlap + kSmall + " --set time.end=0.3 --set time.integrator=abm4 --set mesh.regrid_every=3",
+                         0.2, 8, "tank_regrid");
+  checkRestartFromMiddle(kCatamaran + " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0.05"
+                                      " --set mesh.regrid_every=3 --quiet",
+                         0.04, 8, "catamaran_regrid");
+  for (const char* tag : {"tank_regrid", "catamaran_regrid"}) {
+    const auto a = nlohmann::json::parse(slurp(kWork / tag / "summary.json"));
+    const auto b = nlohmann::json::parse(slurp(kWork / (std::string(tag) + "_restarted") / "summary.json"));
+    EXPECT_GE(a["regrids"].get<long>(), 3) << tag;
+    EXPECT_EQ(a["regrids"], b["regrids"]) << tag;
+  }
+}
+
 namespace {
 /// The numbers of a CSV file, row by row (the header skipped).
 std::vector<std::vector<double>> csvNumbers(const fs::path& p) {

@@ -59,6 +59,16 @@ TEST(Run, RunThatGoesBadExitsThreeAndKeepsRows) {
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(j["status"], "failed");
   EXPECT_EQ(j["exit_code"], 3);
+  // where and when: the time and the x of the crossing nodes, also in the message
+  ASSERT_TRUE(j["failed_at"].is_object()) << j.dump(2);
+  const double xBad = j["failed_at"]["x_m"].get<double>(), tBad = j["failed_at"]["t_s"].get<double>();
+  EXPECT_GT(xBad, 0.0);
+  EXPECT_LT(xBad, 15.0);
+  EXPECT_GT(tBad, 0.0);
+  EXPECT_LE(tBad, 0.5 + 1e-9);
+  EXPECT_NE(err.find(", x = "), std::string::npos) << err;
+  EXPECT_NE(j["failed_at"]["message"].get<std::string>().find("between the wavemaker and the far wall"), std::string::npos)
+      << j.dump(2);
   const std::string g = slurp(out / "gauges.csv");
   ASSERT_FALSE(g.empty());
   EXPECT_EQ(g.back(), '\n');  // complete rows only

@@ -83,6 +83,8 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.mesh.wall_spacing, y.mesh.wall_spacing);
   EXPECT_EQ(x.mesh.bottom_spacing, y.mesh.bottom_spacing);
   EXPECT_EQ(x.mesh.smoothing_every, y.mesh.smoothing_every);
+  EXPECT_EQ(x.mesh.regrid_every, y.mesh.regrid_every);
+  EXPECT_EQ(x.mesh.regrid_ratio, y.mesh.regrid_ratio);
   EXPECT_EQ(x.time.dt, y.time.dt);
   EXPECT_EQ(x.time.end, y.time.end);
   EXPECT_EQ(x.time.integrator, y.time.integrator);
@@ -194,6 +196,10 @@ TEST(Scenario, TypeAndMissingErrors) {
   expectError(with("time:\n  dt: 0.01\n  end: 5\n", ""), "time.end", {"t.yaml: missing required key `time.end`"});
   expectError(with("stop: .inf", "stop: never"), "wavemaker.stop", {"t.yaml:12:9", "expected a number in s or .inf"});
   expectError(kBase + "mesh: {smoothing_every: 2.5}\n", "mesh.smoothing_every", {"expected an integer number of steps"});
+  expectError(kBase + "mesh: {regrid_every: 2.5}\n", "mesh.regrid_every", {"expected an integer number of steps"});
+  expectError(kBase + "mesh: {regrid_every: -1}\n", "mesh.regrid_every", {"t.yaml:", "must be >= 0"});
+  expectError(kBase + "mesh: {regrid_ratio: 0.9}\n", "mesh.regrid_ratio", {"t.yaml:", "must be 0 (regrid at every check) or > 1"});
+  expectError(kBase + "mesh: {regrid_ratio: .inf}\n", "mesh.regrid_ratio", {"expected a finite number"});
   expectError(kBase + "beach: {enabled: maybe}\n", "beach.enabled", {"beach.enabled = maybe: expected true or false"});
   expectError(with("gauges:\n  - {name: g1, x: 2}\n  - {name: g2, x: 4}\n", "gauges: 3\n"), "gauges", {"expected a list"});
   expectError(with("{name: g2, x: 4}", "{x: 4}"), "gauges.1.name", {"t.yaml:18:5", "missing required key `gauges.1.name`"});
@@ -337,7 +343,7 @@ TEST(Scenario, ResolutionWarning) {
 TEST(Scenario, ResolvedYamlRoundTripsEverything) {
   const std::string text = kBase + R"(fluid: {density: 1025, gravity: 9.80665}
 beach: {enabled: true, length: 3.3, strength: 0.7}
-mesh: {free_surface_spacing: 0.04, wall_spacing: 0.03, bottom_spacing: 0.2, smoothing_every: 5}
+mesh: {free_surface_spacing: 0.04, wall_spacing: 0.03, bottom_spacing: 0.2, smoothing_every: 5, regrid_every: 10, regrid_ratio: 1.5}
 initial: {type: standing_wave, amplitude: 0.01, mode: 2, x0: 1.5}
 output: {snapshot_every: 0.25, output_every: 0.05, plots: false}
 )";

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -26,15 +27,19 @@ class InputError : public std::runtime_error {
 };
 
 /// A run that went bad: non-finite values, crossing free-surface nodes, a body
-/// leaving the tank. `time` [s] is the simulated time at which it was detected.
+/// leaving the tank. `time` [s] is the simulated time at which it was detected;
+/// `x` [m] where along the tank, when known (NaN otherwise).
 class RunError : public std::runtime_error {
  public:
   RunError(double time, const std::string& message)
-      : std::runtime_error(message), time_(time) {}
+      : std::runtime_error(message), time_(time), x_(std::numeric_limits<double>::quiet_NaN()) {}
+  RunError(double time, double x, const std::string& message)
+      : std::runtime_error(message), time_(time), x_(x) {}
   double time() const { return time_; }
+  double x() const { return x_; }
 
  private:
-  double time_;
+  double time_, x_;
 };
 
 }  // namespace nwt

@@ -22,6 +22,7 @@ struct TankSteppingState {
   double t = 0.0;                        ///< time [s]
   long steps = 0;                        ///< steps taken so far
   long evaluations = 0;                  ///< tank evaluations so far
+  long regrids = 0;                      ///< free-surface regrids so far (bem/regrid.h)
   Eigen::VectorXd y;                     ///< FreeSurfaceState::pack(): [x; y; phi] [m, m, m^2/s]
   std::vector<int> segments;             ///< node count of each free-surface segment
   std::vector<Eigen::VectorXd> history;  ///< integrator derivatives, newest first (empty when none is known)
@@ -36,6 +37,8 @@ class TankSimulation {
 
   double time() const { return t_; }
   long steps() const { return steps_; }
+  /// Free-surface regrids so far (steps after which regridIfDue changed the surface).
+  long regrids() const { return regrids_; }
   FreeSurfaceState state() const { return FreeSurfaceState::unpack(y_, segments_); }
   const TimeStepper& stepper() const { return stepper_; }
   TimeStepper& updStepper() { return stepper_; }
@@ -45,7 +48,9 @@ class TankSimulation {
   /// method chosen in TimeOptions::dphidt).
   const TankEvaluation& current(bool pressure = false);
 
-  /// One step of dt. Throws RunError (state left at the last good step).
+  /// One step of dt, then the smoothing and the regrid (regridIfDue) that are due
+  /// after it; either restarts the integrator's history (ABM4 starts up again with
+  /// RK4 steps, as at t = 0). Throws RunError (state left at the last good step).
   void step();
 
   /// Advances to time `t_end` [s] in whole steps.
@@ -67,6 +72,7 @@ class TankSimulation {
   TimeStepper stepper_;
   double t_ = 0.0;
   long steps_ = 0;
+  long regrids_ = 0;
   Eigen::VectorXd y_;
   std::vector<int> segments_;
   std::unique_ptr<TankEvaluation> ev_[2];

@@ -74,6 +74,14 @@ struct MeshOptions {
   double bottom_spacing = 0.1;         ///< [m] node spacing on the bottom
   /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi every n steps; 0 = off.
   int smoothing_every = 0;
+  /// Free-surface regridding (bem/regrid.h): a check every regrid_every steps (0 with
+  /// regrid_ratio > 0: every step; both 0: off, the default). Tank throws InputError
+  /// for regrid_every < 0.
+  int regrid_every = 0;
+  /// [-] 0: every check regrids every segment; > 1: only the segments whose spacing
+  /// drifted by more than this ratio from its target (spacingDrift). Tank throws
+  /// InputError outside {0} U (1, inf).
+  double regrid_ratio = 0.0;
 };
 
 /// The dense linear solve of each BEM evaluation (BemSolver).

@@ -38,6 +38,7 @@ struct SteppingState {
   double t = 0.0;                        ///< time [s]
   long steps = 0;                        ///< steps taken so far
   long evaluations = 0;                  ///< model evaluations so far
+  long regrids = 0;                      ///< fluid remaps (free-surface regrids) so far
   Eigen::VectorXd y;                     ///< Simbody's Y = [q; u; z] (z: the fluid)
   std::vector<Eigen::VectorXd> history;  ///< integrator history, newest first (opaque; empty after RK4)
 };
@@ -65,6 +66,8 @@ class CoupledSimulation {
   SimTK::State& updState() { return state_; }
   double getTime() const { return state_.getTime(); }
   long getNumSteps() const { return steps_; }
+  /// Steps after which the model remapped its fluid state (HydroModel::remapFluidState).
+  long getNumRegrids() const { return regrids_; }
   /// BEM (model) evaluations so far; structure sub-steps do not count.
   int getNumEvaluations() const { return m_ > 1 ? static_cast<int>(evals_) : stepper_.evaluations(); }
   const bem::TimeStepper& stepper() const { return stepper_; }
@@ -76,7 +79,10 @@ class CoupledSimulation {
   /// options. Throws InputError when the sizes of Y or of the history do not match.
   void setSteppingState(const SteppingState& s);
 
-  /// One step of dt. Throws RunError from the tank (the state stays at the last good step).
+  /// One step of dt, then the model's fluid remap (HydroModel::remapFluidState: the
+  /// free-surface regrid); after a remap the integrator history restarts (RK4
+  /// start-up steps as at t = 0). Throws RunError from the tank (the state stays at
+  /// the last good step).
   void step();
   /// Steps until t_end [s] (whole steps), calling `observer` after each.
   void runTo(double t_end, const Observer& observer = {});
@@ -92,6 +98,8 @@ class CoupledSimulation {
   // Multirate: m RK4 sub-steps of q, u from (t, y) over dt under loads(tau).
   void subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L, const double tau[4], int m);
   void stepMultirate();
+  // After a step: the model's remap of z; restarts the history when it changed z.
+  bool remapFluid();
   HydroForce* hydro_ = nullptr;
   int m_ = 1;
   int z0_ = 0, nz_ = 0;  // the fluid's range in Y
@@ -105,6 +113,7 @@ class CoupledSimulation {
   SimTK::State state_;
   bem::TimeStepper stepper_;
   long steps_ = 0;
+  long regrids_ = 0;
   Eigen::VectorXd y_;
   double lastEvalTime_ = NAN;
   Eigen::VectorXd lastEvalY_;

@@ -85,6 +85,9 @@ class HydroForce {
   int getFluidYIndex(const SimTK::State& state) const;
   int getFluidStateSize() const;
 
+  /// HydroModel::remapFluidState of the model (CoupledSimulation, after a step).
+  bool remapFluidState(long step, Eigen::VectorXd& z);
+
   /// The fluid state z in `state` (a copy).
   Eigen::VectorXd getFluidState(const SimTK::State& state) const;
   /// Overwrite z in `state` (e.g. after initialising from a restart); size must match.

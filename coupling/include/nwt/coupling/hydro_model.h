@@ -36,6 +36,15 @@ class HydroModel {
   /// accelerations a (3 nb: [ax, ay, alpha] of each origin in W) that Simbody will
   /// produce (for pressure output: p = p0 - dp/da a). Default: no-op.
   virtual void setAccelerations(const Eigen::VectorXd& a) { (void)a; }
+  /// Called by CoupledSimulation after step number `step` (>= 1): the model may
+  /// redistribute its fluid state z in place (free-surface regridding). Returns true
+  /// when it changed z; the integrator history then restarts. It must depend only on
+  /// `step` and z (restarts repeat it). Default: no change.
+  virtual bool remapFluidState(long step, Eigen::VectorXd& z) {
+    (void)step;
+    (void)z;
+    return false;
+  }
 };
 
 }  // namespace nwt::coupling

@@ -32,6 +32,9 @@ class TankHydro : public HydroModel {
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
                 Eigen::VectorXd& zdot, bem::BodyLoads& loads) override;
   void setAccelerations(const Eigen::VectorXd& a) override;
+  /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
+  /// mesh.regrid_ratio of the tank's options).
+  bool remapFluidState(long step, Eigen::VectorXd& z) override;
 
   const bem::Tank& tank() const { return tank_; }
   /// The free surface of a fluid state z.
