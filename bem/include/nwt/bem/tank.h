@@ -142,7 +142,8 @@ class Tank {
  private:
   std::vector<Piece> buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const;
   /// Initial free-surface nodes x [m] from a to b (ends included): spacing
-  /// mesh.free_surface_spacing, refined toward the ends at bodies to mesh.body_spacing.
+  /// mesh.free_surface_spacing, refined toward the ends at bodies to mesh.body_spacing
+  /// (gradedNodes of bem/regrid.h, the law a regrid restores).
   std::vector<double> surfaceNodes(double a, double b, bool bodyAtA, bool bodyAtB) const;
   /// Closest point of body k's hull to r_W (the waterline node's projection).
   Eigen::Vector2d projectOnHull(int k, const BodyState& b, const Eigen::Vector2d& r_W) const;
