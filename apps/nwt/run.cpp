@@ -22,6 +22,7 @@
 
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
+#include "nwt/bem/regrid.h"
 #include "nwt/bem/simulation.h"
 #include "nwt/bem/wavemaker.h"
 #include "nwt/bodies/hull_builder.h"
@@ -286,6 +287,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     return wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   std::string status = "completed", failure, lastCheckpoint;
+  nlohmann::json failedAt;  // summary.json "failed_at": where and when a run went bad
   int code = 0;
   long checkpointStep = resume ? sim.steps() : -1;
 
@@ -331,7 +333,11 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
       if (checkpointStep != sim.steps()) writeCheckpoint();  // the end state (or where the signal stopped it)
     } catch (const RunError& e) {
       status = "failed";
-      failure = fmt::format("run went bad at t = {:.4f} s: {}", std::isnan(e.time()) ? view.time() : e.time(), e.what());
+      const double tBad = std::isnan(e.time()) ? view.time() : e.time();
+      failure = std::isnan(e.x()) ? fmt::format("run went bad at t = {:.4f} s: {}", tBad, e.what())
+                                  : fmt::format("run went bad at t = {:.4f} s, x = {:.4f} m: {}", tBad, e.x(), e.what());
+      failedAt = {{"t_s", tBad}, {"x_m", std::isnan(e.x()) ? nlohmann::json(nullptr) : nlohmann::json(e.x())},
+                  {"message", e.what()}};
       code = 3;
       try {  // final snapshot and a checkpoint of the last good state (the step that failed was undone)
         rec.recordLastGood(view);
@@ -344,6 +350,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   const bem::TankEvaluation& ev = view.evaluation();
   nlohmann::json extra;
   if (!failure.empty()) extra["error"] = failure;
+  if (!failedAt.is_null()) extra["failed_at"] = failedAt;
+  if (bem::regridEnabled(o.mesh)) extra["regrids"] = sim.regrids();
   extra["nodes"] = {{"free_surface", view.surface().size()}, {"total", ev.mesh.numNodes()},
                     {"unknowns", ev.mesh.numLocations()}};
   extra["wall_time_s"] = wall();

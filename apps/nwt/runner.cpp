@@ -19,7 +19,7 @@ std::string joined(const std::vector<int>& v) {
 void Stepping::save(CheckpointFile& c) const {
   c.putString("sim.kind", kind);
   c.putDouble("sim.t", t);
-  c.putInts("sim.counts", {steps, evaluations});
+  c.putInts("sim.counts", {steps, evaluations, regrids});
   c.putDoubles("sim.y", vec(y));
   c.putInt("sim.history", static_cast<long long>(history.size()));
   for (size_t k = 0; k < history.size(); ++k) c.putDoubles(fmt::format("sim.history.{}", k), vec(history[k]));
@@ -31,9 +31,10 @@ Stepping Stepping::load(const CheckpointFile& c) {
   s.kind = c.getString("sim.kind");
   s.t = c.getDouble("sim.t");
   const auto& n = c.getInts("sim.counts");
-  if (n.size() != 2) throw InputError("restart", "checkpoint record `sim.counts` is damaged");
+  if (n.size() != 2 && n.size() != 3) throw InputError("restart", "checkpoint record `sim.counts` is damaged");
   s.steps = static_cast<long>(n[0]);
   s.evaluations = static_cast<long>(n[1]);
+  s.regrids = n.size() == 3 ? static_cast<long>(n[2]) : 0;  // checkpoints before regridding: none
   s.y = eig(c.getDoubles("sim.y"));
   for (long long k = 0; k < c.getInt("sim.history"); ++k)
     s.history.push_back(eig(c.getDoubles(fmt::format("sim.history.{}", k))));
@@ -71,7 +72,7 @@ void CoupledRunner::setStepping(const Stepping& s) {
   if (s.segments != segments)
     throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
                                             "tank [{}]", joined(s.segments), joined(segments)));
-  sim_->setSteppingState({s.t, s.steps, s.evaluations, s.y, s.history});
+  sim_->setSteppingState({s.t, s.steps, s.evaluations, s.regrids, s.y, s.history});
 }
 
 std::unique_ptr<Runner> makeRunner(const bem::Tank& tank, const Scenario& sc) {

@@ -33,7 +33,7 @@ std::string joined(const std::vector<int>& v);
 struct Stepping {
   std::string kind;  // "tank" or "coupled"
   double t = 0.0;
-  long steps = 0, evaluations = 0;
+  long steps = 0, evaluations = 0, regrids = 0;
   Eigen::VectorXd y;
   std::vector<Eigen::VectorXd> history;  // newest first
   std::vector<int> segments;             // free-surface node count per segment
@@ -54,6 +54,8 @@ class Runner {
   virtual void step() = 0;
   virtual long steps() const = 0;
   virtual long evaluations() const = 0;
+  /// Free-surface regrids so far.
+  virtual long regrids() const = 0;
   virtual Stepping stepping() const = 0;
   /// Throws InputError when `s` is not of this system.
   virtual void setStepping(const Stepping& s) = 0;
@@ -72,15 +74,16 @@ class TankRunner : public Runner, public RecordedSystem {
   double time() const override { return sim_.time(); }
   long steps() const override { return sim_.steps(); }
   long evaluations() const override { return sim_.stepper().evaluations(); }
+  long regrids() const override { return sim_.regrids(); }
   const bem::TankEvaluation& evaluation() override { return sim_.current(true); }
   bem::FreeSurfaceState surface() const override { return sim_.state(); }
   RecordedSystem& view() override { return *this; }
   Stepping stepping() const override {
     const bem::TankSteppingState s = sim_.getSteppingState();
-    return {"tank", s.t, s.steps, s.evaluations, s.y, s.history, s.segments};
+    return {"tank", s.t, s.steps, s.evaluations, s.regrids, s.y, s.history, s.segments};
   }
   void setStepping(const Stepping& s) override {
-    sim_.setSteppingState({s.t, s.steps, s.evaluations, s.y, s.segments, s.history});
+    sim_.setSteppingState({s.t, s.steps, s.evaluations, s.regrids, s.y, s.segments, s.history});
   }
 
  private:
@@ -93,12 +96,13 @@ class CoupledRunner : public Runner {
   void step() override { sim_->step(); }
   long steps() const override { return sim_->getNumSteps(); }
   long evaluations() const override { return sim_->getNumEvaluations(); }
+  long regrids() const override { return sim_->getNumRegrids(); }
   double substepTime() const override { return sim_->getSubstepTime(); }
   const coupling::StaticsResult* statics() const override { return statics_ ? &*statics_ : nullptr; }
   RecordedSystem& view() override { return *view_; }
   Stepping stepping() const override {
     const coupling::SteppingState s = sim_->getSteppingState();
-    return {"coupled", s.t, s.steps, s.evaluations, s.y, s.history, view_->surface().segments};
+    return {"coupled", s.t, s.steps, s.evaluations, s.regrids, s.y, s.history, view_->surface().segments};
   }
   void setStepping(const Stepping& s) override;
 
