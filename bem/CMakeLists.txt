@@ -7,6 +7,9 @@ add_library(nwt_bem
   src/tank.cpp
   src/corner_singularity.cpp
   src/wavemaker.cpp
+  src/wave_spectrum.cpp
+  src/wave_signal.cpp
+  src/csv_table.cpp
   src/body.cpp
   src/time_stepper.cpp
   src/simulation.cpp

@@ -358,8 +358,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     // The wavemaker restarts from rest at t = 0: the checkpoint's must be at rest too.
     const Scenario old = scenarioOf(*initial);
     double Xold, Xnew, v, a;
-    bem::Wavemaker(old.tank.wavemaker, old.tank.tank.depth).displacement(s.t, Xold, v, a);
-    bem::Wavemaker(o.wavemaker, o.tank.depth).displacement(0.0, Xnew, v, a);
+    bem::Wavemaker(old.tank.wavemaker, old.tank.tank.depth, old.tank.fluid.gravity).displacement(s.t, Xold, v, a);
+    bem::Wavemaker(o.wavemaker, o.tank.depth, o.fluid.gravity).displacement(0.0, Xnew, v, a);
     if (std::abs(Xold - Xnew) > 1e-6)
       throw InputError("--initial-state",
                        fmt::format("--initial-state {}: the checkpoint's wavemaker is displaced by {:.6g} m at its "

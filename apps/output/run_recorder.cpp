@@ -7,6 +7,7 @@
 #include "nwt/bem/analytic/harmonic_fit.h"
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/wavemaker.h"
 #include "output/json_writer.h"
 
 namespace fs = std::filesystem;
@@ -20,7 +21,8 @@ nlohmann::json gaugeHeight(const bem::TankOptions& o, double xg, const std::vect
                            const std::vector<double>& eta) {
   nlohmann::json j;
   const auto& w = o.wavemaker;
-  if (w.type == bem::WavemakerType::None || w.amplitude <= 0.0) return nullptr;
+  if (w.type == bem::WavemakerType::None || w.signal != bem::WaveSignal::Regular || w.amplitude <= 0.0)
+    return nullptr;
   const double omega = 2.0 * M_PI * w.frequency, h = o.tank.depth, g = o.fluid.gravity;
   const double k = bem::analytic::waveNumber(omega, h, g), cg = bem::analytic::groupSpeed(omega, h, g);
   const double T = 1.0 / w.frequency;
@@ -111,7 +113,7 @@ std::vector<std::string> withSuffixes(const std::vector<std::string>& names, std
 
 // Opens a CSV file: fresh, or (resume) cut to its size at the checkpoint and appended to.
 std::unique_ptr<CsvWriter> openCsv(const fs::path& file, const std::vector<std::string>& cols,
-                                   const CheckpointFile* resume, const std::string& key) {
+                                   const CheckpointFile* resume, const std::string& key, bool exact = false) {
   if (resume) {
     const auto size = static_cast<std::uintmax_t>(resume->getInt("rec.size." + key));
     std::error_code ec;
@@ -121,7 +123,7 @@ std::unique_ptr<CsvWriter> openCsv(const fs::path& file, const std::vector<std::
                                               file.string(), ec ? "missing, not longer" : "shorter", size));
     fs::resize_file(file, size);  // drop the rows written after the checkpoint
   }
-  return std::make_unique<CsvWriter>(file.string(), cols, resume != nullptr);
+  return std::make_unique<CsvWriter>(file.string(), cols, resume != nullptr, exact);
 }
 
 }  // namespace
@@ -146,7 +148,7 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   const double dt = o.time.dt;
   outEvery_ = std::max(1L, std::lround(opt_.output_every / dt));
   snapEvery_ = opt_.snapshot_every > 0 ? std::max(1L, std::lround(opt_.snapshot_every / dt)) : 0;
-  const bool moving = o.wavemaker.type != bem::WavemakerType::None && o.wavemaker.amplitude > 0.0;
+  const bool moving = bem::wavemakerMoves(o.wavemaker);
   tQuiet_ = moving ? o.wavemaker.stop + o.wavemaker.ramp : 0.0;
   etaRec_.resize(o.gauges.size());
   fs::create_directories(out_ / "snapshots");
@@ -158,6 +160,10 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
                      {"t", "volume", "volume_error", "kinetic", "potential", "energy", "wavemaker_work",
                       "wavemaker_x", "wavemaker_fx", "wavemaker_fy", "wavemaker_moment"},
                      resume, "tank");
+  if (o.wavemaker.type == bem::WavemakerType::Flap)
+    paddleCsv_ = openCsv(out_ / "paddle.csv", {"t", "stroke", "angle"}, resume, "paddle", true);
+  else if (o.wavemaker.type == bem::WavemakerType::Piston)
+    paddleCsv_ = openCsv(out_ / "paddle.csv", {"t", "stroke"}, resume, "paddle", true);
   if (!opt_.bodies.empty())
     bodiesCsv_ = openCsv(out_ / "bodies.csv", withSuffixes(opt_.bodies, {".x", ".y", ".roll", ".fx", ".fy", ".mz"}),
                          resume, "bodies");
@@ -193,6 +199,7 @@ void RunRecorder::save(CheckpointFile& c) const {
   };
   size(gauges_, "gauges");
   size(tankCsv_, "tank");
+  size(paddleCsv_, "paddle");
   size(bodiesCsv_, "bodies");
   size(jointsCsv_, "joints");
   std::vector<double> pt;
@@ -247,6 +254,16 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
     tankCsv_->writeRow({t, m.volume, volErr, m.kinetic, m.potential, E, work_, s.x(0), m.wavemakerForce.x(),
                         m.wavemakerForce.y(), m.wavemakerMoment});
   }
+  if (paddleCsv_) {  // every step, whatever output_every: a replayable signal/file
+    double X, Xd, Xdd, th, thd, thdd;
+    tank_.wavemaker().displacement(t, X, Xd, Xdd);
+    if (o.wavemaker.type == bem::WavemakerType::Flap) {
+      tank_.wavemaker().angle(t, th, thd, thdd);
+      paddleCsv_->writeRow({t, X, th});
+    } else {
+      paddleCsv_->writeRow({t, X});
+    }
+  }
   if (snapEvery_ > 0 && step % snapEvery_ == 0) writeSnapshot(sys, fmt::format("snapshots/tank_{:06d}.vtp", snapCount_++));
 }
 
@@ -261,12 +278,13 @@ void RunRecorder::recordLastGood(RecordedSystem& sys) {
 }
 
 void RunRecorder::close() {
-  for (auto* w : {&gauges_, &tankCsv_, &bodiesCsv_, &jointsCsv_})
+  for (auto* w : {&gauges_, &tankCsv_, &paddleCsv_, &bodiesCsv_, &jointsCsv_})
     if (*w) (*w)->close();
 }
 
 std::vector<std::string> RunRecorder::files() const {
   std::vector<std::string> f{"gauges.csv", "tank.csv"};
+  if (paddleCsv_) f.push_back("paddle.csv");
   if (bodiesCsv_) f.push_back("bodies.csv");
   if (jointsCsv_) f.push_back("joints.csv");
   f.push_back("tank.pvd");

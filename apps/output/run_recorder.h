@@ -1,5 +1,6 @@
 // The outputs of a run, shared by `nwt run` and the API examples: gauges.csv,
-// tank.csv, bodies.csv, joints.csv, snapshots/*.vtp + tank.pvd and summary.json
+// tank.csv, paddle.csv (the wavemaker's X(t) every step, replayable through
+// `wavemaker.signal: file`), bodies.csv, joints.csv, snapshots/*.vtp + tank.pvd and summary.json
 // (docs/scenario.md "Outputs"), with the bookkeeping behind summary.json (volume
 // error, energy balance, wavemaker work, gauge records for the wave-height fit),
 // which a checkpoint saves and a restart restores (docs/restart.md).
@@ -111,7 +112,7 @@ class RunRecorder {
   RecorderOptions opt_;
   long outEvery_ = 1, snapEvery_ = 0;
   double tQuiet_ = 0.0;
-  std::unique_ptr<CsvWriter> gauges_, tankCsv_, bodiesCsv_, jointsCsv_;
+  std::unique_ptr<CsvWriter> gauges_, tankCsv_, paddleCsv_, bodiesCsv_, jointsCsv_;
   std::unique_ptr<PvdIndex> pvd_;
   // bookkeeping (saved in checkpoints)
   std::vector<double> tRec_;

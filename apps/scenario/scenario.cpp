@@ -17,12 +17,16 @@
 #include <sstream>
 
 #include "nwt/bem/analytic/linear_waves.h"
+#include "nwt/bem/csv_table.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/wave_spectrum.h"
+#include "nwt/bem/wavemaker.h"
 
 namespace nwt::app {
 namespace {
 
 using bem::WavemakerType;
+namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -47,6 +51,21 @@ const std::vector<KeyInfo> kKeys = {
     {"wavemaker.wave_height", "m", "> 0: amplitude from Biesel"},
     {"wavemaker.ramp", "s", ""},
     {"wavemaker.stop", "s", ".inf = never"},
+    {"wavemaker.signal", "", "regular | irregular | focused | file"},
+    {"wavemaker.spectrum", "", "jonswap | pierson_moskowitz | file (irregular, focused)"},
+    {"wavemaker.hs", "m", "significant wave height 4 sqrt(m0) (irregular)"},
+    {"wavemaker.tp", "s", "peak period (irregular, focused)"},
+    {"wavemaker.gamma", "-", "JONSWAP peak enhancement, in [1, 20]"},
+    {"wavemaker.spectrum_file", "", "CSV f [Hz], S [m^2/Hz] (spectrum file)"},
+    {"wavemaker.components", "-", "linear components, integer in [1, 100000]"},
+    {"wavemaker.f_min", "Hz", "lowest band edge (default 0.5 / tp)"},
+    {"wavemaker.f_max", "Hz", "highest band edge (default 3 / tp)"},
+    {"wavemaker.seed", "-", "integer >= 0: the random phases (std::mt19937_64)"},
+    {"wavemaker.random_amplitudes", "", "true: Rayleigh amplitudes; false: sqrt(2 S df)"},
+    {"wavemaker.focus_x", "m", "where the focused group crests"},
+    {"wavemaker.focus_t", "s", "when it crests"},
+    {"wavemaker.crest", "m", "linear crest amplitude of the focused group"},
+    {"wavemaker.file", "", "CSV t [s], stroke [m] or angle [rad] (signal file)"},
     {"beach.enabled", "", ""},
     {"beach.length", "m", ""},
     {"beach.strength", "-", "nu_max / omega"},
@@ -421,6 +440,12 @@ std::string nameOf(const std::vector<std::pair<std::string, E>>& options, E e) {
 
 const std::vector<std::pair<std::string, WavemakerType>> kWavemakers = {
     {"flap", WavemakerType::Flap}, {"piston", WavemakerType::Piston}, {"none", WavemakerType::None}};
+const std::vector<std::pair<std::string, bem::WaveSignal>> kSignals = {
+    {"regular", bem::WaveSignal::Regular}, {"irregular", bem::WaveSignal::Irregular},
+    {"focused", bem::WaveSignal::Focused}, {"file", bem::WaveSignal::File}};
+const std::vector<std::pair<std::string, bem::SpectrumType>> kSpectra = {
+    {"jonswap", bem::SpectrumType::Jonswap}, {"pierson_moskowitz", bem::SpectrumType::PiersonMoskowitz},
+    {"file", bem::SpectrumType::Table}};
 const std::vector<std::pair<std::string, bem::Integrator>> kIntegrators = {
     {"rk4", bem::Integrator::RK4}, {"abm4", bem::Integrator::ABM4}};
 const std::vector<std::pair<std::string, bem::LinearSolver>> kLinearSolvers = {
@@ -445,6 +470,35 @@ void adviseResolution(Scenario& s, double lambda, const char* what) {
         lambda / spacing, lambda, what, str(spacing)));
 }
 
+/// The keys of a signal other than regular (a regular scenario's tree stays as before).
+void addSignalKeys(YAML::Node wm, const Scenario& s) {
+  const auto& w = s.tank.wavemaker;
+  using bem::WaveSignal;
+  if (w.signal == WaveSignal::Regular) return;
+  wm["signal"] = nameOf(kSignals, w.signal);
+  if (w.signal == WaveSignal::File) {
+    wm["file"] = w.table.source;
+    return;
+  }
+  const auto& sp = w.spectrum;
+  wm["spectrum"] = nameOf(kSpectra, sp.type);
+  if (sp.type == bem::SpectrumType::Table) wm["spectrum_file"] = sp.source;
+  if (sp.type != bem::SpectrumType::Table && w.signal == WaveSignal::Irregular) wm["hs"] = scalar(sp.hs);
+  wm["tp"] = scalar(sp.tp);
+  if (sp.type == bem::SpectrumType::Jonswap) wm["gamma"] = scalar(sp.gamma);
+  wm["components"] = w.components;
+  wm["f_min"] = scalar(w.f_min);
+  wm["f_max"] = scalar(w.f_max);
+  if (w.signal == WaveSignal::Irregular) {
+    wm["seed"] = static_cast<long long>(w.seed);
+    wm["random_amplitudes"] = w.random_amplitudes;
+  } else {
+    wm["focus_x"] = scalar(w.focus_x);
+    wm["focus_t"] = scalar(w.focus_t);
+    wm["crest"] = scalar(w.crest);
+  }
+}
+
 YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML::Node& beams) {
   const auto& o = s.tank;
   const auto& w = o.wavemaker;
@@ -461,6 +515,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["wavemaker"]["wave_height"] = scalar(w.wave_height);
   r["wavemaker"]["ramp"] = scalar(w.ramp);
   r["wavemaker"]["stop"] = scalar(w.stop);
+  addSignalKeys(r["wavemaker"], s);
   r["beach"]["enabled"] = o.beach.enabled;
   r["beach"]["length"] = scalar(o.beach.length);
   r["beach"]["strength"] = scalar(o.beach.strength);
@@ -497,6 +552,123 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   if (bodies.IsDefined()) r["bodies"] = YAML::Clone(bodies);
   if (beams.IsDefined()) r["beams"] = YAML::Clone(beams);
   return r;
+}
+
+/// `path` as written in the scenario, relative to the scenario file's folder, made absolute.
+std::string besideScenario(const std::string& path, const std::string& origin) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : fs::absolute(fs::path(origin).parent_path() / p)).lexically_normal().string();
+}
+
+/// The spectrum, band and seed or focus keys of an irregular or focused signal.
+void parseSpectrum(const Reader& r, const YAML::Node& wm, Scenario& s, const std::string& origin) {
+  using bem::WaveSignal;
+  auto& w = s.tank.wavemaker;
+  const double L = s.tank.tank.length, h = s.tank.tank.depth;
+  auto& sp = w.spectrum;
+  sp.type = r.choice(wm, "wavemaker.spectrum", kSpectra, bem::SpectrumType::Jonswap);
+  const bool table = sp.type == bem::SpectrumType::Table;
+  const Num hs = r.number(wm, "wavemaker.hs", 0.0);
+  const Num tp = r.number(wm, "wavemaker.tp", table ? std::optional<double>(0.0) : std::nullopt);
+  const Num gamma = r.number(wm, "wavemaker.gamma", 3.3);
+  if (table) {
+    r.check(!hs.given, hs, "not used with wavemaker.spectrum: file (the table sets the sea)");
+    r.check(tp.v >= 0, tp, "must be >= 0 (0 = the table's peak)");
+    const std::string file = besideScenario(r.string(wm, "wavemaker.spectrum_file", std::nullopt), origin);
+    try {
+      bem::readSpectrumCsv(file, sp);
+    } catch (const InputError& e) {
+      r.fail("wavemaker.spectrum_file", Reader::get(wm, "spectrum_file"), e.what());
+    }
+  } else {
+    if (w.signal == WaveSignal::Irregular && !hs.given) r.missing("wavemaker.hs", wm, "a number in m", " for an irregular sea");
+    if (w.signal == WaveSignal::Irregular) r.check(hs.v > 0 && hs.v < h, hs, fmt::format("must be in (0, tank.depth = {} m)", str(h)));
+    r.check(tp.v > 0, tp, "must be > 0");
+    const YAML::Node f = Reader::get(wm, "spectrum_file");
+    if (f.IsDefined()) r.fail("wavemaker.spectrum_file", f, "wavemaker.spectrum_file needs wavemaker.spectrum: file");
+  }
+  r.check(!gamma.given || sp.type == bem::SpectrumType::Jonswap, gamma, "used with wavemaker.spectrum: jonswap only");
+  r.check(gamma.v >= 1 && gamma.v <= 20, gamma, "must be in [1, 20]");
+  sp.hs = hs.v, sp.tp = tp.v, sp.gamma = gamma.v;
+  const Num n = r.integer(wm, "wavemaker.components", 200);
+  r.check(n.v >= 1 && n.v <= 100000, n, "must be an integer in [1, 100000]");
+  w.components = int(n.v);
+  const Num fmin = r.number(wm, "wavemaker.f_min", 0.0), fmax = r.number(wm, "wavemaker.f_max", 0.0);
+  r.check(!fmin.given || fmin.v > 0, fmin, "must be > 0");
+  r.check(!fmax.given || fmax.v > 0, fmax, "must be > 0");
+  w.f_min = fmin.v, w.f_max = fmax.v;
+  try {  // the band with its defaults filled in, checked by bem
+    bem::SpectrumOptions shape = sp;
+    if (!(shape.hs > 0)) shape.hs = 1.0;  // focused: the shape only (the height is `crest`)
+    const bem::WaveSpectrum spectrum(shape);
+    const bem::ComponentBand band = bem::componentBand(w, spectrum);
+    w.f_min = band.f_min, w.f_max = band.f_max;
+    if (sp.tp == 0.0) sp.tp = 1.0 / spectrum.peakFrequency();
+  } catch (const InputError& e) {
+    const YAML::Node at = Reader::get(wm, leafOf(e.key()));
+    r.fail(e.key(), at.IsDefined() ? at : wm, e.what());
+  }
+  if (w.signal == WaveSignal::Irregular) {
+    const Num seed = r.integer(wm, "wavemaker.seed", 0);
+    r.check(seed.v >= 0, seed, "must be an integer >= 0");
+    w.seed = static_cast<std::uint64_t>(seed.v);
+    w.random_amplitudes = r.boolean(wm, "wavemaker.random_amplitudes", false);
+  } else {
+    const Num fx = r.number(wm, "wavemaker.focus_x", std::nullopt), ft = r.number(wm, "wavemaker.focus_t", std::nullopt);
+    const Num crest = r.number(wm, "wavemaker.crest", std::nullopt);
+    r.check(fx.v >= 0 && fx.v <= L, fx, fmt::format("must be in [0, tank.length = {} m]", str(L)));
+    r.check(ft.v > w.ramp, ft, fmt::format("must be > wavemaker.ramp = {} s (the group must not be ramped)", str(w.ramp)));
+    r.check(crest.v > 0 && crest.v < h, crest, fmt::format("must be in (0, tank.depth = {} m)", str(h)));
+    w.focus_x = fx.v, w.focus_t = ft.v, w.crest = crest.v;
+  }
+}
+
+/// The signal keys under `wavemaker.` (docs/scenario.md): each only with the signals
+/// that use it; a table file read beside the scenario; bem checks the rest.
+void parseSignal(const Reader& r, const YAML::Node& wm, Scenario& s, const std::string& origin) {
+  using bem::WaveSignal;
+  auto& w = s.tank.wavemaker;
+  const double h = s.tank.tank.depth;
+  w.signal = r.choice(wm, "wavemaker.signal", kSignals, WaveSignal::Regular);
+  const bool spectral = w.signal == WaveSignal::Irregular || w.signal == WaveSignal::Focused;
+  const std::string sig = nameOf(kSignals, w.signal);
+  // Which signals use which key: a key given for another signal is an error, not ignored.
+  const std::vector<std::pair<const char*, std::vector<WaveSignal>>> users = {
+      {"amplitude", {WaveSignal::Regular}}, {"wave_height", {WaveSignal::Regular}},
+      {"spectrum", {WaveSignal::Irregular, WaveSignal::Focused}}, {"hs", {WaveSignal::Irregular}},
+      {"tp", {WaveSignal::Irregular, WaveSignal::Focused}}, {"gamma", {WaveSignal::Irregular, WaveSignal::Focused}},
+      {"spectrum_file", {WaveSignal::Irregular, WaveSignal::Focused}},
+      {"components", {WaveSignal::Irregular, WaveSignal::Focused}},
+      {"f_min", {WaveSignal::Irregular, WaveSignal::Focused}}, {"f_max", {WaveSignal::Irregular, WaveSignal::Focused}},
+      {"seed", {WaveSignal::Irregular}}, {"random_amplitudes", {WaveSignal::Irregular}},
+      {"focus_x", {WaveSignal::Focused}}, {"focus_t", {WaveSignal::Focused}}, {"crest", {WaveSignal::Focused}},
+      {"file", {WaveSignal::File}}};
+  for (const auto& [key, sigs] : users) {
+    const YAML::Node n = Reader::get(wm, key);
+    if (!n.IsDefined() || std::find(sigs.begin(), sigs.end(), w.signal) != sigs.end()) continue;
+    double v = 1.0;  // amplitude: 0 and wave_height: 0 say "no regular wave": allowed
+    if (sigs.front() == WaveSignal::Regular && n.IsScalar() && YAML::convert<double>::decode(n, v) && v == 0.0) continue;
+    std::vector<std::string> names;
+    for (auto v : sigs) names.push_back(nameOf(kSignals, v));
+    r.fail(std::string("wavemaker.") + key, n,
+           fmt::format("wavemaker.{} is used with wavemaker.signal {} only, not {}", key, join(names, " or "), sig));
+  }
+  if (w.signal == WaveSignal::File) {
+    const YAML::Node n = Reader::get(wm, "file");
+    const std::string file = besideScenario(r.string(wm, "wavemaker.file", std::nullopt), origin);
+    try {
+      w.table = bem::readPaddleCsv(file);
+    } catch (const InputError& e) {
+      r.fail("wavemaker.file", n, e.what());
+    }
+  }
+  if (spectral) parseSpectrum(r, wm, s, origin);
+  try {  // the signal as bem builds it: the file's samples, the band
+    const bem::Wavemaker check(w, h, s.tank.fluid.gravity);
+  } catch (const InputError& e) {
+    const YAML::Node at = Reader::get(wm, leafOf(e.key()));
+    r.fail(e.key(), at.IsDefined() ? at : wm, e.what());
+  }
 }
 
 Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origin) {
@@ -547,7 +719,9 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   w.hinge_height = hinge.v;
   w.amplitude = active ? amp.v : 0.0;
   w.wave_height = active ? height.v : 0.0;
-  const bool moving = w.amplitude > 0 || w.wave_height > 0;
+  if (active) parseSignal(r, wm, s, origin);
+  const bool moving = bem::wavemakerMoves(w);
+  const bool regular = w.signal == bem::WaveSignal::Regular;
 
   o.beach.enabled = r.boolean(beach, "beach.enabled", false);
   const Num beach_length = r.number(beach, "beach.length", 0.0);
@@ -569,14 +743,17 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
     r.check(false, left_length, "needs beach.enabled: true");
   o.beach.left_length = left_length.v;
 
-  if (moving || o.beach.enabled) {
-    const char* why = moving ? " when the wavemaker moves" : " when beach.enabled (damping ~ 2 pi f)";
+  const bool spectral = w.signal == bem::WaveSignal::Irregular || w.signal == bem::WaveSignal::Focused;
+  if (spectral && !freq.given) {
+    w.frequency = 1.0 / w.spectrum.tp;  // the beach's damping scale: the spectrum's peak
+  } else if ((moving && regular) || o.beach.enabled) {
+    const char* why = moving && regular ? " when the wavemaker moves" : " when beach.enabled (damping ~ 2 pi f)";
     if (!freq.given) r.missing("wavemaker.frequency", wm, "a number in Hz", why);
     r.check(freq.v > 0, freq, std::string("must be > 0") + why);
   } else {
     nonNegative(freq);
   }
-  w.frequency = freq.v;
+  if (!spectral || freq.given) w.frequency = freq.v;
 
   auto spacing = [&](const char* path, double def, double max, const char* of) {
     const Num n = r.number(mesh, path, def);
@@ -835,24 +1012,27 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   s.output.output_every = nonNegative(r.number(output, "output.output_every", 0.0));
   s.output.plots = r.boolean(output, "output.plots", true);
 
-  if (moving) {
+  if (moving && w.signal != bem::WaveSignal::File) {
     const double k = bem::analytic::waveNumber(2 * kPi * w.frequency, h, o.fluid.gravity);
-    if (w.amplitude == 0) {  // H = (H/S) * 2 a
-      const double hs = w.type == WavemakerType::Flap ? bem::analytic::bieselFlap(k, h, w.hinge_height)
-                                                      : bem::analytic::bieselPiston(k, h);
-      w.amplitude = w.wave_height / (2 * hs);
-    }
+    if (regular) w.amplitude = bem::regularAmplitude(w, h, o.fluid.gravity);
     const double lambda = 2 * kPi / k, c = 2 * kPi * w.frequency / k;
     adviseResolution(s, lambda, "");
-    // Linear range: the linear wave steepness k H / 2 (H by Biesel for the stroke).
-    const double hs = w.type == WavemakerType::Flap ? bem::analytic::bieselFlap(k, h, w.hinge_height)
-                                                    : bem::analytic::bieselPiston(k, h);
-    const double ka = k * hs * w.amplitude;
+    // Linear range: the linear wave steepness k H / 2 (H by Biesel for the stroke;
+    // irregular: Hs at the peak; focused: the linear crest at the peak).
+    const double H = regular ? 2 * w.amplitude * bem::paddleTransfer(w, k, h)
+                     : w.signal == bem::WaveSignal::Irregular ? w.spectrum.hs
+                     : w.signal == bem::WaveSignal::Focused  ? 2 * w.crest
+                                                             : 0.0;
+    const double ka = k * H / 2;
     if (ka > 0.2)  // 45% of the breaking steepness H / lambda = 1/7 (k H / 2 = 0.45)
       s.warnings.push_back(fmt::format(
           "wavemaker: linear wave steepness k H / 2 = {:.3g} (H = {:.3g} m, lambda = {:.3g} m) is beyond the linear "
           "range (0.2): expect nonlinear waves, a height below Biesel's, and possibly breaking",
-          ka, 2 * hs * w.amplitude, lambda));
+          ka, H, lambda));
+    if (spectral) {
+      const double kmax = bem::analytic::waveNumber(2 * kPi * w.f_max, h, o.fluid.gravity);
+      adviseResolution(s, 2 * kPi / kmax, ", at wavemaker.f_max");
+    }
     // Courant-type limit of the free surface: the wave crosses one node spacing per step at most.
     const double dxMin = o.mesh.body_spacing > 0.0 && !s.bodies.empty() ? o.mesh.body_spacing : o.mesh.free_surface_spacing;
     const double courant = c * o.time.dt / dxMin;

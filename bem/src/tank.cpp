@@ -62,7 +62,8 @@ FreeSurfaceState FreeSurfaceState::unpack(const Eigen::VectorXd& v, const std::v
 }
 
 Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
-    : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth) {
+    : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity) {
+  o_.wavemaker = wm_.options();  // the amplitude derived from wave_height
   for (size_t k = 0; k < hulls_.size(); ++k) {
     if (hulls_[k].nodes_per_segment < 4 || hulls_[k].nodes_per_segment > MeshOptions::kMaxNodesPerLine)
       throw InputError(detail::cat("bodies.", k, ".nodes_per_segment"),
@@ -98,17 +99,7 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
                      detail::cat("mesh.body_transition = ", o.mesh.body_transition, " m: must be > 0 and finite"));
   requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", o.tank.depth, "tank.depth");
   requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");
-  const auto& w = o.wavemaker;
-  if (w.type != WavemakerType::None) {
-    if (!(w.hinge_height >= 0.0 && w.hinge_height < o.tank.depth))
-      throw InputError("wavemaker.hinge_height",
-                       detail::cat("wavemaker.hinge_height = ", w.hinge_height, " m: must lie in [0, tank.depth = ", o.tank.depth, " m)"));
-    if (!(w.amplitude >= 0.0))
-      throw InputError("wavemaker.amplitude", detail::cat("wavemaker.amplitude = ", w.amplitude, " m: must be >= 0"));
-    if (w.amplitude > 0.0) requirePositive(w.frequency, "wavemaker.frequency", "Hz");
-    if (!(w.ramp >= 0.0))
-      throw InputError("wavemaker.ramp", detail::cat("wavemaker.ramp = ", w.ramp, " s: must be >= 0"));
-  }
+  // The wavemaker's options were checked by wm_ (Wavemaker's constructor).
   if (o.beach.enabled) {
     if (!(o.beach.length > 0.0 && o.beach.length < o.tank.length))
       throw InputError("beach.length", detail::cat("beach.length = ", o.beach.length, " m: must lie in (0, tank.length = ", o.tank.length, " m)"));

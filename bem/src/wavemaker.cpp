@@ -2,9 +2,63 @@
 
 #include <cmath>
 
-namespace nwt::bem {
+#include "nwt/bem/analytic/linear_waves.h"
+#include "nwt/bem/detail/str.h"
+#include "nwt/bem/error.h"
 
-Wavemaker::Wavemaker(const WavemakerOptions& o, double depth) : o_(o), depth_(depth) {}
+namespace nwt::bem {
+namespace {
+
+/// The checks of the options common to every signal, before any is built.
+const WavemakerOptions& checked(const WavemakerOptions& w, double depth) {
+  if (w.type == WavemakerType::None) return w;
+  if (!(w.hinge_height >= 0.0 && w.hinge_height < depth))
+    throw InputError("wavemaker.hinge_height", detail::cat("wavemaker.hinge_height = ", w.hinge_height,
+                                                           " m: must lie in [0, tank.depth = ", depth, " m)"));
+  if (!(w.amplitude >= 0.0))
+    throw InputError("wavemaker.amplitude", detail::cat("wavemaker.amplitude = ", w.amplitude, " m: must be >= 0"));
+  if (!(w.wave_height >= 0.0))
+    throw InputError("wavemaker.wave_height",
+                     detail::cat("wavemaker.wave_height = ", w.wave_height, " m: must be >= 0"));
+  if (!(w.ramp >= 0.0))
+    throw InputError("wavemaker.ramp", detail::cat("wavemaker.ramp = ", w.ramp, " s: must be >= 0"));
+  return w;
+}
+
+WavemakerOptions withAmplitude(WavemakerOptions o, double depth, double gravity) {
+  if (o.type != WavemakerType::None && o.signal == WaveSignal::Regular && depth > 0.0 && gravity > 0.0)
+    o.amplitude = regularAmplitude(checked(o, depth), depth, gravity);
+  return o;
+}
+
+}  // namespace
+
+double regularAmplitude(const WavemakerOptions& o, double depth, double gravity) {
+  if (o.type == WavemakerType::None || !(o.wave_height > 0.0)) return o.amplitude;
+  if (!(std::isfinite(o.frequency) && o.frequency > 0.0))
+    throw InputError("wavemaker.frequency",
+                     detail::cat("wavemaker.frequency = ", o.frequency, " Hz: must be > 0 with a wave_height"));
+  const double k = analytic::waveNumber(2.0 * M_PI * o.frequency, depth, gravity);
+  const double a = o.wave_height / (2.0 * paddleTransfer(o, k, depth));  // H = (H/S) 2 A
+  if (o.amplitude > 0.0 && std::abs(o.amplitude - a) > 1e-12 * a)
+    throw InputError("wavemaker.wave_height",
+                     detail::cat("wavemaker.wave_height = ", o.wave_height, " m gives the amplitude ", a,
+                                 " m, but wavemaker.amplitude = ", o.amplitude, " m: give one of them"));
+  return a;
+}
+
+bool wavemakerMoves(const WavemakerOptions& o) {
+  if (o.type == WavemakerType::None) return false;
+  return o.signal != WaveSignal::Regular || o.amplitude > 0.0 || o.wave_height > 0.0;
+}
+
+Wavemaker::Wavemaker(const WavemakerOptions& o, double depth, double gravity)
+    : o_(withAmplitude(checked(o, depth), depth, gravity)), depth_(depth), signal_(o_, depth, gravity) {
+  if (o_.type != WavemakerType::None && o_.signal == WaveSignal::Regular && o_.amplitude > 0.0 &&
+      !(std::isfinite(o_.frequency) && o_.frequency > 0.0))
+    throw InputError("wavemaker.frequency",
+                     detail::cat("wavemaker.frequency = ", o_.frequency, " Hz: expected a finite value > 0"));
+}
 
 void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {
   // r = r_up(t) * r_down(t - t_stop): each factor is a quintic smoothstep of duration T_r.
@@ -32,8 +86,18 @@ void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {
 
 void Wavemaker::displacement(double t, double& X, double& Xd, double& Xdd) const {
   X = Xd = Xdd = 0.0;
-  if (o_.type == WavemakerType::None || o_.amplitude == 0.0) return;
+  if (o_.type == WavemakerType::None) return;
   double r, rd, rdd;
+  if (o_.signal != WaveSignal::Regular) {
+    double s, sd, sdd;
+    signal_.evaluate(t, s, sd, sdd);
+    ramp(t, r, rd, rdd);
+    X = r * s;
+    Xd = rd * s + r * sd;
+    Xdd = rdd * s + 2.0 * rd * sd + r * sdd;
+    return;
+  }
+  if (o_.amplitude == 0.0) return;
   ramp(t, r, rd, rdd);
   const double w = 2.0 * M_PI * o_.frequency, A = o_.amplitude;
   const double s = std::sin(w * t), c = std::cos(w * t);

@@ -4,6 +4,7 @@
 // y = -depth. A TankOptions is validated by Tank's constructor (InputError).
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -29,20 +30,61 @@ struct TankGeometryOptions {
   double depth = 1.0;    ///< h [m], still-water depth (flat bottom at y = -h)
 };
 
+/// The wavemaker's signal X(t), the horizontal stroke at the still-water level
+/// (docs/waves.md): a sine, a sum of linear components drawn from a spectrum, a
+/// focused (NewWave) group, or a table replayed from a file.
+enum class WaveSignal { Regular, Irregular, Focused, File };
+/// A wave spectrum S(f) [m^2/Hz] (bem/include/nwt/bem/wave_spectrum.h).
+enum class SpectrumType { Jonswap, PiersonMoskowitz, Table };
+
+struct SpectrumOptions {
+  SpectrumType type = SpectrumType::Jonswap;
+  double hs = 0.0;     ///< [m] significant wave height Hm0 = 4 sqrt(m0) (Jonswap, PiersonMoskowitz)
+  double tp = 0.0;     ///< [s] peak period (Jonswap, PiersonMoskowitz; Table: 0 = its peak)
+  double gamma = 3.3;  ///< [-] JONSWAP peak enhancement, in [1, 20]
+  std::vector<double> table_f;  ///< [Hz] Table: strictly increasing frequencies
+  std::vector<double> table_S;  ///< [m^2/Hz] Table: S(f) >= 0, linear in between, 0 outside
+  std::string source;           ///< Table: the file it was read from, for messages ("" = code)
+};
+
+/// A paddle signal sampled in time (signal File): X(t) [m] (kind Stroke: the stroke
+/// at the still-water level, piston or flap) or theta(t) [rad] (kind Angle: flap).
+struct PaddleTable {
+  enum class Kind { Stroke, Angle };
+  Kind kind = Kind::Stroke;
+  std::vector<double> t;      ///< [s] strictly increasing, >= 4 samples
+  std::vector<double> value;  ///< [m] or [rad]
+  std::string source;         ///< file name for messages ("" = given in code)
+  std::vector<int> lines;     ///< line of each sample in `source` (empty = row index + 2)
+};
+
 /// Wavemaker at x = 0. For a flap the angle theta(t) is prescribed so that the
-/// horizontal displacement at y = 0 is X(t) = ramp(t) * amplitude * sin(2 pi f t);
-/// a piston moves as a whole by X(t).
+/// horizontal displacement at y = 0 is X(t) = ramp(t) * signal(t); a piston moves
+/// as a whole by X(t). Signal Regular: amplitude * sin(2 pi f t).
 struct WavemakerOptions {
   WavemakerType type = WavemakerType::Flap;
   double hinge_height = 0.0;  ///< l [m] of the flap hinge above the bottom, 0 <= l < h
-  double frequency = 1.0;     ///< f [Hz]
-  double amplitude = 0.0;     ///< [m] half the stroke at the still-water level
-  /// [m] target linear wave height; when > 0 the scenario layer derives
-  /// `amplitude` from it by the Biesel transfer function.
+  double frequency = 1.0;     ///< f [Hz]; Regular: of the sine; every signal: sets the beach damping
+  double amplitude = 0.0;     ///< [m] half the stroke at the still-water level (Regular)
+  /// [m] target linear wave height (Regular); when > 0 the Wavemaker derives the
+  /// amplitude from it by the Biesel transfer function, amplitude = H / (2 H/S)
+  /// (regularAmplitude in wavemaker.h); an amplitude > 0 given too must equal it.
   double wave_height = 0.0;
   double ramp = 2.0;  ///< [s] duration of the smooth (quintic) start-up and stop ramps
   /// [s] time at which the motion starts to ramp down (over `ramp`); +inf = never.
   double stop = std::numeric_limits<double>::infinity();
+
+  WaveSignal signal = WaveSignal::Regular;
+  SpectrumOptions spectrum;  ///< Irregular, Focused
+  int components = 200;      ///< [-] Irregular, Focused: number of linear components, in [1, 100000]
+  double f_min = 0.0;        ///< [Hz] lowest component band edge; 0 = 0.5 / tp
+  double f_max = 0.0;        ///< [Hz] highest band edge; 0 = 3 / tp
+  std::uint64_t seed = 0;    ///< Irregular: seed of std::mt19937_64 for the random phases
+  bool random_amplitudes = false;  ///< Irregular: Rayleigh amplitudes (else sqrt(2 S df))
+  double focus_x = 0.0;      ///< [m] Focused: where the linear group crests
+  double focus_t = 0.0;      ///< [s] Focused: when it crests
+  double crest = 0.0;        ///< [m] Focused: linear crest amplitude, sum of the a_i
+  PaddleTable table;         ///< File
 };
 
 /// Absorbing beach: a damping zone on the free surface ending at the far wall

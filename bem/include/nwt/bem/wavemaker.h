@@ -1,5 +1,6 @@
 // Prescribed wavemaker kinematics. The horizontal displacement at the still-water
-// level is X(t) = r(t) A sin(omega t), with the ramp r(t) = S(t / T_r) (1 - S((t - t_stop) / T_r)),
+// level is X(t) = r(t) s(t), s(t) = A sin(omega t) for the regular signal (else
+// PaddleSignal, wave_signal.h: irregular, focused, file), with the ramp r(t) = S(t / T_r) (1 - S((t - t_stop) / T_r)),
 // S(s) = 10 s^3 - 15 s^4 + 6 s^5 on [0, 1] (0 before, 1 after): a quintic smoothstep,
 // so that the wavemaker's velocity and acceleration (and the pressure) stay continuous.
 // A flap hinged at height l turns by theta(t) = atan(X(t) / (h - l)) (positive
@@ -9,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "nwt/bem/tank_options.h"
+#include "nwt/bem/wave_signal.h"
 
 namespace nwt::bem {
 
@@ -31,9 +33,23 @@ struct RigidMotion {
   }
 };
 
+/// The regular signal's amplitude A [m]: o.amplitude, or with o.wave_height = H > 0,
+/// A = H / (2 H/S) with the Biesel transfer function H/S of the paddle at
+/// omega = 2 pi o.frequency (paddleTransfer). Throws InputError("wavemaker.wave_height")
+/// when amplitude > 0 is given too and differs from the derived value, or the frequency
+/// is not > 0.
+double regularAmplitude(const WavemakerOptions& o, double depth, double gravity);
+
+/// Whether the paddle moves at all: a wavemaker (type not None) with a regular
+/// amplitude or wave height > 0, or any other signal.
+bool wavemakerMoves(const WavemakerOptions& o);
+
 class Wavemaker {
  public:
-  Wavemaker(const WavemakerOptions& o, double depth);
+  /// Validates the options (InputError, keys wavemaker.*: hinge_height in [0, depth),
+  /// amplitude >= 0, ramp >= 0, frequency > 0 when moving, the signal's own keys)
+  /// and builds the signal. depth h [m], gravity g [m/s^2] (for the dispersion relation).
+  Wavemaker(const WavemakerOptions& o, double depth, double gravity);
   /// Ramp r(t) and its first two time derivatives [-, 1/s, 1/s^2].
   void ramp(double t, double& r, double& rd, double& rdd) const;
   /// X(t) [m], dX/dt [m/s], d2X/dt2 [m/s^2] at the still-water level.
@@ -44,11 +60,15 @@ class Wavemaker {
   RigidMotion motion(double t) const;
   /// Hinge point (flap) [m].
   Eigen::Vector2d hinge() const { return {0.0, -depth_ + o_.hinge_height}; }
+  /// The options, with `amplitude` derived from `wave_height` (regularAmplitude).
   const WavemakerOptions& options() const { return o_; }
+  /// The linear components of an irregular or focused signal (empty otherwise).
+  const std::vector<WaveComponent>& components() const { return signal_.components(); }
 
  private:
   WavemakerOptions o_;
   double depth_;
+  PaddleSignal signal_;
 };
 
 }  // namespace nwt::bem
