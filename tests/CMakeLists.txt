@@ -30,6 +30,7 @@ add_dependencies(test_cli nwt)
 nwt_add_test(test_bem SOURCES bem/test_spline_quadrature.cpp bem/test_bem_solver.cpp LIBS nwt::bem)
 nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp LIBS nwt::bem)
 nwt_add_test(test_tank SOURCES bem/test_tank.cpp LIBS nwt::bem)
+nwt_add_test(test_wave_signal SOURCES bem/test_wave_signal.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt::bem LABELS validation)
 nwt_add_test(test_run SOURCES apps/test_run.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
