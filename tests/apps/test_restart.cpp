@@ -95,6 +95,16 @@ TEST(Restart, TankRunRestartedIsByteForByteTheSame) {
                          0.175, 14, "tank_abm4");
 }
 
+// Check 6 of issue 15: an irregular sea (200 components of a JONSWAP spectrum, seed 3)
+// restarted mid-way writes the same files byte for byte, paddle.csv included.
+TEST(Restart, IrregularRunRestartedIsByteForByteTheSame) {
+  checkRestartFromMiddle(kFlap + kSmall +
+                             " --set time.end=0.5 --set wavemaker.wave_height=0 --set wavemaker.signal=irregular"
+                             " --set wavemaker.hs=0.01 --set wavemaker.tp=1.2 --set wavemaker.seed=3"
+                             " --set wavemaker.ramp=0.2",
+                         0.175, 14, "tank_irregular");
+}
+
 // The catamaran of data/ (two hulls, a 7-link beam, Simbody's Y and the fluid in one state).
 TEST(Restart, CoupledRunRestartedIsByteForByteTheSame) {
   checkRestartFromMiddle(kCatamaran + " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0.05"

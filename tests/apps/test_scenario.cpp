@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 
 #include "nwt/bem/analytic/linear_waves.h"
@@ -76,6 +77,23 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.wavemaker.wave_height, y.wavemaker.wave_height);
   EXPECT_EQ(x.wavemaker.ramp, y.wavemaker.ramp);
   EXPECT_EQ(x.wavemaker.stop, y.wavemaker.stop);
+  EXPECT_EQ(x.wavemaker.signal, y.wavemaker.signal);
+  EXPECT_EQ(x.wavemaker.spectrum.type, y.wavemaker.spectrum.type);
+  EXPECT_EQ(x.wavemaker.spectrum.hs, y.wavemaker.spectrum.hs);
+  EXPECT_EQ(x.wavemaker.spectrum.tp, y.wavemaker.spectrum.tp);
+  EXPECT_EQ(x.wavemaker.spectrum.gamma, y.wavemaker.spectrum.gamma);
+  EXPECT_EQ(x.wavemaker.spectrum.table_f, y.wavemaker.spectrum.table_f);
+  EXPECT_EQ(x.wavemaker.spectrum.table_S, y.wavemaker.spectrum.table_S);
+  EXPECT_EQ(x.wavemaker.components, y.wavemaker.components);
+  EXPECT_EQ(x.wavemaker.f_min, y.wavemaker.f_min);
+  EXPECT_EQ(x.wavemaker.f_max, y.wavemaker.f_max);
+  EXPECT_EQ(x.wavemaker.seed, y.wavemaker.seed);
+  EXPECT_EQ(x.wavemaker.random_amplitudes, y.wavemaker.random_amplitudes);
+  EXPECT_EQ(x.wavemaker.focus_x, y.wavemaker.focus_x);
+  EXPECT_EQ(x.wavemaker.focus_t, y.wavemaker.focus_t);
+  EXPECT_EQ(x.wavemaker.crest, y.wavemaker.crest);
+  EXPECT_EQ(x.wavemaker.table.t, y.wavemaker.table.t);
+  EXPECT_EQ(x.wavemaker.table.value, y.wavemaker.table.value);
   EXPECT_EQ(x.beach.enabled, y.beach.enabled);
   EXPECT_EQ(x.beach.length, y.beach.length);
   EXPECT_EQ(x.beach.strength, y.beach.strength);
@@ -435,4 +453,89 @@ TEST(Scenario, FuzzFindingsAreInputErrors) {
   } catch (const nwt::InputError& e) {
     EXPECT_EQ(e.key(), "mesh.free_surface_spacing") << e.what();
   }
+}
+
+namespace {
+const std::string kIrregular = with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: irregular\n  hs: 0.03\n  tp: 1.2\n  seed: 7\n");
+fs::path tableFile(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+// The signal keys (docs/scenario.md): defaults filled in (band 0.5/tp .. 3/tp, 200
+// components, gamma 3.3, the beach's frequency from tp), round trip through resolvedYaml.
+TEST(Scenario, SignalKeysDefaultsAndRoundTrip) {
+  const Scenario s = loadScenarioFromString(kIrregular, "t.yaml");
+  const auto& w = s.tank.wavemaker;
+  EXPECT_EQ(w.signal, nwt::bem::WaveSignal::Irregular);
+  EXPECT_EQ(w.spectrum.type, nwt::bem::SpectrumType::Jonswap);
+  EXPECT_EQ(w.spectrum.gamma, 3.3);
+  EXPECT_EQ(w.components, 200);
+  EXPECT_DOUBLE_EQ(w.f_min, 0.5 / 1.2);
+  EXPECT_DOUBLE_EQ(w.f_max, 3 / 1.2);
+  EXPECT_EQ(w.seed, 7u);
+  EXPECT_EQ(w.frequency, 1.0);  // given: kept for the beach
+  expectRoundTrip(s);
+  const std::string text = nwt::app::resolvedYaml(s);
+  for (const char* k : {"signal: irregular", "spectrum: jonswap", "hs: 0.03", "tp: 1.2", "gamma: 3.3", "seed: 7"})
+    EXPECT_NE(text.find(k), std::string::npos) << k << " not in\n" << text;
+  const Scenario f = loadScenarioFromString(
+      with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: focused\n  spectrum: pierson_moskowitz\n  tp: 1.2\n"
+                                  "  focus_x: 5\n  focus_t: 20\n  crest: 0.02\n  components: 50\n"),
+      "t.yaml");
+  EXPECT_EQ(f.tank.wavemaker.crest, 0.02);
+  expectRoundTrip(f);
+  // A regular scenario's resolved tree has no signal keys (today's output unchanged).
+  EXPECT_EQ(nwt::app::resolvedYaml(loadScenarioFromString(kBase, "t.yaml")).find("signal"), std::string::npos);
+  // spectrum: file and signal: file, beside the scenario file; written back absolute.
+  const fs::path spec = tableFile("nwt_scenario_spectrum.csv", "f,S\n0.3,0\n0.8,0.0002\n2.0,0\n");
+  const fs::path pad = tableFile("nwt_scenario_paddle.csv", "t,stroke\n0,0\n0.1,0.0001\n0.2,0.0008\n0.3,0.0027\n");
+  const std::string origin = (fs::temp_directory_path() / "t.yaml").string();
+  const Scenario st = loadScenarioFromString(
+      with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: irregular\n  spectrum: file\n  spectrum_file: "
+                                  "nwt_scenario_spectrum.csv\n"),
+      origin);
+  EXPECT_EQ(st.tank.wavemaker.spectrum.table_f.size(), 3u);
+  EXPECT_DOUBLE_EQ(st.tank.wavemaker.spectrum.tp, 1 / 0.8);  // from the table's peak
+  expectRoundTrip(st);
+  const Scenario sf = loadScenarioFromString(
+      with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: file\n  file: nwt_scenario_paddle.csv\n"), origin);
+  EXPECT_EQ(sf.tank.wavemaker.table.source, pad.string());
+  expectRoundTrip(sf);
+}
+
+TEST(Scenario, SignalKeyErrors) {
+  expectError(with("  ramp: 2\n", "  ramp: 2\n  signal: irregul\n"), "wavemaker.signal",
+              {"t.yaml:12:", "did you mean `irregular`"});
+  expectError(with("  ramp: 2\n", "  ramp: 2\n  hs: 0.03\n"), "wavemaker.hs",
+              {"t.yaml:12:", "used with wavemaker.signal irregular only, not regular"});
+  expectError(with("  seed: 7\n", "  seed: 7\n  crest: 0.1\n", kIrregular), "wavemaker.crest",
+              {"t.yaml:14:", "focused only, not irregular"});
+  expectError(with("  amplitude: 0\n", "  amplitude: 0.01\n", kIrregular), "wavemaker.amplitude",
+              {"t.yaml:9:", "regular only"});
+  expectError(with("  hs: 0.03\n", "  hs: -1\n", kIrregular), "wavemaker.hs", {"t.yaml:11:", "-1 m: must be in (0"});
+  expectError(with("  hs: 0.03\n", "", kIrregular), "wavemaker.hs", {"missing required key `wavemaker.hs`"});
+  expectError(with("  tp: 1.2\n", "  tp: 0\n", kIrregular), "wavemaker.tp", {"t.yaml:12:", "must be > 0"});
+  expectError(with("  seed: 7\n", "  seed: 7\n  gamma: 0.5\n", kIrregular), "wavemaker.gamma",
+              {"t.yaml:14:", "must be in [1, 20]"});
+  expectError(with("  seed: 7\n", "  seed: -3\n", kIrregular), "wavemaker.seed", {"t.yaml:13:", "integer >= 0"});
+  expectError(with("  seed: 7\n", "  seed: 1.5\n", kIrregular), "wavemaker.seed", {"t.yaml:13:", "an integer"});
+  expectError(with("  seed: 7\n", "  seed: 7\n  components: 0\n", kIrregular), "wavemaker.components",
+              {"t.yaml:14:", "[1, 100000]"});
+  expectError(with("  seed: 7\n", "  seed: 7\n  f_min: 3\n", kIrregular), "wavemaker.f_max",
+              {"must be finite and > wavemaker.f_min = 3 Hz"});
+  expectError(with("  seed: 7\n", "  seed: 7\n  random_amplitudes: maybe\n", kIrregular),
+              "wavemaker.random_amplitudes", {"t.yaml:14:", "true or false"});
+  expectError(with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: file\n"), "wavemaker.file", {"missing required key"});
+  const fs::path bad = tableFile("nwt_scenario_bad.csv", "t,stroke\n0,0\n0.1,0.0001\n0.05,0.0008\n0.3,0.0027\n");
+  expectError(with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: file\n  file: " + bad.string() + "\n"),
+              "wavemaker.file", {"t.yaml:11:", bad.string() + ":4: t = 0.05 s after t = 0.1 s"});
+  expectError(with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: focused\n  tp: 1.2\n  focus_x: 50\n"
+                                          "  focus_t: 20\n  crest: 0.02\n"),
+              "wavemaker.focus_x", {"t.yaml:12:", "must be in [0, tank.length = 10 m]"});
+  expectError(with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: focused\n  tp: 1.2\n  focus_x: 5\n"
+                                          "  focus_t: 1\n  crest: 0.02\n"),
+              "wavemaker.focus_t", {"t.yaml:13:", "must be > wavemaker.ramp = 2 s"});
 }
