@@ -1,0 +1,82 @@
+# The seed's elastic catamaran of data/catamaran.yaml in an irregular beam sea
+# (issue 15): JONSWAP Hs = 50 mm, Tp = 1.4 s (model scale; kp Hs / 2 = 0.05,
+# lambda_p = 2.97 m), 200 components from 0.5 fp to 2 fp (95% of m0, Hm0 = 0.975 Hs;
+# 11.8 free-surface nodes per wavelength at f_max), seed 1, for 600 s, with a
+# 3 m beach behind the hulls (the seed's tank has a reflecting wall). docs/waves.md.
+#   nwt run data/catamaran_irregular.yaml
+#   nwt sweep data/catamaran_seeds_sweep.yaml      # seeds 1 to 4
+name: catamaran_irregular
+tank:
+  length: 9.0          # m (2 L - x_body = 13.5 m, docs/catamaran.md)
+  depth: 1.0           # m
+wavemaker:
+  type: flap
+  hinge_height: 0.0    # m
+  frequency: 0.7142857142857143  # Hz = 1 / tp: the beach's damping scale
+  amplitude: 0         # m (regular signal only)
+  wave_height: 0       # m (regular signal only)
+  ramp: 5.0            # s (3.6 peak periods)
+  stop: .inf           # s
+  signal: irregular
+  spectrum: jonswap
+  hs: 0.05             # m
+  tp: 1.4              # s
+  gamma: 3.3
+  components: 200
+  f_min: 0.35714285714285715  # Hz = 0.5 / tp
+  f_max: 1.4285714285714286   # Hz = 2 / tp (lambda = 0.77 m); 3 / tp needs a 0.035 m spacing
+  seed: 1
+  random_amplitudes: false
+beach:
+  enabled: true
+  length: 3.0          # m: from x = 6 m (the hulls end at 5.725 m) to the far wall
+  strength: 1.0
+mesh:
+  free_surface_spacing: 0.065  # m (24 nodes per wavelength at 1 Hz)
+  body_spacing: 0.02           # m at the hulls' waterlines, like their waterline elements (docs/validation.md, check 2)
+  body_transition: 0.5         # m over which it grows to free_surface_spacing
+  wall_spacing: 0.1            # m
+  bottom_spacing: 0.3          # m
+time:
+  dt: 0.01             # s (the seed's step)
+  end: 600.0           # s
+  integrator: abm4     # 2 BEM solves a step (the seed's scheme)
+  structure_substeps: 3  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 2.5, beyond ABM4's limit (w dt / 3 = 0.84)
+gauges:
+  - {name: g2, x: 2.0}   # between the flap and the hulls
+  - {name: g3, x: 3.0}
+output:
+  snapshot_every: 1.0  # s
+  output_every: 0.05   # s (CSV rows at 20 Hz; paddle.csv every step)
+bodies:
+  - name: hull1
+    shape: polygon
+    # six submerged straight segments, deck 0.2 m above the waterline (docs/catamaran.md)
+    vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
+    nodes_per_segment: 9
+    node_grading: 1.5                # nodes graded toward the hull vertices (docs/validation.md, check 2)
+    mass: 237.3                      # kg
+    inertia: 20.0                    # kg m^2 about the centre of mass
+    center_of_mass: [-0.006, -0.304] # m: 6 mm outboard of the centre of buoyancy
+    position: [3.575, 0.0]           # m
+  - name: hull2
+    shape: polygon
+    vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
+    nodes_per_segment: 9
+    node_grading: 1.5
+    mass: 237.3
+    inertia: 20.0
+    center_of_mass: [0.006, -0.304]
+    position: [5.425, 0.0]
+beams:
+  - name: beam
+    from: hull1
+    to: hull2
+    from_point: [0.225, 0.2]   # m: the inner side of hull 1 at deck level
+    to_point: [-0.225, 0.2]    # m: the inner side of hull 2
+    links: 7
+    link_mass: 0.9             # kg
+    link_length: 0.2           # m (checked against the end points)
+    stiffness: 67.71           # N m/rad
+    damping: 0.1               # N m s
+    rigid: false
