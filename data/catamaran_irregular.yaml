@@ -1,8 +1,9 @@
 # The seed's elastic catamaran of data/catamaran.yaml in an irregular beam sea
 # (issue 15): JONSWAP Hs = 50 mm, Tp = 1.4 s (model scale; kp Hs / 2 = 0.05,
-# lambda_p = 2.97 m), 200 components from 0.5 fp to 2 fp (95% of m0, Hm0 = 0.975 Hs;
-# 11.8 free-surface nodes per wavelength at f_max), seed 1, for 600 s, with a
-# 3 m beach behind the hulls (the seed's tank has a reflecting wall). docs/waves.md.
+# lambda_p = 2.97 m), 650 components from 0.5 fp to 2 fp (95% of m0, Hm0 = 0.975 Hs;
+# 11.8 free-surface nodes per wavelength at f_max; the sea repeats after 607 s),
+# seed 1, for 600 s, with a 3 m beach behind the hulls (the seed's tank has a
+# reflecting wall). docs/waves.md.
 #   nwt run data/catamaran_irregular.yaml
 #   nwt sweep data/catamaran_seeds_sweep.yaml      # seeds 1 to 4
 name: catamaran_irregular
@@ -22,7 +23,7 @@ wavemaker:
   hs: 0.05             # m
   tp: 1.4              # s
   gamma: 3.3
-  components: 200
+  components: 650      # 1 / df = 607 s > time.end: no repetition
   f_min: 0.35714285714285715  # Hz = 0.5 / tp
   f_max: 1.4285714285714286   # Hz = 2 / tp (lambda = 0.77 m); 3 / tp needs a 0.035 m spacing
   seed: 1
