@@ -44,6 +44,41 @@ nlohmann::json gaugeHeight(const bem::TankOptions& o, double xg, const std::vect
   return j;
 }
 
+/// Abscissa and value of the top of the parabola through (x0, y0), (x1, y1), (x2, y2),
+/// x0 < x1 < x2, y1 the largest; (x1, y1) when the three are collinear.
+std::pair<double, double> parabolaTop(double x0, double y0, double x1, double y1, double x2, double y2) {
+  const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1), c = (d1 - d0) / (x2 - x0);
+  if (!(c < 0.0)) return {x1, y1};
+  const double b = d0 - c * (x0 + x1);  // y = c x^2 + b x + const
+  const double xt = -b / (2.0 * c);
+  return {xt, y1 + c * (xt - x1) * (xt - x1) + (b + 2.0 * c * x1) * (xt - x1)};
+}
+
+// A focused signal's measured focus: the largest recorded elevation over the gauges
+// and time, its time and height refined by the parabola through the neighbouring
+// rows, its place by the parabola through the gauges beside it along x.
+nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<double>& t,
+                             const std::vector<std::vector<double>>& eta) {
+  const auto& w = o.wavemaker;
+  if (w.signal != bem::WaveSignal::Focused || eta.empty() || t.size() < 3) return nullptr;
+  size_t gi = 0, ti = 1;
+  for (size_t g = 0; g < eta.size(); ++g)
+    for (size_t i = 1; i + 1 < t.size(); ++i)
+      if (eta[g][i] > eta[gi][ti]) gi = g, ti = i;
+  const auto [tf, crest] = parabolaTop(t[ti - 1], eta[gi][ti - 1], t[ti], eta[gi][ti], t[ti + 1], eta[gi][ti + 1]);
+  double xf = o.gauges[gi].x;
+  int lo = -1, hi = -1;  // the nearest gauges on either side along x
+  for (size_t g = 0; g < eta.size(); ++g) {
+    const double x = o.gauges[g].x;
+    if (x < xf && (lo < 0 || x > o.gauges[lo].x)) lo = static_cast<int>(g);
+    if (x > xf && (hi < 0 || x < o.gauges[hi].x)) hi = static_cast<int>(g);
+  }
+  if (lo >= 0 && hi >= 0 && eta[gi][ti] >= eta[lo][ti] && eta[gi][ti] >= eta[hi][ti])
+    xf = parabolaTop(o.gauges[lo].x, eta[lo][ti], xf, eta[gi][ti], o.gauges[hi].x, eta[hi][ti]).first;
+  return {{"x_m", xf}, {"t_s", tf}, {"crest_m", crest}, {"gauge", o.gauges[gi].name},
+          {"asked_x_m", w.focus_x}, {"asked_t_s", w.focus_t}, {"linear_crest_m", w.crest}};
+}
+
 // The boundary pieces of an evaluation, then the hull outlines at their poses and
 // the extra lines, with phi, phi_n and the pressure on the boundary (0 elsewhere).
 Snapshot makeSnapshot(const bem::Tank& tank, const bem::TankEvaluation& ev,
@@ -310,6 +345,7 @@ nlohmann::json RunRecorder::summary() const {
     gj[o.gauges[g].name] = e;
   }
   j["gauges"] = gj;
+  if (const nlohmann::json f = measuredFocus(o, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
   return j;
 }
 

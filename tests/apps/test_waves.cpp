@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "nwt_cli_util.h"
 
 namespace fs = std::filesystem;
@@ -84,4 +86,34 @@ TEST(Waves, BadSignalKeysExitTwoWithTheLine) {
                 csv.string() + " --out " + (kWork / "abrupt").string()),
             2);
   EXPECT_NE(err().find(csv.string() + ":2: the paddle starts abruptly"), std::string::npos) << err();
+}
+
+// summary.json of a focused run reports where, when and how high the group focused: the
+// largest sample of gauges.csv, refined by a parabola (so at least that high, within a
+// step of its time), at a gauge's x (or between its neighbours).
+TEST(Waves, FocusedRunReportsTheMeasuredFocus) {
+  const fs::path out = kWork / "focused";
+  fs::remove_all(out);
+  ASSERT_EQ(nwt("run " + kFlap + kSmall +
+                " --set time.end=4 --set wavemaker.signal=focused --set wavemaker.tp=1.2 --set wavemaker.f_max=1.25"
+                " --set wavemaker.focus_x=3 --set wavemaker.focus_t=3.5 --set wavemaker.crest=0.01"
+                " --set wavemaker.ramp=1 --out " + out.string()),
+            0)
+      << err();
+  const auto rows = gaugeRows(out / "gauges.csv");
+  double top = -1;
+  size_t at = 0, gauge = 0;
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (size_t g = 0; g < rows[i].size(); ++g)
+      if (rows[i][g] > top) top = rows[i][g], at = i, gauge = g;
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_TRUE(j.contains("focus")) << j.dump();
+  const auto& f = j["focus"];
+  EXPECT_EQ(f["gauge"], gauge == 0 ? "g3" : "g6");
+  EXPECT_GE(f["crest_m"].get<double>(), top - 1e-9);
+  EXPECT_LT(f["crest_m"].get<double>(), top * 1.05);
+  EXPECT_NEAR(f["t_s"].get<double>(), at * 0.025, 0.025);
+  EXPECT_EQ(f["x_m"].get<double>(), gauge == 0 ? 3.0 : 4.5);  // two gauges: no neighbours on both sides
+  EXPECT_EQ(f["asked_x_m"].get<double>(), 3.0);
+  EXPECT_EQ(f["linear_crest_m"].get<double>(), 0.01);
 }

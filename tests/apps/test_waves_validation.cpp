@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -37,8 +38,12 @@ std::map<std::string, std::vector<double>> readColumns(const fs::path& p) {
   return cols;
 }
 
+/// Runs the scenario into build/test_waves_validation/TAG. With NWT_VALIDATION_REUSE set,
+/// a folder whose run completed (summary.json) is analysed again without re-running it.
 fs::path run(const std::string& scenario, const std::string& sets, const std::string& tag) {
   const fs::path out = kWork / tag;
+  if (std::getenv("NWT_VALIDATION_REUSE") && nwt_test::slurp(out / "summary.json").find("\"completed\"") != std::string::npos)
+    return out;
   fs::remove_all(out);
   EXPECT_EQ(nwt_test::runNwt(kWork, "run " + kData + scenario + sets + kQuiet + " --out " + out.string()), 0)
       << nwt_test::slurp(nwt_test::errPath(kWork));
@@ -52,10 +57,11 @@ fs::path run(const std::string& scenario, const std::string& sets, const std::st
 // Hm0 = 4 std(eta) within 5% of Hs, and the peak of the measured component spectrum
 // S_i = A_i^2 / (2 df) (A_i: least-squares amplitude at f_i, averaged over 5 bands)
 // within 5% of 1/Tp.
-TEST(WavesValidation, JonswapSpectrumAtThreeMetres) {
+/// One seed of check 1.
+void checkJonswapSeed(int seed) {
   const double hs = 0.05, tp = 1.4, fmin = 0.5 / tp, fmax = 3 / tp, df = (fmax - fmin) / 200;
   const double t0 = 5.0 + 3.0 / nwt::bem::analytic::groupSpeed(2 * M_PI * fmax, 1.0, 9.81), T = 1 / df;
-  for (int seed : {1, 2}) {
+  {
     const fs::path out = run("irregular_tank.yaml", " --set time.end=" + std::to_string(t0 + T + 0.5) +
                                                         " --set wavemaker.seed=" + std::to_string(seed),
                              "jonswap_seed" + std::to_string(seed));
@@ -66,7 +72,7 @@ TEST(WavesValidation, JonswapSpectrumAtThreeMetres) {
     int n = 0;
     for (size_t i = 0; i < t.size(); ++i)
       if (t[i] >= t0 && t[i] < t0 + T) sum += eta[i], sum2 += eta[i] * eta[i], ++n;
-    ASSERT_GT(n, 1000);
+    ASSERT_GT(n, 1000) << "seed " << seed;
     const double mean = sum / n, hm0 = 4 * std::sqrt(sum2 / n - mean * mean);
     std::vector<double> S(200);
     for (int i = 0; i < 200; ++i) {
@@ -87,6 +93,8 @@ TEST(WavesValidation, JonswapSpectrumAtThreeMetres) {
     EXPECT_NEAR(tpMeasured / tp, 1.0, 0.05) << "seed " << seed;
   }
 }
+TEST(WavesValidation, JonswapSpectrumAtThreeMetresSeed1) { checkJonswapSeed(1); }
+TEST(WavesValidation, JonswapSpectrumAtThreeMetresSeed2) { checkJonswapSeed(2); }
 
 namespace {
 struct Focus {
