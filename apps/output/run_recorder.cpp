@@ -7,6 +7,7 @@
 #include "nwt/bem/analytic/harmonic_fit.h"
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/wavemaker.h"
 #include "output/json_writer.h"
 
 namespace fs = std::filesystem;
@@ -20,7 +21,8 @@ nlohmann::json gaugeHeight(const bem::TankOptions& o, double xg, const std::vect
                            const std::vector<double>& eta) {
   nlohmann::json j;
   const auto& w = o.wavemaker;
-  if (w.type == bem::WavemakerType::None || w.amplitude <= 0.0) return nullptr;
+  if (w.type == bem::WavemakerType::None || w.signal != bem::WaveSignal::Regular || w.amplitude <= 0.0)
+    return nullptr;
   const double omega = 2.0 * M_PI * w.frequency, h = o.tank.depth, g = o.fluid.gravity;
   const double k = bem::analytic::waveNumber(omega, h, g), cg = bem::analytic::groupSpeed(omega, h, g);
   const double T = 1.0 / w.frequency;
@@ -40,6 +42,41 @@ nlohmann::json gaugeHeight(const bem::TankOptions& o, double xg, const std::vect
   j["height_m"] = 2.0 * fit.amplitude;
   j["mean_m"] = fit.mean;
   return j;
+}
+
+/// Abscissa and value of the top of the parabola through (x0, y0), (x1, y1), (x2, y2),
+/// x0 < x1 < x2, y1 the largest; (x1, y1) when the three are collinear.
+std::pair<double, double> parabolaTop(double x0, double y0, double x1, double y1, double x2, double y2) {
+  const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1), c = (d1 - d0) / (x2 - x0);
+  if (!(c < 0.0)) return {x1, y1};
+  const double b = d0 - c * (x0 + x1);  // y = c x^2 + b x + const
+  const double xt = -b / (2.0 * c);
+  return {xt, y1 + c * (xt - x1) * (xt - x1) + (b + 2.0 * c * x1) * (xt - x1)};
+}
+
+// A focused signal's measured focus: the largest recorded elevation over the gauges
+// and time, its time and height refined by the parabola through the neighbouring
+// rows, its place by the parabola through the gauges beside it along x.
+nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<double>& t,
+                             const std::vector<std::vector<double>>& eta) {
+  const auto& w = o.wavemaker;
+  if (w.signal != bem::WaveSignal::Focused || eta.empty() || t.size() < 3) return nullptr;
+  size_t gi = 0, ti = 1;
+  for (size_t g = 0; g < eta.size(); ++g)
+    for (size_t i = 1; i + 1 < t.size(); ++i)
+      if (eta[g][i] > eta[gi][ti]) gi = g, ti = i;
+  const auto [tf, crest] = parabolaTop(t[ti - 1], eta[gi][ti - 1], t[ti], eta[gi][ti], t[ti + 1], eta[gi][ti + 1]);
+  double xf = o.gauges[gi].x;
+  int lo = -1, hi = -1;  // the nearest gauges on either side along x
+  for (size_t g = 0; g < eta.size(); ++g) {
+    const double x = o.gauges[g].x;
+    if (x < xf && (lo < 0 || x > o.gauges[lo].x)) lo = static_cast<int>(g);
+    if (x > xf && (hi < 0 || x < o.gauges[hi].x)) hi = static_cast<int>(g);
+  }
+  if (lo >= 0 && hi >= 0 && eta[gi][ti] >= eta[lo][ti] && eta[gi][ti] >= eta[hi][ti])
+    xf = parabolaTop(o.gauges[lo].x, eta[lo][ti], xf, eta[gi][ti], o.gauges[hi].x, eta[hi][ti]).first;
+  return {{"x_m", xf}, {"t_s", tf}, {"crest_m", crest}, {"gauge", o.gauges[gi].name},
+          {"asked_x_m", w.focus_x}, {"asked_t_s", w.focus_t}, {"linear_crest_m", w.crest}};
 }
 
 // The boundary pieces of an evaluation, then the hull outlines at their poses and
@@ -111,7 +148,7 @@ std::vector<std::string> withSuffixes(const std::vector<std::string>& names, std
 
 // Opens a CSV file: fresh, or (resume) cut to its size at the checkpoint and appended to.
 std::unique_ptr<CsvWriter> openCsv(const fs::path& file, const std::vector<std::string>& cols,
-                                   const CheckpointFile* resume, const std::string& key) {
+                                   const CheckpointFile* resume, const std::string& key, bool exact = false) {
   if (resume) {
     const auto size = static_cast<std::uintmax_t>(resume->getInt("rec.size." + key));
     std::error_code ec;
@@ -121,7 +158,7 @@ std::unique_ptr<CsvWriter> openCsv(const fs::path& file, const std::vector<std::
                                               file.string(), ec ? "missing, not longer" : "shorter", size));
     fs::resize_file(file, size);  // drop the rows written after the checkpoint
   }
-  return std::make_unique<CsvWriter>(file.string(), cols, resume != nullptr);
+  return std::make_unique<CsvWriter>(file.string(), cols, resume != nullptr, exact);
 }
 
 }  // namespace
@@ -146,7 +183,7 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   const double dt = o.time.dt;
   outEvery_ = std::max(1L, std::lround(opt_.output_every / dt));
   snapEvery_ = opt_.snapshot_every > 0 ? std::max(1L, std::lround(opt_.snapshot_every / dt)) : 0;
-  const bool moving = o.wavemaker.type != bem::WavemakerType::None && o.wavemaker.amplitude > 0.0;
+  const bool moving = bem::wavemakerMoves(o.wavemaker);
   tQuiet_ = moving ? o.wavemaker.stop + o.wavemaker.ramp : 0.0;
   etaRec_.resize(o.gauges.size());
   fs::create_directories(out_ / "snapshots");
@@ -158,6 +195,10 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
                      {"t", "volume", "volume_error", "kinetic", "potential", "energy", "wavemaker_work",
                       "wavemaker_x", "wavemaker_fx", "wavemaker_fy", "wavemaker_moment"},
                      resume, "tank");
+  if (o.wavemaker.type == bem::WavemakerType::Flap)
+    paddleCsv_ = openCsv(out_ / "paddle.csv", {"t", "stroke", "angle"}, resume, "paddle", true);
+  else if (o.wavemaker.type == bem::WavemakerType::Piston)
+    paddleCsv_ = openCsv(out_ / "paddle.csv", {"t", "stroke"}, resume, "paddle", true);
   if (!opt_.bodies.empty())
     bodiesCsv_ = openCsv(out_ / "bodies.csv", withSuffixes(opt_.bodies, {".x", ".y", ".roll", ".fx", ".fy", ".mz"}),
                          resume, "bodies");
@@ -193,6 +234,7 @@ void RunRecorder::save(CheckpointFile& c) const {
   };
   size(gauges_, "gauges");
   size(tankCsv_, "tank");
+  size(paddleCsv_, "paddle");
   size(bodiesCsv_, "bodies");
   size(jointsCsv_, "joints");
   std::vector<double> pt;
@@ -247,6 +289,16 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
     tankCsv_->writeRow({t, m.volume, volErr, m.kinetic, m.potential, E, work_, s.x(0), m.wavemakerForce.x(),
                         m.wavemakerForce.y(), m.wavemakerMoment});
   }
+  if (paddleCsv_) {  // every step, whatever output_every: a replayable signal/file
+    double X, Xd, Xdd, th, thd, thdd;
+    tank_.wavemaker().displacement(t, X, Xd, Xdd);
+    if (o.wavemaker.type == bem::WavemakerType::Flap) {
+      tank_.wavemaker().angle(t, th, thd, thdd);
+      paddleCsv_->writeRow({t, X, th});
+    } else {
+      paddleCsv_->writeRow({t, X});
+    }
+  }
   if (snapEvery_ > 0 && step % snapEvery_ == 0) writeSnapshot(sys, fmt::format("snapshots/tank_{:06d}.vtp", snapCount_++));
 }
 
@@ -261,12 +313,13 @@ void RunRecorder::recordLastGood(RecordedSystem& sys) {
 }
 
 void RunRecorder::close() {
-  for (auto* w : {&gauges_, &tankCsv_, &bodiesCsv_, &jointsCsv_})
+  for (auto* w : {&gauges_, &tankCsv_, &paddleCsv_, &bodiesCsv_, &jointsCsv_})
     if (*w) (*w)->close();
 }
 
 std::vector<std::string> RunRecorder::files() const {
   std::vector<std::string> f{"gauges.csv", "tank.csv"};
+  if (paddleCsv_) f.push_back("paddle.csv");
   if (bodiesCsv_) f.push_back("bodies.csv");
   if (jointsCsv_) f.push_back("joints.csv");
   f.push_back("tank.pvd");
@@ -292,6 +345,7 @@ nlohmann::json RunRecorder::summary() const {
     gj[o.gauges[g].name] = e;
   }
   j["gauges"] = gj;
+  if (const nlohmann::json f = measuredFocus(o, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
   return j;
 }
 
