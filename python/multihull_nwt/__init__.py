@@ -6,15 +6,15 @@
     run.bodies["hull_port.roll"].plot()
 
 Scenarios (load_scenario, Scenario), runs (run, Simulation), results (open_run,
-open_sweep), dry modes (modes); errors InputError and RunError. Units are SI
+open_sweep), dry modes (modes), the static equilibrium (statics); errors InputError and RunError. Units are SI
 (docs/scenario.md); see docs/python.md.
 """
 
 from ._errors import InputError, RunError
 from ._results import Run, Snapshot, Sweep, open_run, open_sweep
 from ._run import Simulation, read_checkpoint, run
-from ._scenario import Scenario, load_scenario, modes, scenario_from_yaml
+from ._scenario import Scenario, load_scenario, modes, scenario_from_yaml, statics
 from ._version import __version__
 
 __all__ = ["InputError", "RunError", "Run", "Snapshot", "Sweep", "open_run", "open_sweep", "Simulation",
-           "read_checkpoint", "run", "Scenario", "load_scenario", "modes", "scenario_from_yaml"]
+           "read_checkpoint", "run", "Scenario", "load_scenario", "modes", "scenario_from_yaml", "statics"]

@@ -126,3 +126,13 @@ def modes(scenario):
     lowest first, rigid-body modes as 0, as ``nwt modes``: a numpy array.
     Raises InputError for a scenario without bodies."""
     return _core.dry_modes(scenario._native)
+
+
+def statics(scenario):
+    """The static equilibrium of the structure in still water, as ``nwt statics``
+    (docs/statics.md): a dict with ``iterations``, ``evaluations``, ``residual`` [-] and
+    ``bodies``, per body name ``draft_m``, ``heel_deg``, ``x_m``, ``y_m`` and the
+    ``offset`` from the given pose: the record summary.json holds under ``statics``.
+    Raises InputError naming the body when no equilibrium exists (it sinks, leaves
+    the water or capsizes) or for a scenario without free bodies."""
+    return json.loads(_located(scenario.path, _core.statics, scenario._native))

@@ -1,11 +1,13 @@
 // _core.Scenario: a scenario loaded by nwt::app::loadScenario, its resolved tree
-// as Python values, and changes re-validated through the loader; _core.dry_modes.
+// as Python values, and changes re-validated through the loader; _core.dry_modes and
+// _core.statics (the JSON record of summary.json's `statics`).
 #include <pybind11/stl.h>
 
 #include <charconv>
 #include <cstdlib>
 
 #include "bindings.h"
+#include "nwt/statics.h"
 #include "nwt/structure.h"
 
 namespace nwt::py_module {
@@ -145,6 +147,17 @@ void bindScenario(py::module_& m) {
         }
         const auto n = static_cast<py::ssize_t>(f.size());
         return adopt(std::move(f), {n});
+      },
+      py::arg("scenario"));
+  m.def(
+      "statics",
+      [](const ScenarioHandle& h) {
+        std::string record;
+        {
+          const py::gil_scoped_release nogil;
+          record = app::staticsJson(app::solveScenarioStatics(h.scenario)).dump();
+        }
+        return record;
       },
       py::arg("scenario"));
 }

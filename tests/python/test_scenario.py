@@ -1,5 +1,6 @@
 """Scenarios and a short run from Python: load, change, run, read back."""
 
+import json
 import math
 
 import numpy as np
@@ -71,6 +72,26 @@ def test_modes_are_those_of_nwt_modes(data):
     assert f[0] == 0.0 and math.isclose(f[-1], cli[-1], rel_tol=1e-5)
     with pytest.raises(nwt.InputError):
         nwt.modes(nwt.load_scenario(data / "flap_tank.yaml"))
+
+
+def test_statics_is_the_equilibrium_nwt_run_starts_from(data, tmp_path):
+    sc = nwt.load_scenario(data / "catamaran.yaml")
+    eq = nwt.statics(sc)
+    assert eq["residual"] <= 1e-10 and set(eq["bodies"]) == {"hull1", "hull2"}
+    # The twin hull is symmetric: the hulls heel apart by the same angle (docs/statics.md).
+    h1, h2 = eq["bodies"]["hull1"], eq["bodies"]["hull2"]
+    assert h1["heel_deg"] != 0.0 and math.isclose(h1["heel_deg"], -h2["heel_deg"], rel_tol=1e-6)
+    # The same solve as the one `nwt run` starts from (its summary.json record).
+    out = tmp_path / "run"
+    r = nwt_cli("run", data / "catamaran.yaml", "--out", out, "--quiet", "--set", "time.end=0.01",
+                "--set", "output.plots=false", "--set", "output.snapshot_every=0")
+    assert r.returncode == 0, r.stderr
+    run = json.loads((out / "summary.json").read_text())["statics"]
+    for name in ("hull1", "hull2"):
+        for key in ("draft_m", "heel_deg", "x_m", "y_m"):
+            assert eq["bodies"][name][key] == run["bodies"][name][key], (name, key)
+    with pytest.raises(nwt.InputError, match="`hull` sinks"):
+        nwt.statics(nwt.load_scenario(data / "seed_hull_roll.yaml", set={"bodies.0.mass": 600}))
 
 
 def test_scenario_from_yaml_and_changed(data):
