@@ -9,6 +9,7 @@ add_library(nwt_bem
   src/wavemaker.cpp
   src/wave_spectrum.cpp
   src/wave_signal.cpp
+  src/wave_absorber.cpp
   src/csv_table.cpp
   src/body.cpp
   src/time_stepper.cpp

@@ -60,6 +60,9 @@ bodies:
     inertia: 20.0                    # kg m^2 about the centre of mass
     center_of_mass: [-0.006, -0.304] # m: 6 mm outboard of the centre of buoyancy
     position: [3.575, 0.0]           # m
+    mooring:                         # soft horizontal line at the waterline (docs/scenario.md): it holds the
+      stiffness: 20.0                # N/m   model against the wave-drift force, which pushes the free catamaran
+      damping: 15.0                  # N s/m 0.6 m down-wave in 44 s (into the beach); sway period 2 pi sqrt(m / 2k) = 31 s
   - name: hull2
     shape: polygon
     vertices: [[0.0, -0.492], [0.3, -0.432], [0.225, -0.1], [0.225, 0.2], [-0.225, 0.2], [-0.225, -0.1], [-0.3, -0.432]]
@@ -69,6 +72,7 @@ bodies:
     inertia: 20.0
     center_of_mass: [0.006, -0.304]
     position: [5.425, 0.0]
+    mooring: {stiffness: 20.0, damping: 15.0}   # N/m, N s/m
 beams:
   - name: beam
     from: hull1

@@ -50,5 +50,6 @@ bodies:
     mass: 15.70796              # kg/m = rho pi a^2 / 2
     inertia: 0.0785398          # kg m^2/m
     position: [4.0, 0.0]        # m
+    mooring: {stiffness: 3.0, damping: 2.0}  # N/m, N s/m: holds it against the drift force (sway period about 20 s)
 output:
   snapshot_every: 0           # s (off)

@@ -8,6 +8,7 @@
 #include "nwt/bem/tank.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
+#include "nwt/coupling/hull_set.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
 
@@ -24,7 +25,6 @@ int main() {
   o.mesh.free_surface_spacing = 0.06;
   // The hull section in its body frame B (origin at the waterline centre), 9 nodes a side.
   const bem::HullSection box = bem::HullSection::polygon({{-0.2, -0.1}, {0.2, -0.1}, {0.2, 0.1}, {-0.2, 0.1}}, 9);
-  const bem::Tank tank(o, {box});
 
   // Your Simbody model: a free planar body of 40 kg/m (floats at 0.1 m draft).
   SimTK::MultibodySystem system;
@@ -33,11 +33,13 @@ int main() {
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, 9.81);
   SimTK::MobilizedBody::Planar hull = bodies::addFreeHull(matter, 40.0, 0.667, {0, 0}, {3.0, 0.0});
 
-  // The tank as a force element, added after all your own forces.
-  bem::BodyState b0;
-  b0.p_WB = {3.0, 0.0};
-  coupling::TankHydro hydro(tank, {b0});
-  coupling::HydroForce force(system, hydro, {hull});
+  // The hull, named once with its section and its body; the tank takes its pose from
+  // the Simbody model, and the tank's force element goes in after all your own forces.
+  coupling::HullSet hulls;
+  hulls.add("box", hull, box);
+  const bem::Tank tank(o, hulls.sections());
+  coupling::TankHydro hydro(tank, hulls.calcPoses(system.realizeTopology()));
+  coupling::HydroForce force(system, hydro, hulls.bodies());
   const SimTK::State s0 = system.realizeTopology();
 
   coupling::CoupledSimulation sim(system, s0, 0.02, bem::Integrator::ABM4);

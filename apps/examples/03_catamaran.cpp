@@ -19,6 +19,7 @@
 #include "nwt/bodies/beam_builder.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
+#include "nwt/coupling/hull_set.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/statics.h"
 #include "nwt/coupling/tank_hydro.h"
@@ -51,14 +52,12 @@ int main(int argc, char** argv) {
   auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
   section.node_grading = 1.5;  // nodes graded toward the hull vertices (docs/validation.md, check 2)
-  const bem::Tank tank(o, {section, section});
 
   // --- the structure: hull 1 free, the beam hangs off its inner side, hull 2 on the beam
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
-  const double x1 = 3.575, x2 = 5.425;                                      // [m] hull frames
-  SimTK::MobilizedBody::Planar hull1 = bodies::addFreeHull(matter, 237.3, 20.0, {-0.006, -0.304}, {x1, 0.0});
+  SimTK::MobilizedBody::Planar hull1 = bodies::addFreeHull(matter, 237.3, 20.0, {-0.006, -0.304}, {3.575, 0.0});
   bodies::BeamOptions beamOptions;                                          // 7 x 0.9 kg x 0.2 m, c, d of the seed
   const SimTK::MassProperties hull2Mass = bodies::planarMassProperties(237.3, 20.0, {0.006, -0.304});
   // hull 2's frame relative to the end of the last link (at its inner side, deck level)
@@ -68,27 +67,28 @@ int main(int argc, char** argv) {
 
   // --- gravity, the static equilibrium in still water (docs/statics.md), then the tank
   // as a force element (last), its free surface cut by the hulls at equilibrium -----
+  // Each hull named once, with its section and its body: the poses come from the model.
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, o.fluid.gravity);
-  bem::BodyState b1, b2;
-  b1.p_WB = {x1, 0.0};
-  b2.p_WB = {x2, 0.0};
+  coupling::HullSet hulls;
+  hulls.add("hull1", hull1, section).add("hull2", hull2, section);
+  const bem::Tank tank(o, hulls.sections());
   SimTK::State eq = system.realizeTopology();
-  const coupling::StaticsResult statics = coupling::solveStatics(
-      system, eq, {{hull1, section, "hull1", b1}, {hull2, section, "hull2", b2}}, {o.fluid.density, o.fluid.gravity});
+  const coupling::StaticsResult statics =
+      coupling::solveStatics(system, eq, hulls.staticsHulls(eq), {o.fluid.density, o.fluid.gravity});
   std::printf("statics: %d iterations, residual %.1e, heels %+.4f %+.4f rad\n", statics.iterations, statics.residual,
               statics.bodies[0].heel, statics.bodies[1].heel);
-  coupling::TankHydro hydro(tank, {statics.bodies[0].pose, statics.bodies[1].pose});
-  coupling::HydroForce force(system, hydro, {hull1, hull2});
+  coupling::TankHydro hydro(tank, hulls.calcPoses(eq));
+  coupling::HydroForce force(system, hydro, hulls.bodies());
   SimTK::State s0 = system.realizeTopology();
   s0.updQ() = eq.getQ();
 
   // --- outputs: those of nwt run, by the same recorder ---------------------------------
   coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
-  app::CoupledRecording view(system, sim, hydro, force, {hull1, hull2}, {beam}, {beamOptions.link_length});
+  app::CoupledRecording view(system, sim, hydro, force, hulls.bodies(), {beam}, {beamOptions.link_length});
   app::RecorderOptions ro;
   ro.scenario_name = "catamaran_app";
   ro.snapshot_every = 0.1;                                                  // [s]
-  ro.bodies = {"hull1", "hull2"};
+  ro.bodies = hulls.names();
   for (const auto& n : app::beamLinkNames("beam", beam.size())) ro.bodies.push_back(n);
   ro.joints = app::beamJointNames("beam", beam.size());
   app::RunRecorder recorder(tank, out, ro);

@@ -22,6 +22,7 @@
 #include "nwt/bodies/beam_builder.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
+#include "nwt/coupling/hull_set.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/statics.h"
 #include "nwt/coupling/tank_hydro.h"
@@ -54,14 +55,12 @@ int main(int argc, char** argv) {
   auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
   section.node_grading = 1.5;  // nodes graded toward the hull vertices (docs/validation.md, check 2)
-  const bem::Tank tank(o, {section, section, section});
 
   // --- the structure: hull 1 free, the beam hangs off its inner side, hull 2 on the beam
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
-  const double x1 = 2.65, x2 = 4.5, x3 = 6.35;                              // [m] hull frames
-  SimTK::MobilizedBody::Planar hull1 = bodies::addFreeHull(matter, 237.3, 20.0, {-0.006, -0.304}, {x1, 0.0});
+  SimTK::MobilizedBody::Planar hull1 = bodies::addFreeHull(matter, 237.3, 20.0, {-0.006, -0.304}, {2.65, 0.0});
   bodies::BeamOptions beamOptions;                                          // 7 x 0.9 kg x 0.2 m, c, d of the seed
   const SimTK::MassProperties hull2Mass = bodies::planarMassProperties(237.3, 20.0, {0.0, -0.304});  // centred
   const SimTK::MassProperties hull3Mass = bodies::planarMassProperties(237.3, 20.0, {0.006, -0.304});
@@ -74,31 +73,29 @@ int main(int argc, char** argv) {
 
   // --- gravity, the static equilibrium in still water (docs/statics.md), then the tank
   // as a force element (last), its free surface cut by the hulls at equilibrium -----
+  // Each hull named once, with its section and its body: the poses come from the model.
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, o.fluid.gravity);
-  bem::BodyState b1, b2, b3;
-  b1.p_WB = {x1, 0.0};
-  b2.p_WB = {x2, 0.0};
-  b3.p_WB = {x3, 0.0};
+  coupling::HullSet hulls;
+  hulls.add("hull1", hull1, section).add("hull2", hull2, section).add("hull3", hull3, section);
+  const bem::Tank tank(o, hulls.sections());
   SimTK::State eq = system.realizeTopology();
   const coupling::StaticsResult statics =
-      coupling::solveStatics(system, eq,
-                             {{hull1, section, "hull1", b1}, {hull2, section, "hull2", b2}, {hull3, section, "hull3", b3}},
-                             {o.fluid.density, o.fluid.gravity});
+      coupling::solveStatics(system, eq, hulls.staticsHulls(eq), {o.fluid.density, o.fluid.gravity});
   std::printf("statics: %d iterations, residual %.1e, heels %+.4f %+.4f %+.4f rad\n", statics.iterations,
               statics.residual, statics.bodies[0].heel, statics.bodies[1].heel, statics.bodies[2].heel);
-  coupling::TankHydro hydro(tank, {statics.bodies[0].pose, statics.bodies[1].pose, statics.bodies[2].pose});
-  coupling::HydroForce force(system, hydro, {hull1, hull2, hull3});
+  coupling::TankHydro hydro(tank, hulls.calcPoses(eq));
+  coupling::HydroForce force(system, hydro, hulls.bodies());
   SimTK::State s0 = system.realizeTopology();
   s0.updQ() = eq.getQ();
 
   // --- outputs: those of nwt run, by the same recorder ---------------------------------
   coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
-  app::CoupledRecording view(system, sim, hydro, force, {hull1, hull2, hull3}, {beam, beam23},
+  app::CoupledRecording view(system, sim, hydro, force, hulls.bodies(), {beam, beam23},
                              {beamOptions.link_length, beamOptions.link_length});
   app::RecorderOptions ro;
   ro.scenario_name = "trimaran_app";
   ro.snapshot_every = 0.1;                                                  // [s]
-  ro.bodies = {"hull1", "hull2", "hull3"};
+  ro.bodies = hulls.names();
   for (const char* b : {"beam12", "beam23"})
     for (const auto& n : app::beamLinkNames(b, beam.size())) ro.bodies.push_back(n);
   for (const char* b : {"beam12", "beam23"})

@@ -5,6 +5,7 @@
 #include "nwt/bem/error.h"
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/bodies/hull_builder.h"
+#include "nwt/bodies/mooring.h"
 
 namespace nwt::app {
 
@@ -69,6 +70,17 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
     }
   for (size_t i = 0; i < sc.beams.size(); ++i)
     NWT_ASSERT(done[i], "beam tree bookkeeping (the loader rejects loops)");
+  // Moorings: anchored where their point is in the body's rest pose (no release offset).
+  for (int k = 0; k < nb; ++k) {
+    const BodyOptions::Mooring& m = sc.bodies[k].mooring;
+    if (!m.enabled()) continue;
+    bodies::MooringOptions mo;
+    mo.stiffness = m.stiffness;
+    mo.damping = m.damping;
+    mo.point_B = SimTK::Vec2(m.point_B.x(), m.point_B.y());
+    mo.anchor_x = sc.bodies[k].restState().toWorld(m.point_B).x();
+    bodies::addMooring(forces, out.hulls[k], mo, "bodies." + std::to_string(k) + ".mooring");
+  }
   return out;
 }
 

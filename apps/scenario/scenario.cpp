@@ -71,6 +71,10 @@ const std::vector<KeyInfo> kKeys = {
     {"beach.length", "m", ""},
     {"beach.strength", "-", "nu_max / omega"},
     {"beach.left_length", "m", "damping zone at x = 0 too (wavemaker type none)"},
+    {"absorber.start", "m", "paddle-side end x_a of the generating-absorbing zone, > 0"},
+    {"absorber.length", "m", "length of the zone; 0 = none"},
+    {"absorber.strength", "-", "nu_max / omega"},
+    {"absorber.on", "s", "when the zone switches on; default after the ramp and the slowest front"},
     {"mesh.free_surface_spacing", "m", ""},
     {"mesh.body_spacing", "m", "initial free-surface spacing at the bodies' waterline points; 0 = off"},
     {"mesh.body_transition", "m", "distance over which body_spacing grows to free_surface_spacing"},
@@ -108,6 +112,9 @@ const std::vector<KeyInfo> kKeys = {
     {"bodies.#.initial.dx", "m", "release offset"},
     {"bodies.#.initial.dy", "m", "release offset"},
     {"bodies.#.initial.droll", "rad", "release offset"},
+    {"bodies.#.mooring.stiffness", "N/m", "soft horizontal mooring spring k, per metre of width; >= 0"},
+    {"bodies.#.mooring.damping", "N s/m", "its dashpot c; >= 0"},
+    {"bodies.#.mooring.point", "m", "[x, y] in the body frame where the line pulls; default [0, 0]"},
     {"bodies.#.motion.type", "", "free | fixed | heave | sway | roll"},
     {"bodies.#.motion.amplitude", "m or rad", "prescribed sine"},
     {"bodies.#.motion.frequency", "Hz", "prescribed sine"},
@@ -534,6 +541,12 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["beach"]["length"] = scalar(o.beach.length);
   r["beach"]["strength"] = scalar(o.beach.strength);
   r["beach"]["left_length"] = scalar(o.beach.left_length);
+  if (o.absorber.enabled()) {
+    r["absorber"]["start"] = scalar(o.absorber.start);
+    r["absorber"]["length"] = scalar(o.absorber.length);
+    r["absorber"]["strength"] = scalar(o.absorber.strength);
+    if (!std::isnan(o.absorber.on)) r["absorber"]["on"] = scalar(o.absorber.on);
+  }
   r["mesh"]["free_surface_spacing"] = scalar(o.mesh.free_surface_spacing);
   r["mesh"]["wall_spacing"] = scalar(o.mesh.wall_spacing);
   r["mesh"]["bottom_spacing"] = scalar(o.mesh.bottom_spacing);
@@ -719,6 +732,16 @@ void parseSignal(const Reader& r, const YAML::Node& wm, Scenario& s, const std::
     const YAML::Node at = Reader::get(wm, leafOf(e.key()));
     r.fail(e.key(), at.IsDefined() ? at : wm, e.what());
   }
+}
+
+/// absorber.*: read here, checked by bem::WaveAbsorber (the library's rules) when parse
+/// builds the Tank, which reports its InputError at the key's line.
+void parseAbsorber(const YAML::Node& n, const Reader& r, bem::TankOptions& o) {
+  if (!n.IsDefined() || n.IsNull()) return;
+  o.absorber.start = r.number(n, "absorber.start", std::nullopt).v;
+  o.absorber.length = r.number(n, "absorber.length", std::nullopt).v;
+  o.absorber.strength = r.number(n, "absorber.strength", 1.0).v;
+  o.absorber.on = r.number(n, "absorber.on", std::numeric_limits<double>::quiet_NaN()).v;
 }
 
 Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origin) {
@@ -908,8 +931,9 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   // A regular wave's stroke from wave_height by the paddle's transfer function for the
   // depth at the paddle (bem: the same function the Wavemaker uses).
   if (moving && regular) w.amplitude = bem::regularAmplitude(w, h, o.fluid.gravity);
-  // The rules that join the bottom to the wavemaker, the mesh and the gauges
-  // (bem::Tank's constructor), located at the key they name.
+  parseAbsorber(sec("absorber"), r, o);
+  // The rules that join the bottom to the wavemaker, the mesh, the gauges and the
+  // absorber (bem::Tank's constructor), located at the key they name.
   try {
     bem::Tank{o};
   } catch (const InputError& e) {
@@ -1004,6 +1028,29 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       if (init.IsDefined()) r.checkKeys(init, path + ".initial");
       b.release = {r.number(init, path + ".initial.dx", 0.0).v, r.number(init, path + ".initial.dy", 0.0).v,
                    r.number(init, path + ".initial.droll", 0.0).v};
+      const YAML::Node moor = Reader::get(item, "mooring");
+      if (moor.IsDefined() && !moor.IsNull()) {
+        if (!moor.IsMap()) r.wrongType(path + ".mooring", moor, "a map (stiffness, damping, point)");
+        r.checkKeys(moor, path + ".mooring");
+        b.mooring.stiffness = nonNegative(r.number(moor, path + ".mooring.stiffness", 0.0));
+        b.mooring.damping = nonNegative(r.number(moor, path + ".mooring.damping", 0.0));
+        const YAML::Node pt = Reader::get(moor, "point");
+        if (pt.IsDefined() && !pt.IsNull()) {
+          if (!pt.IsSequence() || pt.size() != 2 || !pt[0].IsScalar() || !pt[1].IsScalar())
+            r.wrongType(path + ".mooring.point", pt, "a pair [x, y] in m");
+          try {
+            b.mooring.point_B = Eigen::Vector2d(pt[0].as<double>(), pt[1].as<double>());
+          } catch (const YAML::Exception&) {
+            r.wrongType(path + ".mooring.point", pt, "a pair of numbers [x, y] in m");
+          }
+        }
+        if (!b.mooring.enabled())
+          r.fail(path + ".mooring", moor, fmt::format("{}.mooring: stiffness and damping are both 0 N/m, N s/m: "
+                                                       "the mooring would do nothing (leave it out, or give a stiffness)", path));
+        if (b.motion.type != BodyMotionOptions::Type::Free)
+          r.fail(path + ".mooring", moor, fmt::format("{}.mooring: body `{}` is not free (motion.type); a mooring acts "
+                                                       "on a free body only", path, b.name));
+      }
       s.bodies.push_back(std::move(b));
     }
     // Placement: each body pierces the surface, none overlaps another, a wall or the bottom.

@@ -123,7 +123,7 @@ FreeSurfaceState FreeSurfaceState::unpack(const Eigen::VectorXd& v, const std::v
 }
 
 Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
-    : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity) {
+    : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity), absorber_(o, wm_) {
   o_.wavemaker = wm_.options();  // the amplitude derived from wave_height
   for (size_t k = 0; k < hulls_.size(); ++k) {
     if (hulls_[k].nodes_per_segment < 4 || hulls_[k].nodes_per_segment > MeshOptions::kMaxNodesPerLine)
@@ -560,6 +560,12 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
       ev.dstate(js) = u.x();
       ev.dstate(n + js) = u.y() - nu * p.y();
       ev.dstate(2 * n + js) = -g * p.y() + 0.5 * u.squaredNorm() - nu * s.phi(js);
+      if (const double mu = absorber_.damping(p.x(), ev.t); mu > 0.0) {  // wave_absorber.h
+        double eta, phiI;
+        absorber_.target(p.x(), p.y(), ev.t, eta, phiI);
+        ev.dstate(n + js) -= mu * (p.y() - eta);
+        ev.dstate(2 * n + js) -= mu * (s.phi(js) - phiI);
+      }
     }
   }
 }
@@ -573,6 +579,11 @@ Eigen::VectorXd Tank::calcSurfacePhit(const TankEvaluation& ev, const Eigen::Vec
     const Eigen::Vector2d& p = m.position(i);
     const Eigen::Vector2d u = phis(i) * m.tangent(i) + ev.phin(i) * m.normal(i);
     phit(i) = -g * p.y() - 0.5 * u.squaredNorm() - beachDamping(p.x()) * ev.phi(i);
+    if (const double mu = absorber_.damping(p.x(), ev.t); mu > 0.0) {  // wave_absorber.h
+      double eta, phiI;
+      absorber_.target(p.x(), p.y(), ev.t, eta, phiI);
+      phit(i) -= mu * (ev.phi(i) - phiI);
+    }
   }
   return phit;
 }

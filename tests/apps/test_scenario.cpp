@@ -423,6 +423,22 @@ TEST(Scenario, BodiesRoundTripAndArePlaced) {
               "bodies.0.node_grading", {"bodies.0.node_grading = 2: a circle's nodes are uniform"});
 }
 
+// bodies.N.mooring (soft horizontal line): read, and its bad values at the line.
+TEST(Scenario, Mooring) {
+  const std::string body = "bodies: [{shape: circle, radius: 0.1, mass: 15.7, inertia: 0.08, position: [5.0, 0.0], ";
+  const Scenario sc = loadScenarioFromString(kBase + body + "mooring: {stiffness: 20, damping: 3, point: [0.05, -0.02]}}]\n", "t.yaml");
+  EXPECT_EQ(sc.bodies[0].mooring.stiffness, 20.0);
+  EXPECT_EQ(sc.bodies[0].mooring.damping, 3.0);
+  EXPECT_EQ(sc.bodies[0].mooring.point_B, Eigen::Vector2d(0.05, -0.02));
+  EXPECT_FALSE(loadScenarioFromString(kBase + body + "}]\n", "t.yaml").bodies[0].mooring.enabled());
+  expectError(kBase + body + "mooring: {stiffness: -20}}]\n", "bodies.0.mooring.stiffness",
+              {"t.yaml:19:", "bodies.0.mooring.stiffness = -20 N/m: must be >= 0"});
+  expectError(kBase + body + "mooring: {stiffness: 0}}]\n", "bodies.0.mooring", {"t.yaml:19:", "would do nothing"});
+  expectError(kBase + body + "mooring: {stifness: 20}}]\n", "bodies.0.mooring.stifness", {"t.yaml:19:"});
+  expectError(kBase + body + "mooring: {stiffness: 20}, motion: {type: fixed}}]\n", "bodies.0.mooring",
+              {"t.yaml:19:", "is not free"});
+}
+
 // Warnings with numbers: a stroke beyond the linear range, a step beyond the
 // Courant-type limit, a beach shorter than one wavelength (kBase: 1 Hz in 1 m of
 // water, lambda = 1.56 m, c = 1.56 m/s).

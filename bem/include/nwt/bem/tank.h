@@ -14,6 +14,7 @@
 #include "nwt/bem/body.h"
 #include "nwt/bem/boundary.h"
 #include "nwt/bem/tank_options.h"
+#include "nwt/bem/wave_absorber.h"
 #include "nwt/bem/wavemaker.h"
 
 namespace nwt::bem {
@@ -184,6 +185,7 @@ class Tank {
   TankOptions o_;
   std::vector<HullSection> hulls_;
   Wavemaker wm_;
+  WaveAbsorber absorber_;  ///< the zone in front of the paddle (absorber.*), after wm_
   double stillPotential_ = 0, stillVolume_ = 0;
   std::vector<Eigen::Vector2d> bed_;  ///< bottomCorners()
 };

@@ -117,6 +117,20 @@ struct BeachOptions {
   double left_length = 0.0;
 };
 
+/// Generating-absorbing zone in front of the wavemaker (wave_absorber.h): on the free
+/// surface in [start, start + length] the elevation and the potential relax towards the
+/// linear wave the paddle is asked to make, so waves reflected by the bodies are absorbed
+/// there instead of re-reflecting from the paddle. length = 0: off.
+struct AbsorberOptions {
+  double start = 0.0;     ///< x_a [m] of the zone's paddle-side end (> 0, past the paddle's evanescent near field)
+  double length = 0.0;    ///< L [m] of the zone; 0 = no zone
+  double strength = 1.0;  ///< [-] nu_max / omega, omega = 2 pi wavemaker.frequency
+  /// [s] time at which the zone switches on (over one period 1 / wavemaker.frequency);
+  /// NaN = after the ramp and the slowest component's front has crossed the zone.
+  double on = std::numeric_limits<double>::quiet_NaN();
+  bool enabled() const { return length > 0.0; }
+};
+
 struct MeshOptions {
   /// Most nodes one line of the boundary (the free surface, a wall, the bottom) may
   /// get from its spacing: length / spacing <= 1e5 (a dense BEM matrix of 1e5 nodes
@@ -202,6 +216,7 @@ struct TankOptions {
   TankGeometryOptions tank;
   WavemakerOptions wavemaker;
   BeachOptions beach;
+  AbsorberOptions absorber;
   MeshOptions mesh;
   SolverOptions solver;
   TimeOptions time;

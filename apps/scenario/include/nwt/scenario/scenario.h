@@ -46,6 +46,14 @@ struct BodyOptions {
   double roll = 0.0;                 ///< [rad]
   Eigen::Vector3d release{0, 0, 0};  ///< initial offsets dx [m], dy [m], droll [rad]
   BodyMotionOptions motion;
+  /// Key `mooring`: a soft horizontal spring and dashpot to the tank (bodies/mooring.h),
+  /// anchored where its point is in the rest pose (position, roll). Off when both are 0.
+  struct Mooring {
+    double stiffness = 0.0;          ///< k [N/m] (per metre of width)
+    double damping = 0.0;            ///< c [N s/m]
+    Eigen::Vector2d point_B{0, 0};   ///< [m] in the body frame B
+    bool enabled() const { return stiffness > 0.0 || damping > 0.0; }
+  } mooring;
   /// The pose at t = 0 without statics: the rest pose plus the release offsets (velocities zero).
   bem::BodyState initialState() const { return restState(release); }
   /// The given rest pose (position, roll) plus `offset` [dx m, dy m, droll rad].

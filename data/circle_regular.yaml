@@ -1,0 +1,43 @@
+# The regular-wave side of issue 15's check 3: data/circle_irregular.yaml's tank,
+# cylinder and gauge in a regular sea of H = 20 mm (the irregular run's Hs), one
+# frequency a run. The first harmonic of the cylinder's heave over that of gauge g3
+# (apps/plots/nwt_rao_check.py) is the RAO that the irregular run's transfer function
+# must match (docs/validation.md, "Heave RAO from one irregular run").
+#   for f in 1.1 1.3 1.5; do nwt run data/circle_regular.yaml --set wavemaker.frequency=$f --out runs/circle_$f; done
+name: circle_regular
+tank:
+  length: 8.0         # m
+  depth: 1.0          # m
+wavemaker:
+  type: flap
+  hinge_height: 0.0   # m above the bottom
+  frequency: 1.3      # Hz
+  amplitude: 0        # m: derived from wave_height
+  wave_height: 0.02   # m (the Biesel transfer function of the flap)
+  ramp: 3.0           # s
+  stop: .inf          # s
+beach:
+  enabled: true
+  length: 2.5         # m (2.5 peak wavelengths)
+  strength: 1.0
+mesh:
+  free_surface_spacing: 0.025  # m (16 nodes per wavelength at f_max)
+  wall_spacing: 0.05           # m
+  bottom_spacing: 0.2          # m
+time:
+  dt: 0.01            # s (80 steps per peak period)
+  end: 30.0          # s
+  integrator: abm4
+gauges:
+  - {name: g3, x: 3.0}
+bodies:
+  - name: cylinder
+    shape: circle
+    radius: 0.1                 # m
+    nodes_per_segment: 25       # on the wetted arc
+    mass: 15.70796              # kg/m = rho pi a^2 / 2
+    inertia: 0.0785398          # kg m^2/m
+    position: [4.0, 0.0]        # m
+    mooring: {stiffness: 3.0, damping: 2.0}  # N/m, N s/m: holds it against the drift force (sway period about 20 s)
+output:
+  snapshot_every: 0           # s (off)
