@@ -5,6 +5,13 @@ add_library(nwt_bem
   src/boundary.cpp
   src/bem_solver.cpp
   src/tank.cpp
+  src/tank_checks.cpp
+  src/tank_boundary.cpp
+  src/tank_evaluate.cpp
+  src/tank_pressure.cpp
+  src/tank_body_loads.cpp
+  src/tank_backward_difference.cpp
+  src/tank_measure.cpp
   src/corner_singularity.cpp
   src/wavemaker.cpp
   src/wave_spectrum.cpp

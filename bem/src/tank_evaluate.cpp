@@ -1,0 +1,116 @@
+// Tank: one evaluation (the boundary, the Phi problem, the state derivative with
+// the absorbing beach).
+#include "nwt/bem/tank.h"
+
+#include <cmath>
+
+#include "nwt/bem/error.h"
+#include "nwt/bem/detail/str.h"
+
+namespace nwt::bem {
+
+double Tank::beachDamping(double x) const {
+  if (!o_.beach.enabled) return 0.0;
+  const double x0 = o_.tank.length - o_.beach.length, x1 = o_.beach.left_length;
+  double q = 0.0;
+  if (x > x0) q = (x - x0) / o_.beach.length;
+  else if (x1 > 0.0 && x < x1) q = (x1 - x) / x1;
+  return o_.beach.strength * 2.0 * M_PI * o_.wavemaker.frequency * q * q;
+}
+
+void Tank::evaluate(double t, const FreeSurfaceState& s, TankEvaluation& ev) const {
+  NWT_ASSERT(numBodies() == 0, "a tank with bodies needs their states");
+  evaluate(t, s, {}, ev);
+}
+
+void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies,
+                    TankEvaluation& ev) const {
+  NWT_ASSERT(static_cast<int>(bodies.size()) == numBodies(), "one BodyState per hull");
+  const int n = s.size();
+  // Where segment g lies, for the messages: "between body 0 and body 1".
+  auto between = [&](int g) {
+    const int ng = s.numSegments();
+    return detail::cat("between ", g == 0 ? std::string("the wavemaker") : detail::cat("body ", g - 1), " and ",
+                       g + 1 == ng ? std::string("the far wall") : detail::cat("body ", g));
+  };
+  for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++])
+    for (int j = o; j < o + s.segments[g]; ++j)
+      if (!std::isfinite(s.x(j)) || !std::isfinite(s.y(j)) || !std::isfinite(s.phi(j))) {
+        // the position: the node's own x, else its nearest finite neighbour's
+        double xj = s.x(j);
+        for (int d = 1; !std::isfinite(xj) && d < n; ++d)
+          xj = j - d >= 0 && std::isfinite(s.x(j - d)) ? s.x(j - d) : (j + d < n ? s.x(j + d) : NAN);
+        throw RunError(t, xj, detail::cat("non-finite free-surface node ", j, " (x = ", s.x(j), ", y = ", s.y(j),
+                                          ", phi = ", s.phi(j), ") ", between(g)));
+      }
+  for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++])
+    for (int j = o + 1; j < o + s.segments[g]; ++j)
+      if (!(s.x(j) > s.x(j - 1)))
+        throw RunError(t, 0.5 * (s.x(j - 1) + s.x(j)),
+                       detail::cat("free-surface nodes ", j - 1, " and ", j, " crossed (x = ", s.x(j - 1), " m, ",
+                                   s.x(j), " m, y = ", s.y(j - 1), " m, ", s.y(j), " m) ", between(g),
+                                   ": the surface overturned (a breaking wave) or the mesh tangled"));
+  for (int k = 0; k < numBodies(); ++k)
+    if (!bodies[k].p_WB.allFinite() || !std::isfinite(bodies[k].theta) || !bodies[k].v_WB.allFinite() ||
+        !std::isfinite(bodies[k].omega))
+      throw RunError(t, detail::cat("non-finite state of body ", k));
+  ev.t = t;
+  ev.hasPressure = false;
+  ev.hasBodyLoads = false;
+  ev.bodies = bodies;
+  ev.segments = s.segments;
+  ev.mesh = BoundaryMesh(buildPieces(t, s, ev));
+  ev.solver.assemble(ev.mesh, o_.solver);
+  const BoundaryMesh& m = ev.mesh;
+  const int N = m.numNodes();
+  ev.phi.setZero(N);
+  ev.phin.setZero(N);
+  for (int g = 0; g < s.numSegments(); ++g) {
+    const int o = s.segmentStart(g), cnt = s.segments[g];
+    for (int j = 0; j < cnt; ++j) ev.phi(m.node(ev.fsPieces[g], j)) = s.phi(o + cnt - 1 - j);
+  }
+  for (int k = 0; k < m.numPieces(); ++k) {
+    const Piece& P = m.piece(k);
+    if (P.kind != PieceKind::Wavemaker && P.kind != PieceKind::Body) continue;
+    for (int j = 0; j < m.pieceSize(k); ++j) {
+      const int i = m.node(k, j);
+      const Eigen::Vector2d V = P.kind == PieceKind::Wavemaker ? ev.wavemaker.velocity(m.position(i))
+                                                                : bodies[P.tag].velocityAt(m.position(i));
+      ev.phin(i) = V.dot(m.normal(i));
+    }
+  }
+  ev.solver.solve(ev.phi, ev.phin);
+
+  // Phi_s and Phi_ss once per evaluation (the state derivative, the dPhi/dt problem
+  // and the pressure all use them).
+  m.tangentialDerivatives(ev.phi, &ev.phis, &ev.phiss);
+  const Eigen::VectorXd& phis = ev.phis;
+  ev.u_fs.resize(n, 2);
+  const double g = o_.fluid.gravity;
+  ev.dstate.resize(3 * n);
+  for (int seg = 0; seg < s.numSegments(); ++seg) {
+    const int piece = ev.fsPieces[seg], cnt = s.segments[seg], o = s.segmentStart(seg);
+    for (int j = 0; j < cnt; ++j) {
+      const int i = m.node(piece, j);
+      Eigen::Vector2d u = phis(i) * m.tangent(i) + ev.phin(i) * m.normal(i);
+      if (j == 0 || j == cnt - 1) {
+        // End node: the normal velocity of the wall or hull it sits on, and Phi_n
+        // along the surface normal (the node slides on that boundary).
+        const int w = (j == 0) ? m.node(piece - 1, m.pieceSize(piece - 1) - 1) : m.node(piece + 1, 0);
+        Eigen::Matrix2d A;
+        A.row(0) = m.normal(w).transpose();
+        A.row(1) = m.normal(i).transpose();
+        u = A.partialPivLu().solve(Eigen::Vector2d(ev.phin(w), ev.phin(i)));
+      }
+      const int js = o + cnt - 1 - j;  // state index
+      ev.u_fs.row(js) = u.transpose();
+      const Eigen::Vector2d& p = m.position(i);
+      const double nu = beachDamping(p.x());
+      ev.dstate(js) = u.x();
+      ev.dstate(n + js) = u.y() - nu * p.y();
+      ev.dstate(2 * n + js) = -g * p.y() + 0.5 * u.squaredNorm() - nu * s.phi(js);
+    }
+  }
+}
+
+}  // namespace nwt::bem
