@@ -4,6 +4,7 @@ add_library(nwt_bem
   src/quadrature.cpp
   src/boundary.cpp
   src/bem_solver.cpp
+  src/bem_assembly.cpp
   src/tank.cpp
   src/tank_checks.cpp
   src/tank_boundary.cpp
