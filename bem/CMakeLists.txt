@@ -4,7 +4,15 @@ add_library(nwt_bem
   src/quadrature.cpp
   src/boundary.cpp
   src/bem_solver.cpp
+  src/bem_assembly.cpp
   src/tank.cpp
+  src/tank_checks.cpp
+  src/tank_boundary.cpp
+  src/tank_evaluate.cpp
+  src/tank_pressure.cpp
+  src/tank_body_loads.cpp
+  src/tank_backward_difference.cpp
+  src/tank_measure.cpp
   src/corner_singularity.cpp
   src/wavemaker.cpp
   src/wave_spectrum.cpp
