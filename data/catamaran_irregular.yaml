@@ -3,12 +3,16 @@
 # lambda_p = 2.97 m), 650 components from 0.5 fp to 2 fp (95% of m0, Hm0 = 0.975 Hs;
 # 11.8 free-surface nodes per wavelength at f_max; the sea repeats after 607 s),
 # seed 1, for 600 s, with a 3 m beach behind the hulls (the seed's tank has a
-# reflecting wall). docs/waves.md.
+# reflecting wall), a generating-absorbing zone from 1 m to 4 m in front of the flap
+# (absorber.*: without it the waves the hulls reflect bounce off the flap, Hm0 at
+# x = 2 m grew to 2.7 hs by 40 s and the water reached the deck at 46.7 s), and soft
+# moorings against the wave-drift force (bodies.N.mooring). The hulls sit 2.5 m further
+# from the flap than in data/catamaran.yaml, behind the zone. docs/waves.md.
 #   nwt run data/catamaran_irregular.yaml
 #   nwt sweep data/catamaran_seeds_sweep.yaml      # seeds 1 to 4
 name: catamaran_irregular
 tank:
-  length: 9.0          # m (2 L - x_body = 13.5 m, docs/catamaran.md)
+  length: 12.0         # m: zone 1-4 m, hulls 5.85-8.225 m, beach 9-12 m
   depth: 1.0           # m
 wavemaker:
   type: flap
@@ -30,8 +34,11 @@ wavemaker:
   random_amplitudes: false
 beach:
   enabled: true
-  length: 3.0          # m: from x = 6 m (the hulls end at 5.725 m) to the far wall
+  length: 3.0          # m: from x = 9 m (the hulls end at 8.225 m) to the far wall
   strength: 1.0
+absorber:              # generating-absorbing zone (docs/waves.md): relaxes the surface towards the
+  start: 1.0           # m   paddle's linear wave, so the hulls' reflection is absorbed, not re-reflected
+  length: 3.0          # m   one peak wavelength (2.97 m)
 mesh:
   free_surface_spacing: 0.065  # m (24 nodes per wavelength at 1 Hz)
   body_spacing: 0.02           # m at the hulls' waterlines, like their waterline elements (docs/validation.md, check 2)
@@ -44,8 +51,8 @@ time:
   integrator: abm4     # 2 BEM solves a step (the seed's scheme)
   structure_substeps: 3  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 2.5, beyond ABM4's limit (w dt / 3 = 0.84)
 gauges:
-  - {name: g2, x: 2.0}   # between the flap and the hulls
-  - {name: g3, x: 3.0}
+  - {name: g1, x: 0.8}   # the incident wave, between the flap and the zone (the transfer functions' reference)
+  - {name: g5, x: 5.0}   # between the zone and the hulls (incident and reflected)
 output:
   snapshot_every: 1.0  # s
   output_every: 0.05   # s (CSV rows at 20 Hz; paddle.csv every step)
@@ -59,7 +66,7 @@ bodies:
     mass: 237.3                      # kg
     inertia: 20.0                    # kg m^2 about the centre of mass
     center_of_mass: [-0.006, -0.304] # m: 6 mm outboard of the centre of buoyancy
-    position: [3.575, 0.0]           # m
+    position: [6.075, 0.0]           # m
     mooring:                         # soft horizontal line at the waterline (docs/scenario.md): it holds the
       stiffness: 20.0                # N/m   model against the wave-drift force, which pushes the free catamaran
       damping: 15.0                  # N s/m 0.6 m down-wave in 44 s (into the beach); sway period 2 pi sqrt(m / 2k) = 31 s
@@ -71,7 +78,7 @@ bodies:
     mass: 237.3
     inertia: 20.0
     center_of_mass: [0.006, -0.304]
-    position: [5.425, 0.0]
+    position: [7.925, 0.0]
     mooring: {stiffness: 20.0, damping: 15.0}   # N/m, N s/m
 beams:
   - name: beam

@@ -32,10 +32,14 @@ beach:
   enabled: true
   length: 2.5         # m (2.5 peak wavelengths)
   strength: 1.0
+absorber:             # generating-absorbing zone (docs/waves.md): the cylinder's reflection is absorbed
+  start: 0.8          # m   in front of the flap, not re-reflected by it
+  length: 1.5         # m   1.5 peak wavelengths (1.0 m)
 mesh:
   free_surface_spacing: 0.025  # m (16 nodes per wavelength at f_max)
   wall_spacing: 0.05           # m
   bottom_spacing: 0.2          # m
+  regrid_ratio: 1.5            # regrid a free-surface segment whose spacing drifted by 1.5 (docs/scenario.md)
 time:
   dt: 0.01            # s (80 steps per peak period)
   end: 100.0          # s

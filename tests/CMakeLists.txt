@@ -62,6 +62,7 @@ add_test(NAME nwt_analyze_py COMMAND /usr/bin/python3 -m pytest -q -p no:cachepr
          ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_analyze.py)
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
 nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
+nwt_add_test(test_wave_absorber SOURCES bem/test_wave_absorber.cpp LIBS nwt::bem)
 
 # --- coupling (Simbody force element, synthetic hydro model) ---
 nwt_add_test(test_coupling SOURCES coupling/test_hydro_force.cpp LIBS nwt_coupling)
@@ -103,3 +104,6 @@ if(TARGET multihull_nwt_core)
                          "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NWT_EXE=$<TARGET_FILE:nwt>;NWT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()
+nwt_add_test(test_absorber_validation SOURCES apps/test_absorber_validation.cpp LIBS nwt::bem LABELS validation)
+target_compile_definitions(test_absorber_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_absorber_validation nwt)
