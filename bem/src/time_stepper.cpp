@@ -30,7 +30,7 @@ void TimeStepper::restore(const std::vector<Eigen::VectorXd>& h, long evaluation
                                       std::to_string(f.size()) + " values, the state " + std::to_string(size));
   reset();
   if (!h.empty()) setHistory(h);
-  setEvaluations(static_cast<int>(evaluations));
+  setEvaluations(evaluations);
 }
 
 void TimeStepper::prepare(double t, const Eigen::VectorXd& y, const Rhs& f) {

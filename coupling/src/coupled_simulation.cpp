@@ -222,7 +222,7 @@ void CoupledSimulation::setSteppingState(const SteppingState& s) {
     evals_ = s.evaluations;
   } else {
     if (!s.history.empty()) stepper_.setHistory(s.history);
-    stepper_.setEvaluations(static_cast<int>(s.evaluations));
+    stepper_.setEvaluations(s.evaluations);
   }
   system_.realize(state_, SimTK::Stage::Position);
 }

@@ -35,9 +35,9 @@ class TimeStepper {
   }
   /// Forgets the history (after a change of state outside the integrator).
   void reset() { have_ = false; nhist_ = 0; }
-  int evaluations() const { return evals_; }
+  long evaluations() const { return evals_; }
   /// Restores the evaluation count (restarts).
-  void setEvaluations(int n) { evals_ = n; }
+  void setEvaluations(long n) { evals_ = n; }
   Integrator method() const { return method_; }
   double dt() const { return dt_; }
 
@@ -62,7 +62,7 @@ class TimeStepper {
   int nhist_ = 0;
   std::array<Eigen::VectorXd, 4> hist_;
   Eigen::VectorXd k2_, k3_, k4_, tmp_;
-  int evals_ = 0;
+  long evals_ = 0;
 };
 
 }  // namespace nwt::bem

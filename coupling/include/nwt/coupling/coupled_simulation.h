@@ -69,7 +69,7 @@ class CoupledSimulation {
   /// Steps after which the model remapped its fluid state (HydroModel::remapFluidState).
   long getNumRegrids() const { return regrids_; }
   /// BEM (model) evaluations so far; structure sub-steps do not count.
-  int getNumEvaluations() const { return m_ > 1 ? static_cast<int>(evals_) : stepper_.evaluations(); }
+  long getNumEvaluations() const { return m_ > 1 ? evals_ : stepper_.evaluations(); }
   const bem::TimeStepper& stepper() const { return stepper_; }
   bem::TimeStepper& updStepper() { return stepper_; }
 
