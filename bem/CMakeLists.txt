@@ -9,6 +9,7 @@ add_library(nwt_bem
   src/wavemaker.cpp
   src/wave_spectrum.cpp
   src/wave_signal.cpp
+  src/second_order_paddle.cpp
   src/csv_table.cpp
   src/body.cpp
   src/time_stepper.cpp
@@ -19,6 +20,7 @@ add_library(nwt_bem
   src/analytic/solitary_wave.cpp
   src/analytic/harmonic_fit.cpp
   src/analytic/shoaling.cpp
+  src/analytic/second_order.cpp
 )
 add_library(nwt::bem ALIAS nwt_bem)
 target_include_directories(nwt_bem PUBLIC

@@ -61,6 +61,7 @@ void checkPaddleTable(const PaddleTable& p, WavemakerType type, double arm) {
 PaddleSignal::PaddleSignal(const WavemakerOptions& o, double depth, double gravity) : kind_(o.signal) {
   if (o.type == WavemakerType::None) return;
   if (kind_ == WaveSignal::Irregular) c_ = irregularComponents(o, depth, gravity);
+  if (kind_ == WaveSignal::Bichromatic) c_ = givenComponents(o, depth, gravity);
   if (kind_ == WaveSignal::Focused) {
     if (!(std::isfinite(o.crest) && o.crest >= 0.0))
       throw InputError("wavemaker.crest", detail::cat("wavemaker.crest = ", o.crest, " m: must be >= 0 and finite"));

@@ -137,6 +137,31 @@ std::vector<WaveComponent> bandComponents(const WavemakerOptions& o, double dept
 }
 }  // namespace
 
+std::vector<WaveComponent> givenComponents(const WavemakerOptions& o, double depth, double gravity) {
+  const auto& f = o.frequencies;
+  const auto& a = o.amplitudes;
+  if (f.empty() || a.size() != f.size())
+    throw InputError("wavemaker.amplitudes", detail::cat("wavemaker.frequencies has ", f.size(), " values and ",
+                                                         "wavemaker.amplitudes ", a.size(),
+                                                         ": give one amplitude [m] per frequency [Hz], at least one"));
+  std::vector<WaveComponent> c(f.size());
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (!(std::isfinite(f[i]) && f[i] > 0.0) || std::count(f.begin(), f.end(), f[i]) > 1)
+      throw InputError("wavemaker.frequencies",
+                       detail::cat("wavemaker.frequencies[", i, "] = ", f[i], " Hz: must be finite, > 0 and distinct"));
+    if (!(std::isfinite(a[i]) && a[i] >= 0.0))
+      throw InputError("wavemaker.amplitudes",
+                       detail::cat("wavemaker.amplitudes[", i, "] = ", a[i], " m: must be finite and >= 0"));
+    WaveComponent& w = c[i];
+    w.f = f[i];
+    w.omega = 2.0 * M_PI * f[i];
+    w.k = analytic::waveNumber(w.omega, depth, gravity);
+    w.a = a[i];
+    w.stroke = o.type == WavemakerType::None ? 0.0 : w.a / paddleTransfer(o, w.k, depth);
+  }
+  return c;
+}
+
 std::vector<WaveComponent> irregularComponents(const WavemakerOptions& o, double depth, double gravity) {
   std::vector<WaveComponent> c = bandComponents(o, depth, gravity, [](int, double sdf) { return std::sqrt(2.0 * sdf); });
   PortableUniform u(o.seed);

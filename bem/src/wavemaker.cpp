@@ -20,9 +20,29 @@ const WavemakerOptions& checked(const WavemakerOptions& w, double depth) {
   if (!(w.wave_height >= 0.0))
     throw InputError("wavemaker.wave_height",
                      detail::cat("wavemaker.wave_height = ", w.wave_height, " m: must be >= 0"));
+  if (w.order != 1 && w.order != 2)
+    throw InputError("wavemaker.order", detail::cat("wavemaker.order = ", w.order, ": must be 1 or 2"));
+  if (w.order == 2 && w.type == WavemakerType::Flap)
+    throw InputError("wavemaker.order",
+                     "wavemaker.order = 2 needs wavemaker.type piston: the second-order correction is "
+                     "implemented for a piston only (Schäffer's flap transfer functions are not)");
+  if (w.order == 2 && w.signal == WaveSignal::File)
+    throw InputError("wavemaker.order",
+                     "wavemaker.order = 2 with wavemaker.signal file: a replayed stroke has no linear components "
+                     "to correct; correct it before writing the file, or use order 1");
   if (!(w.ramp >= 0.0))
     throw InputError("wavemaker.ramp", detail::cat("wavemaker.ramp = ", w.ramp, " s: must be >= 0"));
   return w;
+}
+
+/// The second-order correction of the signal's linear components (order 2 only).
+SecondOrderPaddle correction(const WavemakerOptions& o, const PaddleSignal& s, double depth, double gravity) {
+  if (o.order != 2 || o.type == WavemakerType::None) return {};
+  if (o.signal != WaveSignal::Regular) return SecondOrderPaddle(s.components(), depth, gravity);
+  if (!(o.amplitude > 0.0)) return {};
+  WaveComponent c;  // X = A sin(omega t)
+  c.f = o.frequency, c.omega = 2.0 * M_PI * o.frequency, c.stroke = o.amplitude;
+  return SecondOrderPaddle({c}, depth, gravity);
 }
 
 WavemakerOptions withAmplitude(WavemakerOptions o, double depth, double gravity) {
@@ -53,7 +73,10 @@ bool wavemakerMoves(const WavemakerOptions& o) {
 }
 
 Wavemaker::Wavemaker(const WavemakerOptions& o, double depth, double gravity)
-    : o_(withAmplitude(checked(o, depth), depth, gravity)), depth_(depth), signal_(o_, depth, gravity) {
+    : o_(withAmplitude(checked(o, depth), depth, gravity)),
+      depth_(depth),
+      signal_(o_, depth, gravity),
+      order2_(correction(o_, signal_, depth, gravity)) {
   if (o_.type != WavemakerType::None && o_.signal == WaveSignal::Regular && o_.amplitude > 0.0 &&
       !(std::isfinite(o_.frequency) && o_.frequency > 0.0))
     throw InputError("wavemaker.frequency",
@@ -85,6 +108,19 @@ void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {
 }
 
 void Wavemaker::displacement(double t, double& X, double& Xd, double& Xdd) const {
+  linearDisplacement(t, X, Xd, Xdd);
+  if (order2_.empty()) return;
+  double r, rd, rdd, s, sd, sdd;
+  ramp(t, r, rd, rdd);
+  order2_.evaluate(t, s, sd, sdd);
+  // X2 = r^2 s2: (r^2)' = 2 r r', (r^2)'' = 2 (r'^2 + r r'').
+  const double q = r * r, qd = 2.0 * r * rd, qdd = 2.0 * (rd * rd + r * rdd);
+  X += q * s;
+  Xd += qd * s + q * sd;
+  Xdd += qdd * s + 2.0 * qd * sd + q * sdd;
+}
+
+void Wavemaker::linearDisplacement(double t, double& X, double& Xd, double& Xdd) const {
   X = Xd = Xdd = 0.0;
   if (o_.type == WavemakerType::None) return;
   double r, rd, rdd;

@@ -50,7 +50,7 @@ struct TankGeometryOptions {
 /// The wavemaker's signal X(t), the horizontal stroke at the still-water level
 /// (docs/waves.md): a sine, a sum of linear components drawn from a spectrum, a
 /// focused (NewWave) group, or a table replayed from a file.
-enum class WaveSignal { Regular, Irregular, Focused, File };
+enum class WaveSignal { Regular, Irregular, Focused, File, Bichromatic };
 /// A wave spectrum S(f) [m^2/Hz] (bem/include/nwt/bem/wave_spectrum.h).
 enum class SpectrumType { Jonswap, PiersonMoskowitz, Table };
 
@@ -102,6 +102,15 @@ struct WavemakerOptions {
   double focus_t = 0.0;      ///< [s] Focused: when it crests
   double crest = 0.0;        ///< [m] Focused: linear crest amplitude, sum of the a_i
   PaddleTable table;         ///< File
+  /// [Hz] Bichromatic: the components' frequencies (> 0, distinct), each making the
+  /// linear wave a_i cos(k_i x - omega_i t) with a_i = amplitudes[i] [m] (>= 0).
+  std::vector<double> frequencies;
+  std::vector<double> amplitudes;  ///< [m] Bichromatic: wave amplitudes, one per frequency
+  /// [-] 1: linear paddle motion; 2: plus the second-order correction of Schäffer (1996)
+  /// that cancels the spurious free sum- and difference-frequency waves (piston only;
+  /// every signal but File; second_order_paddle.h). Wavemaker throws InputError
+  /// (wavemaker.order) for other values, a flap or a File signal.
+  int order = 1;
 };
 
 /// Absorbing beach: a damping zone on the free surface ending at the far wall

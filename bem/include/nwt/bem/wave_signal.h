@@ -1,7 +1,7 @@
 // The wavemaker's signal s(t) before the ramps: the stroke at the still-water level
 // [m] and its first two time derivatives, for every WaveSignal (docs/waves.md).
 //  * Regular:   s = A sin(omega t)  (Wavemaker keeps its own code path for it).
-//  * Irregular, Focused: s = sum_i X_i sin(omega_i t - phi_i), X_i = a_i / (H/S)(k_i)
+//  * Irregular, Focused, Bichromatic: s = sum_i X_i sin(omega_i t - phi_i), X_i = a_i / (H/S)(k_i)
 //    (wave_spectrum.h), which makes the linear wave sum_i a_i cos(k_i x - omega_i t + phi_i).
 //  * File: a not-a-knot cubic spline (C2: continuous velocity and acceleration) through
 //    the table's strokes (a flap's angles theta become X = (h - l) tan theta first);

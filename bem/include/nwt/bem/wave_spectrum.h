@@ -91,6 +91,11 @@ std::vector<WaveComponent> irregularComponents(const WavemakerOptions& o, double
 /// phi_i = omega_i focus_t - k_i focus_x, so that every crest meets at (focus_x, focus_t).
 /// Only the spectrum's shape is used (spectrum.hs may be 0).
 std::vector<WaveComponent> focusedComponents(const WavemakerOptions& o, double depth, double gravity);
+/// Bichromatic (or any few given) components: f_i = frequencies[i], a_i = amplitudes[i],
+/// phase 0, stroke a_i / (H/S). Throws InputError (wavemaker.frequencies,
+/// wavemaker.amplitudes) unless both lists have the same length >= 1, every f is finite
+/// > 0 and distinct, every a finite >= 0.
+std::vector<WaveComponent> givenComponents(const WavemakerOptions& o, double depth, double gravity);
 /// Linear elevation sum_i a_i cos(k_i x - omega_i t + phi_i) [m] at x [m], t [s].
 double linearElevation(const std::vector<WaveComponent>& c, double x, double t);
 

@@ -5,11 +5,15 @@
 // so that the wavemaker's velocity and acceleration (and the pressure) stay continuous.
 // A flap hinged at height l turns by theta(t) = atan(X(t) / (h - l)) (positive
 // theta moves its top towards +x); a piston translates by X(t).
+// With wavemaker.order 2 (piston only) X(t) = r(t) s(t) + r(t)^2 s2(t), s2 the
+// second-order correction of the components (second_order_paddle.h): a quadratic
+// term ramps in as the square of the ramp.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "nwt/bem/tank_options.h"
+#include "nwt/bem/second_order_paddle.h"
 #include "nwt/bem/wave_signal.h"
 
 namespace nwt::bem {
@@ -47,13 +51,16 @@ bool wavemakerMoves(const WavemakerOptions& o);
 class Wavemaker {
  public:
   /// Validates the options (InputError, keys wavemaker.*: hinge_height in [0, depth),
-  /// amplitude >= 0, ramp >= 0, frequency > 0 when moving, the signal's own keys)
-  /// and builds the signal. depth h [m], gravity g [m/s^2] (for the dispersion relation).
+  /// amplitude >= 0, ramp >= 0, frequency > 0 when moving, the signal's own keys,
+  /// order 1 or 2, and 2 only for a piston and not a File signal) and builds the signal. depth h [m], gravity g [m/s^2] (for the dispersion relation).
   Wavemaker(const WavemakerOptions& o, double depth, double gravity);
   /// Ramp r(t) and its first two time derivatives [-, 1/s, 1/s^2].
   void ramp(double t, double& r, double& rd, double& rdd) const;
-  /// X(t) [m], dX/dt [m/s], d2X/dt2 [m/s^2] at the still-water level.
+  /// X(t) [m], dX/dt [m/s], d2X/dt2 [m/s^2] at the still-water level (with order 2,
+  /// the linear stroke plus the ramped second-order correction).
   void displacement(double t, double& X, double& Xd, double& Xdd) const;
+  /// The linear part r(t) s(t) alone, and its rates (order 1: the same as displacement).
+  void linearDisplacement(double t, double& X, double& Xd, double& Xdd) const;
   /// Flap angle theta [rad] and its rates (flap only).
   void angle(double t, double& th, double& thd, double& thdd) const;
   /// Kinematics of the moving part at time t.
@@ -62,13 +69,16 @@ class Wavemaker {
   Eigen::Vector2d hinge() const { return {0.0, -depth_ + o_.hinge_height}; }
   /// The options, with `amplitude` derived from `wave_height` (regularAmplitude).
   const WavemakerOptions& options() const { return o_; }
-  /// The linear components of an irregular or focused signal (empty otherwise).
+  /// The linear components of an irregular, focused or bichromatic signal (empty otherwise).
   const std::vector<WaveComponent>& components() const { return signal_.components(); }
+  /// The second-order correction (empty unless wavemaker.order is 2).
+  const SecondOrderPaddle& secondOrder() const { return order2_; }
 
  private:
   WavemakerOptions o_;
   double depth_;
   PaddleSignal signal_;
+  SecondOrderPaddle order2_;
 };
 
 }  // namespace nwt::bem
