@@ -35,6 +35,7 @@ nwt_add_test(test_regrid SOURCES bem/test_regrid.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_signal SOURCES bem/test_wave_signal.cpp LIBS nwt::bem)
 nwt_add_test(test_second_order SOURCES bem/test_second_order.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt::bem LABELS validation)
+nwt_add_test(test_second_order_validation SOURCES bem/test_second_order_validation.cpp LIBS nwt::bem LABELS validation)
 nwt_add_test(test_run SOURCES apps/test_run.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
                            EXAMPLE_CATAMARAN="$<TARGET_FILE:example_catamaran>"

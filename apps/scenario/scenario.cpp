@@ -67,6 +67,7 @@ const std::vector<KeyInfo> kKeys = {
     {"wavemaker.focus_t", "s", "when it crests"},
     {"wavemaker.crest", "m", "linear crest amplitude of the focused group"},
     {"wavemaker.file", "", "CSV t [s], stroke [m] or angle [rad] (signal file)"},
+    {"wavemaker.order", "-", "1 | 2: second-order stroke correction (Schaeffer 1996; piston)"},
     {"beach.enabled", "", ""},
     {"beach.length", "m", ""},
     {"beach.strength", "-", "nu_max / omega"},
@@ -530,6 +531,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["wavemaker"]["ramp"] = scalar(w.ramp);
   r["wavemaker"]["stop"] = scalar(w.stop);
   addSignalKeys(r["wavemaker"], s);
+  if (w.order != 1) r["wavemaker"]["order"] = w.order;  // order 1 trees stay as before
   r["beach"]["enabled"] = o.beach.enabled;
   r["beach"]["length"] = scalar(o.beach.length);
   r["beach"]["strength"] = scalar(o.beach.strength);
@@ -780,6 +782,9 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   w.hinge_height = hinge.v;
   w.amplitude = active ? amp.v : 0.0;
   w.wave_height = active ? height.v : 0.0;
+  const Num order = r.integer(wm, "wavemaker.order", 1);
+  r.check(order.v == 1 || order.v == 2, order, "must be 1 or 2");
+  w.order = active ? int(order.v) : 1;
   if (active) parseSignal(r, wm, s, origin);
   const bool moving = bem::wavemakerMoves(w);
   const bool regular = w.signal == bem::WaveSignal::Regular;

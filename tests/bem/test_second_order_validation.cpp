@@ -1,0 +1,121 @@
+// Validation (long, label validation; figures in docs/validation.md): a bichromatic
+// piston sea in the tank, run with wavemaker.order 1 and 2 (issue 15, check 4).
+//
+// Method. Components f1 = 0.5 Hz and f2 = 0.8 Hz, a = 15 mm each, in h = 0.5 m.
+// Gauges every 0.25 m over x in [3, 9] m (6 h to 18 h; the first-order evanescent
+// modes have decayed there). Over a steady window [t0, t_end] the record of every
+// gauge is fitted by least squares to mean + sum over w in {w1, w2, 2w1, 2w2, w1+w2,
+// w2-w1} of Re(Z_w e^{-i w t}). Across the gauges, the complex amplitude at the sum
+// frequency is then fitted to  Z(x) = B e^{i (k1 + k2) x} + F e^{i k_s x}
+// (bound + free; k_s from w_s^2 = g k_s tanh k_s h), and at the difference frequency to
+// Z(x) = B e^{i (k2 - k1) x} + F e^{i k_d x} + R e^{-i k_d x} (R: the long wave that the
+// beach reflects). |F| is the spurious free wave; order 2 must cut it by >= 80%.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include "nwt/bem/analytic/linear_waves.h"
+#include "tank_test_util.h"
+
+using namespace nwt::bem;
+using nwt::bem::testing::runTank;
+using Cplx = std::complex<double>;
+
+namespace {
+constexpr double kG = 9.81, kH = 0.5, kF1 = 0.5, kF2 = 0.8, kA = 0.015;
+
+TankOptions bichromaticTank(int order) {
+  TankOptions o;
+  o.tank.depth = kH;
+  auto& w = o.wavemaker;
+  w.type = WavemakerType::Piston;
+  w.signal = WaveSignal::Bichromatic;
+  w.frequencies = {kF1, kF2}, w.amplitudes = {kA, kA};
+  w.order = order;
+  w.frequency = kF1;  // the beach's damping scale
+  w.ramp = 4.0;
+  for (int g = 0; g <= 24; ++g) o.gauges.push_back({"g" + std::to_string(g), 3.0 + 0.25 * g});
+  o.beach = {true, 7.0, 1.0};
+  o.tank.length = 9.5 + o.beach.length;
+  o.mesh.free_surface_spacing = 0.05;  // 18 nodes per free sum wavelength (0.92 m)
+  o.mesh.wall_spacing = 0.05;
+  o.mesh.bottom_spacing = 0.25;
+  o.time.dt = 1.0 / (1.3 * 32.0);  // 32 steps per sum-frequency period
+  o.time.integrator = Integrator::ABM4;
+  o.time.end = 44.0;
+  return o;
+}
+
+/// Least-squares amplitudes Z_w (y ~ m + sum Re(Z_w e^{-i w t})) over t in [t0, t1].
+std::vector<Cplx> harmonics(const std::vector<double>& t, const std::vector<double>& y, const std::vector<double>& w,
+                            double t0) {
+  std::vector<int> rows;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0) rows.push_back(static_cast<int>(i));
+  Eigen::MatrixXd A(rows.size(), 1 + 2 * w.size());
+  Eigen::VectorXd b(rows.size());
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const double ti = t[rows[r]];
+    A(r, 0) = 1.0;
+    for (size_t j = 0; j < w.size(); ++j) A(r, 1 + 2 * j) = std::cos(w[j] * ti), A(r, 2 + 2 * j) = std::sin(w[j] * ti);
+    b(r) = y[rows[r]];
+  }
+  const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+  std::vector<Cplx> z;
+  for (size_t j = 0; j < w.size(); ++j) z.emplace_back(c(1 + 2 * j), c(2 + 2 * j));  // Re(Z e^{-iwt}) = Zr cos + Zi sin
+  return z;
+}
+
+/// Least squares Z(x_g) ~ sum_j C_j e^{i k_j x_g}: the C_j.
+std::vector<Cplx> waveFit(const std::vector<double>& x, const std::vector<Cplx>& z, const std::vector<double>& k) {
+  Eigen::MatrixXcd A(x.size(), k.size());
+  Eigen::VectorXcd b(x.size());
+  for (size_t g = 0; g < x.size(); ++g) {
+    for (size_t j = 0; j < k.size(); ++j) A(g, j) = std::polar(1.0, k[j] * x[g]);
+    b(g) = z[g];
+  }
+  const Eigen::VectorXcd c = A.colPivHouseholderQr().solve(b);
+  return {c.data(), c.data() + c.size()};
+}
+
+struct FreeWaves {
+  double sum_free = 0, sum_bound = 0, diff_free = 0, diff_bound = 0;
+};
+
+FreeWaves measure(int order) {
+  const TankOptions o = bichromaticTank(order);
+  const auto r = runTank(o);
+  const double w1 = 2 * M_PI * kF1, w2 = 2 * M_PI * kF2;
+  const std::vector<double> w = {w1, w2, 2 * w1, 2 * w2, w1 + w2, w2 - w1};
+  const double t0 = 24.0;  // the free sum wave (cg = 0.6 m/s) has passed x = 9 m after the 4 s ramp
+  std::vector<double> x;
+  std::vector<Cplx> zs, zd;
+  for (size_t g = 0; g < o.gauges.size(); ++g) {
+    const auto z = harmonics(r.t, r.eta[g], w, t0);
+    x.push_back(o.gauges[g].x), zs.push_back(z[4]), zd.push_back(z[5]);
+  }
+  const double k1 = analytic::waveNumber(w1, kH, kG), k2 = analytic::waveNumber(w2, kH, kG);
+  const double ks = analytic::waveNumber(w1 + w2, kH, kG), kd = analytic::waveNumber(w2 - w1, kH, kG);
+  const auto s = waveFit(x, zs, {k1 + k2, ks});
+  const auto d = waveFit(x, zd, {k2 - k1, kd, -kd});
+  FreeWaves f{std::abs(s[1]), std::abs(s[0]), std::abs(d[1]), std::abs(d[0])};
+  std::printf("order %d: sum bound %.4g m, free %.4g m; difference bound %.4g m, free %.4g m, reflected %.4g m\n",
+              order, f.sum_bound, f.sum_free, f.diff_bound, f.diff_free, std::abs(d[2]));
+  return f;
+}
+}  // namespace
+
+TEST(SecondOrderValidation, BichromaticPistonFreeWaves) {
+  const FreeWaves one = measure(1), two = measure(2);
+  RecordProperty("sum_free_order1_m", std::to_string(one.sum_free));
+  RecordProperty("sum_free_order2_m", std::to_string(two.sum_free));
+  RecordProperty("diff_free_order1_m", std::to_string(one.diff_free));
+  RecordProperty("diff_free_order2_m", std::to_string(two.diff_free));
+  // The bound waves are the same physics in both runs (within 10%).
+  EXPECT_NEAR(two.sum_bound / one.sum_bound, 1.0, 0.1);
+  EXPECT_LE(two.sum_free, 0.2 * one.sum_free);
+  EXPECT_LE(two.diff_free, 0.2 * one.diff_free);
+}
