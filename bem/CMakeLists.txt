@@ -23,6 +23,10 @@ add_library(nwt_bem
   src/analytic/second_order.cpp
 )
 add_library(nwt::bem ALIAS nwt_bem)
+# The second-order pair sums are O(M^2 J^2) complex products: without the C99 Annex G
+# NaN/overflow recovery of complex * and / (values stay far from overflow there) they
+# run several times faster.
+set_source_files_properties(src/analytic/second_order.cpp PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
 target_include_directories(nwt_bem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -11,23 +11,6 @@
 namespace nwt::bem::analytic {
 namespace {
 
-/// One mode set with its hyperbolic functions at z = 0 precomputed.
-struct Prepared {
-  double omega;
-  std::vector<Complex> k, k2, C, sh, ch;  // C = c cosh kh: the potential at z = 0
-};
-
-Prepared prepare(const PistonModes& m, double h) {
-  Prepared p{m.omega, m.k, {}, {}, {}, {}};
-  for (size_t j = 0; j < m.k.size(); ++j) {
-    p.k2.push_back(m.k[j] * m.k[j]);
-    p.sh.push_back(std::sinh(m.k[j] * h));
-    p.ch.push_back(std::cosh(m.k[j] * h));
-    p.C.push_back(m.c[j] * p.ch.back());
-  }
-  return p;
-}
-
 /// int_{-h}^0 cosh a(z+h) cosh b(z+h) dz from sinh, cosh of ah and bh [m].
 Complex overlap(Complex a, Complex sha, Complex cha, Complex b, Complex shb, Complex chb, double h) {
   const Complex d = a * a - b * b;
@@ -60,37 +43,45 @@ PistonModes pistonModes(double omega, double depth, double gravity, int evanesce
   for (const Complex& k : m.k) {
     const Complex N = (std::sinh(2.0 * k * depth) + 2.0 * k * depth) / (4.0 * k);
     m.c.push_back(-omega * std::sinh(k * depth) / (k * k * N));
+    m.sh.push_back(std::sinh(k * depth));
+    m.ch.push_back(std::cosh(k * depth));
   }
   return m;
 }
 
-Complex pistonOrderedTransfer(const PistonModes& am, const PistonModes& bm, double h, double g,
+Complex pistonOrderedTransfer(const PistonModes& a, const PistonModes& b, double h, double g,
                               PaddleProjection proj) {
-  const Prepared a = prepare(am, h), b = prepare(bm, h);
   const double wn = a.omega, wm = b.omega, ws = wn + wm;
   NWT_ASSERT(ws != 0.0, "pistonOrderedTransfer: w_a + w_b must not be 0");
   const Complex ks = (ws < 0.0 ? -1.0 : 1.0) * waveNumber(std::abs(ws), h, g);
   const Complex shs = std::sinh(ks * h), chs = std::cosh(ks * h);
   const bool free = proj == PaddleProjection::FreeMode;
-  // Projection of cosh K(z+h) on the test function: cosh k_s (z+h), or 1.
-  auto project = [&](Complex K, Complex shK, Complex chK) {
-    return free ? overlap(K, shK, chK, ks, shs, chs, h) : shK / K;
-  };
   const Complex I(0.0, 1.0);
-  // Paddle term: (1/2) xi_a phi_b,xx at x = 0, phi_b,xx = -k^2 phi_b.
+  // Paddle term: (1/2) xi_a phi_b,xx at x = 0, phi_b,xx = -k^2 phi_b, projected on the
+  // test function: cosh k_s (z+h) (FreeMode) or 1 (DepthIntegral).
   Complex total = 0.0;
-  for (size_t l = 0; l < b.k.size(); ++l) total += 0.5 * bm.c[l] * b.k2[l] * project(b.k[l], b.sh[l], b.ch[l]);
-  // Bound waves of the free-surface forcing.
+  for (size_t l = 0; l < b.k.size(); ++l) {
+    const Complex& k = b.k[l];
+    const Complex proj_l = free ? overlap(k, b.sh[l], b.ch[l], ks, shs, chs, h) : b.sh[l] / k;
+    total += 0.5 * b.c[l] * k * k * proj_l;
+  }
+  // Bound waves of the free-surface forcing: -i K P proj(K), P = F / (g K sinh Kh - w_s^2 cosh Kh),
+  // proj(K) = (K sinh Kh cosh k_s h - k_s cosh Kh sinh k_s h) / (K^2 - k_s^2) or sinh Kh / K,
+  // as one division per pair of modes.
   const double w22 = wn * wn * wm * wm / (g * g), wm4 = wm * wm * wm * wm / g;
-  for (size_t j = 0; j < a.k.size(); ++j)
+  for (size_t j = 0; j < a.k.size(); ++j) {
+    const Complex Ca = a.c[j] * a.ch[j], kj = a.k[j];
     for (size_t l = 0; l < b.k.size(); ++l) {
-      const Complex K = a.k[j] + b.k[l];
+      const Complex kl = b.k[l], K = kj + kl;
       const Complex shK = a.sh[j] * b.ch[l] + a.ch[j] * b.sh[l], chK = a.ch[j] * b.ch[l] + a.sh[j] * b.sh[l];
-      const Complex F = a.C[j] * b.C[l] *
-                        (0.5 * I * ws * (w22 - a.k[j] * b.k[l]) - (0.5 * I * wn / g) * (g * b.k2[l] - wm4));
-      const Complex P = F / (g * K * shK - ws * ws * chK);
-      total -= I * K * P * project(K, shK, chK);
+      const Complex F = Ca * b.c[l] * b.ch[l] * (0.5 * I) * (ws * (w22 - kj * kl) - (wn / g) * (g * kl * kl - wm4));
+      const Complex den = g * K * shK - ws * ws * chK;
+      const Complex d = K * K - ks * ks;
+      if (!free) total -= I * F * shK / den;
+      else if (std::abs(d) <= 1e-9 * std::abs(ks * ks)) total -= I * K * F * overlap(K, shK, chK, ks, shs, chs, h) / den;
+      else total -= I * K * F * (K * shK * chs - ks * chK * shs) / (den * d);
     }
+  }
   const Complex S = free ? shs / ks : Complex(h);
   return total / (I * ws * S);
 }

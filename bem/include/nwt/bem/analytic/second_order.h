@@ -36,6 +36,7 @@ struct PistonModes {
   double omega = 0.0;
   std::vector<Complex> k;  ///< [1/m]
   std::vector<Complex> c;  ///< [m/s] potential amplitude per m of stroke
+  std::vector<Complex> sh, ch;  ///< sinh(k_j h), cosh(k_j h) [-] (for the pair sums)
 };
 PistonModes pistonModes(double omega, double depth, double gravity, int evanescent);
 
