@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -52,7 +53,7 @@ const std::vector<KeyInfo> kKeys = {
     {"wavemaker.wave_height", "m", "> 0: amplitude from Biesel"},
     {"wavemaker.ramp", "s", ""},
     {"wavemaker.stop", "s", ".inf = never"},
-    {"wavemaker.signal", "", "regular | irregular | focused | file"},
+    {"wavemaker.signal", "", "regular | irregular | focused | file | bichromatic"},
     {"wavemaker.spectrum", "", "jonswap | pierson_moskowitz | file (irregular, focused)"},
     {"wavemaker.hs", "m", "significant wave height 4 sqrt(m0) (irregular)"},
     {"wavemaker.tp", "s", "peak period (irregular, focused)"},
@@ -67,6 +68,8 @@ const std::vector<KeyInfo> kKeys = {
     {"wavemaker.focus_t", "s", "when it crests"},
     {"wavemaker.crest", "m", "linear crest amplitude of the focused group"},
     {"wavemaker.file", "", "CSV t [s], stroke [m] or angle [rad] (signal file)"},
+    {"wavemaker.frequencies", "Hz", "bichromatic: list of the components' frequencies"},
+    {"wavemaker.amplitudes", "m", "bichromatic: list of their linear wave amplitudes"},
     {"wavemaker.order", "-", "1 | 2: second-order stroke correction (Schaeffer 1996; piston)"},
     {"beach.enabled", "", ""},
     {"beach.length", "m", ""},
@@ -447,7 +450,8 @@ const std::vector<std::pair<std::string, WavemakerType>> kWavemakers = {
     {"flap", WavemakerType::Flap}, {"piston", WavemakerType::Piston}, {"none", WavemakerType::None}};
 const std::vector<std::pair<std::string, bem::WaveSignal>> kSignals = {
     {"regular", bem::WaveSignal::Regular}, {"irregular", bem::WaveSignal::Irregular},
-    {"focused", bem::WaveSignal::Focused}, {"file", bem::WaveSignal::File}};
+    {"focused", bem::WaveSignal::Focused}, {"file", bem::WaveSignal::File},
+    {"bichromatic", bem::WaveSignal::Bichromatic}};
 const std::vector<std::pair<std::string, bem::SpectrumType>> kSpectra = {
     {"jonswap", bem::SpectrumType::Jonswap}, {"pierson_moskowitz", bem::SpectrumType::PiersonMoskowitz},
     {"file", bem::SpectrumType::Table}};
@@ -483,6 +487,11 @@ void addSignalKeys(YAML::Node wm, const Scenario& s) {
   wm["signal"] = nameOf(kSignals, w.signal);
   if (w.signal == WaveSignal::File) {
     wm["file"] = w.table.source;
+    return;
+  }
+  if (w.signal == WaveSignal::Bichromatic) {
+    for (const double f : w.frequencies) wm["frequencies"].push_back(scalar(f));
+    for (const double a : w.amplitudes) wm["amplitudes"].push_back(scalar(a));
     return;
   }
   const auto& sp = w.spectrum;
@@ -675,6 +684,21 @@ void parseSpectrum(const Reader& r, const YAML::Node& wm, Scenario& s, const std
   }
 }
 
+/// A required list of numbers in `unit` (bichromatic: frequencies, amplitudes); bem checks the values.
+std::vector<double> numberList(const Reader& r, const YAML::Node& wm, const std::string& path, const char* unit) {
+  const YAML::Node n = Reader::get(wm, leafOf(path));
+  const std::string want = fmt::format("a list of numbers in {}", unit);
+  if (!n.IsDefined()) r.missing(path, wm, want, " for a bichromatic sea");
+  if (!n.IsSequence() || n.size() == 0) r.wrongType(path, n, want, wm);
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double x = 0.0;
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], x)) r.wrongType(path, n, want, wm);
+    v.push_back(x);
+  }
+  return v;
+}
+
 /// The signal keys under `wavemaker.` (docs/scenario.md): each only with the signals
 /// that use it; a table file read beside the scenario; bem checks the rest.
 void parseSignal(const Reader& r, const YAML::Node& wm, Scenario& s, const std::string& origin) {
@@ -694,7 +718,8 @@ void parseSignal(const Reader& r, const YAML::Node& wm, Scenario& s, const std::
       {"f_min", {WaveSignal::Irregular, WaveSignal::Focused}}, {"f_max", {WaveSignal::Irregular, WaveSignal::Focused}},
       {"seed", {WaveSignal::Irregular}}, {"random_amplitudes", {WaveSignal::Irregular}},
       {"focus_x", {WaveSignal::Focused}}, {"focus_t", {WaveSignal::Focused}}, {"crest", {WaveSignal::Focused}},
-      {"file", {WaveSignal::File}}};
+      {"file", {WaveSignal::File}}, {"frequencies", {WaveSignal::Bichromatic}},
+      {"amplitudes", {WaveSignal::Bichromatic}}};
   for (const auto& [key, sigs] : users) {
     const YAML::Node n = Reader::get(wm, key);
     if (!n.IsDefined() || std::find(sigs.begin(), sigs.end(), w.signal) != sigs.end()) continue;
@@ -715,6 +740,10 @@ void parseSignal(const Reader& r, const YAML::Node& wm, Scenario& s, const std::
     }
   }
   if (spectral) parseSpectrum(r, wm, s, origin);
+  if (w.signal == WaveSignal::Bichromatic) {
+    w.frequencies = numberList(r, wm, "wavemaker.frequencies", "Hz");
+    w.amplitudes = numberList(r, wm, "wavemaker.amplitudes", "m");
+  }
   try {  // the signal as bem builds it: the file's samples, the band
     const bem::Wavemaker check(w, h, s.tank.fluid.gravity);
   } catch (const InputError& e) {
@@ -1112,7 +1141,9 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
     const double H = regular ? 2 * w.amplitude * bem::paddleTransfer(w, k, h)
                      : w.signal == bem::WaveSignal::Irregular ? w.spectrum.hs
                      : w.signal == bem::WaveSignal::Focused  ? 2 * w.crest
-                                                             : 0.0;
+                     : w.signal == bem::WaveSignal::Bichromatic
+                         ? 2 * std::accumulate(w.amplitudes.begin(), w.amplitudes.end(), 0.0)
+                         : 0.0;
     const double ka = k * H / 2;
     if (ka > 0.2)  // 45% of the breaking steepness H / lambda = 1/7 (k H / 2 = 0.45)
       s.warnings.push_back(fmt::format(

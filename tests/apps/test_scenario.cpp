@@ -599,3 +599,22 @@ TEST(Scenario, WavemakerOrder) {
   EXPECT_EQ(s.tank.wavemaker.order, 2);
   EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml").tank.wavemaker.order, 1);
 }
+
+// signal: bichromatic (issue 15): two lists of the same length; its keys only with it.
+TEST(Scenario, Bichromatic) {
+  const std::string bi = with("stop: .inf", "stop: .inf\n  signal: bichromatic\n  frequencies: [0.5, 0.8]\n  amplitudes: [0.01, 0.02]",
+                              with("amplitude: 0.02", "amplitude: 0"));
+  const Scenario s = loadScenarioFromString(bi, "t.yaml");
+  EXPECT_EQ(s.tank.wavemaker.signal, nwt::bem::WaveSignal::Bichromatic);
+  EXPECT_EQ(s.tank.wavemaker.frequencies, (std::vector<double>{0.5, 0.8}));
+  EXPECT_EQ(s.tank.wavemaker.amplitudes, (std::vector<double>{0.01, 0.02}));
+  const Scenario back = loadScenarioFromString(nwt::app::resolvedYaml(s), "resolved.yaml");  // nwt check's tree
+  EXPECT_EQ(back.tank.wavemaker.frequencies, s.tank.wavemaker.frequencies);
+  EXPECT_EQ(back.tank.wavemaker.amplitudes, s.tank.wavemaker.amplitudes);
+  const std::string two = with("type: flap", "type: piston", with("stop: .inf", "stop: .inf\n  order: 2"));
+  EXPECT_EQ(loadScenarioFromString(nwt::app::resolvedYaml(loadScenarioFromString(two, "t.yaml")), "r.yaml").tank.wavemaker.order, 2);
+  expectError(with("[0.01, 0.02]", "[0.01]", bi), "wavemaker.amplitudes", {"t.yaml:15:", "one amplitude [m] per frequency"});
+  expectError(with("[0.5, 0.8]", "[0.5, -0.8]", bi), "wavemaker.frequencies", {"t.yaml:14:16", "must be finite, > 0"});
+  expectError(with("[0.5, 0.8]", "fast", bi), "wavemaker.frequencies", {"t.yaml:14:16", "expected a list of numbers in Hz"});
+  expectError(with("  amplitudes: [0.01, 0.02]", "", bi), "wavemaker.amplitudes", {"missing required key"});
+}
