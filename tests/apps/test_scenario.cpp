@@ -94,6 +94,9 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.wavemaker.f_max, y.wavemaker.f_max);
   EXPECT_EQ(x.wavemaker.seed, y.wavemaker.seed);
   EXPECT_EQ(x.wavemaker.random_amplitudes, y.wavemaker.random_amplitudes);
+  EXPECT_EQ(x.wavemaker.frequencies, y.wavemaker.frequencies);
+  EXPECT_EQ(x.wavemaker.amplitudes, y.wavemaker.amplitudes);
+  EXPECT_EQ(x.wavemaker.order, y.wavemaker.order);
   EXPECT_EQ(x.wavemaker.focus_x, y.wavemaker.focus_x);
   EXPECT_EQ(x.wavemaker.focus_t, y.wavemaker.focus_t);
   EXPECT_EQ(x.wavemaker.crest, y.wavemaker.crest);
