@@ -18,6 +18,7 @@ add_library(nwt_bem
   src/wave_spectrum.cpp
   src/wave_signal.cpp
   src/wave_absorber.cpp
+  src/second_order_paddle.cpp
   src/csv_table.cpp
   src/body.cpp
   src/time_stepper.cpp
@@ -28,8 +29,13 @@ add_library(nwt_bem
   src/analytic/solitary_wave.cpp
   src/analytic/harmonic_fit.cpp
   src/analytic/shoaling.cpp
+  src/analytic/second_order.cpp
 )
 add_library(nwt::bem ALIAS nwt_bem)
+# The second-order pair sums are O(M^2 J^2) complex products: without the C99 Annex G
+# NaN/overflow recovery of complex * and / (values stay far from overflow there) they
+# run several times faster.
+set_source_files_properties(src/analytic/second_order.cpp PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
 target_include_directories(nwt_bem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

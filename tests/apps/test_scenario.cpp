@@ -94,6 +94,9 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.wavemaker.f_max, y.wavemaker.f_max);
   EXPECT_EQ(x.wavemaker.seed, y.wavemaker.seed);
   EXPECT_EQ(x.wavemaker.random_amplitudes, y.wavemaker.random_amplitudes);
+  EXPECT_EQ(x.wavemaker.frequencies, y.wavemaker.frequencies);
+  EXPECT_EQ(x.wavemaker.amplitudes, y.wavemaker.amplitudes);
+  EXPECT_EQ(x.wavemaker.order, y.wavemaker.order);
   EXPECT_EQ(x.wavemaker.focus_x, y.wavemaker.focus_x);
   EXPECT_EQ(x.wavemaker.focus_t, y.wavemaker.focus_t);
   EXPECT_EQ(x.wavemaker.crest, y.wavemaker.crest);
@@ -604,4 +607,33 @@ TEST(Scenario, SignalKeyErrors) {
   expectError(with("  amplitude: 0.02\n", "  amplitude: 0\n  signal: focused\n  tp: 1.2\n  focus_x: 5\n"
                                           "  focus_t: 1\n  crest: 0.02\n"),
               "wavemaker.focus_t", {"t.yaml:13:", "must be > wavemaker.ramp = 2 s"});
+}
+
+// wavemaker.order (issue 15): 1 or 2; 2 needs a piston; resolved only when 2.
+TEST(Scenario, WavemakerOrder) {
+  const std::string two = with("stop: .inf", "stop: .inf\n  order: 2");
+  expectError(with("stop: .inf", "stop: .inf\n  order: 3"), "wavemaker.order", {"t.yaml:13:10", "must be 1 or 2"});
+  expectError(two, "wavemaker.order", {"t.yaml:13:10", "needs wavemaker.type piston"});
+  const Scenario s = loadScenarioFromString(with("type: flap", "type: piston", two), "t.yaml");
+  EXPECT_EQ(s.tank.wavemaker.order, 2);
+  EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml").tank.wavemaker.order, 1);
+}
+
+// signal: bichromatic (issue 15): two lists of the same length; its keys only with it.
+TEST(Scenario, Bichromatic) {
+  const std::string bi = with("stop: .inf", "stop: .inf\n  signal: bichromatic\n  frequencies: [0.5, 0.8]\n  amplitudes: [0.01, 0.02]",
+                              with("amplitude: 0.02", "amplitude: 0"));
+  const Scenario s = loadScenarioFromString(bi, "t.yaml");
+  EXPECT_EQ(s.tank.wavemaker.signal, nwt::bem::WaveSignal::Bichromatic);
+  EXPECT_EQ(s.tank.wavemaker.frequencies, (std::vector<double>{0.5, 0.8}));
+  EXPECT_EQ(s.tank.wavemaker.amplitudes, (std::vector<double>{0.01, 0.02}));
+  const Scenario back = loadScenarioFromString(nwt::app::resolvedYaml(s), "resolved.yaml");  // nwt check's tree
+  EXPECT_EQ(back.tank.wavemaker.frequencies, s.tank.wavemaker.frequencies);
+  EXPECT_EQ(back.tank.wavemaker.amplitudes, s.tank.wavemaker.amplitudes);
+  const std::string two = with("type: flap", "type: piston", with("stop: .inf", "stop: .inf\n  order: 2"));
+  EXPECT_EQ(loadScenarioFromString(nwt::app::resolvedYaml(loadScenarioFromString(two, "t.yaml")), "r.yaml").tank.wavemaker.order, 2);
+  expectError(with("[0.01, 0.02]", "[0.01]", bi), "wavemaker.amplitudes", {"t.yaml:15:", "one amplitude [m] per frequency"});
+  expectError(with("[0.5, 0.8]", "[0.5, -0.8]", bi), "wavemaker.frequencies", {"t.yaml:14:16", "must be finite, > 0"});
+  expectError(with("[0.5, 0.8]", "fast", bi), "wavemaker.frequencies", {"t.yaml:14:16", "expected a list of numbers in Hz"});
+  expectError(with("  amplitudes: [0.01, 0.02]", "", bi), "wavemaker.amplitudes", {"missing required key"});
 }
