@@ -12,16 +12,43 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(NWT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NWT_SANITIZE "Build with AddressSanitizer and UBSan (any finding aborts)" OFF)
 # -march=native: AVX2/FMA or AVX-512 kernels for the BEM assembly and Eigen's LU,
-# about 1.6 times the speed of the SSE2 default (docs/benchmarks.md). Applied
-# PUBLIC on nwt::bem (bem/CMakeLists.txt): everything that links it, including a
-# user's project against the installed package, then compiles for the build
-# machine's instruction set, which Eigen's ABI requires. -DNWT_NATIVE=OFF builds
-# portable SSE2 binaries.
-option(NWT_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+# about 1.6 times the speed of the SSE2 default (docs/benchmarks.md). It is a
+# BUILD-TREE flag: nwt_native (below) gives it to every target of this project, the
+# libraries PRIVATE-ly through $<BUILD_INTERFACE>, so the installed package's targets
+# carry no -march flag. Eigen's ABI forbids mixing instruction sets in one program
+# (its kernels are inline templates instantiated in every object and the linker keeps
+# one copy; fixed-size types change alignment, 16 -> 32 or 64 bytes): the installed
+# nwt::bem therefore exports NWT_BEM_ISA_* (the instruction sets it was built for) and
+# nwt/bem/detail/isa_check.h stops a consumer compiled for other ones with #error
+# instead of a crash. -DNWT_NATIVE=OFF builds a portable (baseline x86-64) package.
+option(NWT_NATIVE "Optimise for the build machine's CPU (-march=native, build tree only)" ON)
 if(NWT_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native NWT_HAS_MARCH_NATIVE)
 endif()
+add_library(nwt_native INTERFACE)  # not installed: the in-tree consumers' instruction set
+set(NWT_ARCH_FLAGS "")
+if(NWT_NATIVE AND NWT_HAS_MARCH_NATIVE)
+  set(NWT_ARCH_FLAGS -march=native)
+  target_compile_options(nwt_native INTERFACE -march=native)
+endif()
+# The instruction-set macros the libraries are compiled with (Eigen picks its
+# kernels by them): the compiler's predefined macros for CMAKE_CXX_FLAGS + NWT_ARCH_FLAGS.
+set(NWT_ISA_DEFINITIONS "")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  separate_arguments(_nwt_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} ${_nwt_flags} ${NWT_ARCH_FLAGS} -dM -E -x c++ /dev/null
+                  OUTPUT_VARIABLE _nwt_macros RESULT_VARIABLE _nwt_rc ERROR_QUIET)
+  if(_nwt_rc EQUAL 0)
+    foreach(isa SSE3 SSSE3 SSE4_1 SSE4_2 AVX AVX2 FMA AVX512F AVX512DQ AVX512BW AVX512VL)
+      if(_nwt_macros MATCHES "#define __${isa}__ ")
+        list(APPEND NWT_ISA_DEFINITIONS NWT_BEM_ISA_${isa})
+      endif()
+    endforeach()
+    list(APPEND NWT_ISA_DEFINITIONS NWT_BEM_ISA_CHECK)
+  endif()
+endif()
+message(STATUS "multihull_nwt: ${NWT_ARCH_FLAGS} instruction sets: ${NWT_ISA_DEFINITIONS}")
 if(NWT_SANITIZE)
   # -fno-sanitize-recover: UBSan stops the test at the first finding instead of
   # printing and going on, so a finding fails ctest (docs/robustness.md).

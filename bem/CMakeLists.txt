@@ -31,13 +31,11 @@ if(OpenMP_CXX_FOUND)  # found in the top-level CMakeLists.txt
   target_link_libraries(nwt_bem PRIVATE OpenMP::OpenMP_CXX)
 endif()
 target_compile_definitions(nwt_bem PRIVATE EIGEN_DONT_PARALLELIZE)
-# NWT_NATIVE (top-level CMakeLists.txt): -march=native is PUBLIC here, so that every
-# translation unit that uses nwt::bem, in this project or in a user's project against
-# the installed package, compiles Eigen for the same instruction set. Mixed flags
-# break Eigen's ABI: its kernels are templates instantiated in both, the linker keeps
-# one, and blocking sizes and heap alignment then disagree (a crash, not a slowdown).
-if(NWT_NATIVE AND NWT_HAS_MARCH_NATIVE)
-  target_compile_options(nwt_bem PUBLIC -march=native)
-endif()
+# NWT_NATIVE (top-level CMakeLists.txt): -march=native reaches nwt_bem and, through
+# it, every in-tree consumer, but only in the build tree ($<BUILD_INTERFACE>): the
+# installed nwt::bem carries no -march flag, only the instruction sets it was built
+# for (NWT_BEM_ISA_*), which nwt/bem/detail/isa_check.h compares with the consumer's.
+target_link_libraries(nwt_bem PUBLIC $<BUILD_INTERFACE:nwt_native>)
+target_compile_definitions(nwt_bem PUBLIC ${NWT_ISA_DEFINITIONS})
 target_compile_options(nwt_bem PRIVATE -Wall -Wextra)
 target_sources(nwt_bem PRIVATE src/analytic/ursell_heave.cpp)

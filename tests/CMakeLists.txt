@@ -66,7 +66,6 @@ nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIB
 # --- coupling (Simbody force element, synthetic hydro model) ---
 nwt_add_test(test_coupling SOURCES coupling/test_hydro_force.cpp LIBS nwt_coupling)
 nwt_add_test(test_substepping SOURCES coupling/test_substepping.cpp LIBS nwt_coupling)
-target_compile_options(test_coupling PRIVATE -UNDEBUG)
 nwt_add_test(test_radiation SOURCES bem/test_radiation.cpp LIBS nwt::bem)
 nwt_add_test(test_ursell_heave SOURCES bem/analytic/test_ursell_heave.cpp LIBS nwt::bem)
 nwt_add_test(test_floating SOURCES coupling/test_floating.cpp LIBS nwt_coupling)

@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
   const SimTK::MassProperties hull2Mass = bodies::planarMassProperties(237.3, 20.0, {0.006, -0.304});
   // hull 2's frame relative to the end of the last link (at its inner side, deck level)
   const SimTK::Transform X_EB(SimTK::Vec3(0.225, -0.2, 0.0));
-  const bodies::Beam beam = bodies::addBeam(matter, forces, hull1, {0.225, 0.2}, 0.0, beamOptions, &hull2Mass, &X_EB);
+  const bodies::Beam beam = bodies::addBeam(matter, forces, hull1, {0.225, 0.2}, 0.0, beamOptions, &hull2Mass, &X_EB,
+                                            {&section, &section});  // ends checked on the hull sections
   const SimTK::MobilizedBody hull2 = beam.endBody;
 
   // --- gravity, the static equilibrium in still water (docs/statics.md), then the tank

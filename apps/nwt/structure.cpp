@@ -54,6 +54,7 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
       opt.stiffness = B.stiffness;
       opt.damping = B.damping;
       opt.rigid = B.rigid;
+      opt.name = B.name;
       // Body `to`: welded to the frame E at the end of the last link; at the start E
       // is at pc with the beam's direction, and B at its pose.
       const BodyOptions& to = sc.bodies[B.to];
@@ -63,7 +64,7 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
       const SimTK::Transform X_WB(SimTK::Rotation(C.theta, SimTK::ZAxis), SimTK::Vec3(C.p_WB.x(), C.p_WB.y(), 0));
       const SimTK::Transform X_EB = ~X_WE * X_WB;
       out.beams[i] = bodies::addBeam(matter, forces, out.hulls[B.from], SimTK::Vec2(B.from_point.x(), B.from_point.y()),
-                                     alphaW - A.theta, opt, &mp, &X_EB);
+                                     alphaW - A.theta, opt, &mp, &X_EB, {&sc.bodies[B.from].section, &to.section});
       out.hulls[B.to] = out.beams[i].endBody;
       done[i] = true;
     }

@@ -115,8 +115,8 @@ const std::vector<KeyInfo> kKeys = {
     {"beams.#.name", "", "column prefix in joints.csv"},
     {"beams.#.from", "", "body name (the beam's root is welded to it)"},
     {"beams.#.to", "", "body name (welded to the last link)"},
-    {"beams.#.from_point", "m", "[x, y] in the frame of `from`"},
-    {"beams.#.to_point", "m", "[x, y] in the frame of `to`"},
+    {"beams.#.from_point", "m", "[x, y] in the frame of `from`, on its section (within a quarter of its size)"},
+    {"beams.#.to_point", "m", "[x, y] in the frame of `to`, on its section (within a quarter of its size)"},
     {"beams.#.links", "-", "number of rigid links, integer in [1, 10000]"},
     {"beams.#.link_mass", "kg/m", "per link"},
     {"beams.#.link_length", "m", "optional check: links x link_length = distance between the points"},
@@ -230,10 +230,11 @@ std::string didYouMean(const std::string& path) {
   return fmt::format("; did you mean `{}`?", pick);
 }
 
-/// Shortest text that reads back to `v`; YAML's spelling of infinity.
+/// `v` as a person reads it in a message: 6 significant digits (1.025, not
+/// 1.0250000000000004); YAML's spelling of infinity.
 std::string str(double v) {
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  return fmt::format("{}", v);
+  return fmt::format("{:.6g}", v);
 }
 std::string withUnit(const std::string& text, const std::string& unit) {
   return unit.empty() || unit == "-" ? text : text + " " + unit;
@@ -433,7 +434,9 @@ void applySet(YAML::Node root, const std::string& set, std::map<std::string, std
 }
 
 /// A number in the resolved tree: its shortest round-trip text.
-YAML::Node scalar(double v) { return YAML::Node(str(v)); }
+YAML::Node scalar(double v) {  // the shortest text that reads back to v
+  return YAML::Node(std::isinf(v) ? std::string(v > 0 ? ".inf" : "-.inf") : fmt::format("{}", v));
+}
 
 template <class E>
 std::string nameOf(const std::vector<std::pair<std::string, E>>& options, E e) {
@@ -980,6 +983,7 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       } else {
         r.wrongType(path + ".shape", Reader::get(item, "shape"), "circle or polygon");
       }
+      b.section.name = b.name;  // bem's messages name the hull
       const YAML::Node motion = Reader::get(item, "motion");
       if (motion.IsDefined()) r.checkKeys(motion, path + ".motion");
       const std::string mtype = r.string(motion, path + ".motion.type", std::string("free"));
@@ -1051,6 +1055,18 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       };
       b.from_point = vec2("from_point");
       b.to_point = vec2("to_point");
+      // The rule of bodies::addBeam (HullSection::requireAttachment): each end on its hull.
+      auto onHull = [&](const char* key, int k, const Eigen::Vector2d& p_B) {
+        const YAML::Node at = Reader::get(item, key);
+        try {
+          s.bodies[k].section.requireAttachment(p_B, fmt::format("beam `{}`: {}.{}", b.name, path, key), path + "." + key,
+                                                "body `" + s.bodies[k].name + "`");
+        } catch (const InputError& e) {
+          r.fail(path + "." + key, at.IsDefined() ? at : item, e.what());
+        }
+      };
+      onHull("from_point", b.from, b.from_point);
+      onHull("to_point", b.to, b.to_point);
       const Num links = r.integer(item, path + ".links", 7);
       // A Simbody body per link: 1e4 links is far beyond any beam (the seed: 7) and
       // keeps a typo from building a model of millions of bodies.
@@ -1080,9 +1096,9 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       const Num given = r.number(item, path + ".link_length", 0.0);
       if (given.given)
         r.check(std::abs(given.v * b.links - dist) < 1e-6 * std::max(1.0, dist), given,
-                fmt::format("must equal the distance between the beam's end points on its bodies, {} m, over {} links "
-                            "= {} m: the ends are not on their hulls",
-                            str(dist), b.links, str(dist / b.links)));
+                fmt::format("must equal the distance between the beam's end points on its bodies, {:.6g} m, over {} "
+                            "links = {:.6g} m: the ends are not on their hulls",
+                            dist, b.links, dist / b.links));
       if (!(dist > 0)) r.fail(path, item, path + ": the beam's end points coincide");
       b.link_length = dist / b.links;
       s.beams.push_back(b);

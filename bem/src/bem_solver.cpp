@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/quadrature.h"
@@ -236,7 +237,7 @@ Profile& profile() {
 
 void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options) {
   if (!(options.tolerance > 0.0 && options.tolerance <= 1e-3))
-    throw InputError("solver.tolerance", "solver.tolerance = " + std::to_string(options.tolerance) +
+    throw InputError("solver.tolerance", "solver.tolerance = " + detail::cat(options.tolerance) +
                                               " (expected a relative residual in (0, 1e-3])");
   if (options.max_iterations < 1)
     throw InputError("solver.max_iterations", "solver.max_iterations = " + std::to_string(options.max_iterations) +

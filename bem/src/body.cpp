@@ -95,6 +95,44 @@ double HullSection::contourCoordinate(const Eigen::Vector2d& p) const {
   return at;
 }
 
+double HullSection::distanceOutside(const Eigen::Vector2d& p) const {
+  if (shape == Shape::Circle) return std::max(0.0, (p - center_B).norm() - radius);
+  const int n = static_cast<int>(vertices_B.size());
+  bool inside = false;  // even-odd rule: crossings of the ray from p towards +x
+  double best = INFINITY;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = vertices_B[i];
+    const Eigen::Vector2d& b = vertices_B[(i + 1) % n];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+    const double len2 = (b - a).squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + u * (b - a) - p).norm());
+  }
+  return inside ? 0.0 : best;
+}
+
+double HullSection::attachmentTolerance() const {
+  if (shape == Shape::Circle) return 0.25 * 2.0 * radius;
+  if (vertices_B.empty()) return 0.0;
+  Eigen::Vector2d lo = vertices_B.front(), hi = lo;
+  for (const auto& v : vertices_B) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  return 0.25 * (hi - lo).maxCoeff();
+}
+
+std::string HullSection::label(int k) const {
+  return name.empty() ? detail::cat("body ", k) : detail::cat("body `", name, "`");
+}
+
+void HullSection::requireAttachment(const Eigen::Vector2d& p_B, const std::string& who, const std::string& key,
+                                    const std::string& unnamed) const {
+  const double d = distanceOutside(p_B), tol = attachmentTolerance();
+  if (!(d <= tol))
+    throw InputError(key, detail::cat(who, " = [", p_B.x(), ", ", p_B.y(), "] m is ", d, " m outside the section of ",
+                                      name.empty() ? unnamed : detail::cat("body `", name, "`"), " (in its frame; at most ",
+                                      tol, " m, a quarter of its size): move it onto the hull"));
+}
+
 void HullSection::calcSubmerged(const Eigen::Vector2d& p_WB, double theta, double level, double& area,
                                 Eigen::Vector2d& centroid_W) const {
   BodyState b;

@@ -211,7 +211,7 @@ double Tank::depthAt(double x) const {
 void Tank::checkClearsBottom(int k, const BodyState& b) const {
   const HullSection& H = hulls_[k];
   auto fail = [&](const Eigen::Vector2d& at) {
-    throw InputError(detail::cat("bodies.", k), detail::cat("body ", k, " reaches the bottom (near x = ", at.x(),
+    throw InputError(detail::cat("bodies.", k), detail::cat(H.label(k), " reaches the bottom (near x = ", at.x(),
                                                             " m, where the bottom is at y = ", -depthAt(at.x()), " m)"));
   };
   // distance from c to the segment [p, q] and its closest point
@@ -281,12 +281,12 @@ FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const 
     }
     if (xs.size() != 2)
       throw InputError(detail::cat("bodies.", k),
-                       detail::cat("body ", k, " must pierce the still water surface exactly twice (found ", xs.size(),
-                                   " crossings of y = 0)"));
+                       detail::cat(H.label(k), " must pierce the still water surface exactly twice (found ", xs.size(),
+                                   " crossings of y = 0): lower it, or check its vertices"));
     if (!(xs[0] > cuts.back() + 1e-9))
       throw InputError(detail::cat("bodies.", k),
-                       k == 0 ? detail::cat("body 0 (waterline x = ", xs[0], " m) reaches the wavemaker (x = 0 m)")
-                              : detail::cat("body ", k, " (waterline x = ", xs[0], " m) overlaps body ", k - 1,
+                       k == 0 ? detail::cat(H.label(0), " (waterline x = ", xs[0], " m) reaches the wavemaker (x = 0 m)")
+                              : detail::cat(H.label(k), " (waterline x = ", xs[0], " m) overlaps ", hulls_[k - 1].label(k - 1),
                                             " (x = ", cuts.back(), " m); bodies must be listed left to right"));
     cuts.push_back(xs[0]);
     cuts.push_back(xs[1]);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 
 namespace nwt::bodies {
@@ -16,13 +17,13 @@ namespace {
 
 void requirePositive(double v, const char* key, const char* unit) {
   if (!(v > 0) || !std::isfinite(v)) {
-    throw InputError(key, std::string(key) + " = " + std::to_string(v) + " " + unit + ": expected > 0");
+    throw InputError(key, std::string(key) + " = " + bem::detail::cat(v) + " " + unit + ": expected > 0");
   }
 }
 
 void requireNonNegative(double v, const char* key, const char* unit) {
   if (!(v >= 0) || !std::isfinite(v)) {
-    throw InputError(key, std::string(key) + " = " + std::to_string(v) + " " + unit + ": expected >= 0");
+    throw InputError(key, std::string(key) + " = " + bem::detail::cat(v) + " " + unit + ": expected >= 0");
   }
 }
 
@@ -54,7 +55,7 @@ SimTK::MassProperties linkMassProperties(double mass, double length) {
 
 Beam addBeam(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
              const MobilizedBody& A, const SimTK::Vec2& p_A, double alpha_A, const BeamOptions& opts,
-             const SimTK::MassProperties* massB, const Transform* X_endB) {
+             const SimTK::MassProperties* massB, const Transform* X_endB, const BeamEnds& ends) {
   if (opts.links < 1) throw InputError("beam.links", "beam.links = " + std::to_string(opts.links) + ": expected >= 1");
   requireNonNegative(opts.stiffness, "beam.stiffness", "N m/rad");
   requireNonNegative(opts.damping, "beam.damping", "N m s");
@@ -65,6 +66,13 @@ Beam addBeam(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem
     throw std::invalid_argument("addBeam: body A is not in this SimbodyMatterSubsystem");
   }
   if (X_endB && !massB) throw InputError("beam.end_body", "beam.end_body: a placement X_endB without mass properties");
+  if (ends.B && !massB) throw InputError("beam.end_body", "beam.end_body: a section ends.B without mass properties");
+  const std::string who = "beam `" + opts.name + "`: its ";
+  if (ends.A) ends.A->requireAttachment({p_A[0], p_A[1]}, who + "start p_A", "beam.p_A", "body A");
+  if (ends.B) {
+    const Vec3 p_BE = X_endB ? (~(*X_endB)).p() : Vec3(0);  // link n's end in B
+    ends.B->requireAttachment({p_BE[0], p_BE[1]}, who + "end (~X_endB).p()", "beam.X_endB", "body B");
+  }
   const double l = opts.link_length;
   const SimTK::Body::Rigid linkBody(linkMassProperties(opts.link_mass, l));
 

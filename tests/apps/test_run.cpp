@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <vector>
+#include <regex>
 #include <string>
 
 #include "nwt_cli_util.h"
@@ -189,7 +190,27 @@ TEST(Run, BeamEndsMustBeOnTheirHulls) {
   const fs::path file = nwt_test::testFile(kWork, "cat.yaml");  // one per test: ctest runs them side by side
   std::ofstream(file) << kCatamaran;
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.link_length=0.25"), 2);
-  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("not on their hulls"), std::string::npos) << slurp(nwt_test::errPath(kWork));
+  // the distance 6.7 - 5.3 m as a person reads it, not 1.4000000000000004 (issue 18)
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("1.4 m, over 7 links = 0.2 m: the ends are not on their hulls"),
+            std::string::npos)
+      << slurp(nwt_test::errPath(kWork));
+  // With link_length left out (as here), the ends are checked on the hull sections all
+  // the same (issue 18): 0.4 m above hull 1's deck, or 0.5 m beyond hull 2's side, is
+  // more than a quarter of the 0.6 m box (0.15 m): exit 2 at the line, naming both.
+  EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.from_point=[0.0,0.6]"), 2);
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("(--set beams.0.from_point=[0.0,0.6]): beam `beam`: "
+                                                 "beams.0.from_point = [0, 0.6] m is 0.4 m outside the section of "
+                                                 "body `hull1`"),
+            std::string::npos)
+      << slurp(nwt_test::errPath(kWork));
+  std::ofstream(file) << std::regex_replace(kCatamaran, std::regex("links: 7,"), "to_point: [-0.8, 0.0], links: 7,");
+  EXPECT_EQ(nwt("check " + file.string()), 2);
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("cat.yaml:14:"), std::string::npos) << slurp(nwt_test::errPath(kWork));
+  EXPECT_NE(slurp(nwt_test::errPath(kWork)).find("beam `beam`: beams.0.to_point = [-0.8, 0] m is 0.5 m outside the "
+                                                 "section of body `hull2`"),
+            std::string::npos)
+      << slurp(nwt_test::errPath(kWork));
+  std::ofstream(file) << kCatamaran;
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.to=hull1"), 2);
   // A typo'd link count is refused before a model of millions of bodies is built.
   EXPECT_EQ(nwt("check " + file.string() + " --set beams.0.links=7000000"), 2);

@@ -410,7 +410,10 @@ TEST(Scenario, BodiesRoundTripAndArePlaced) {
     }
     return std::string();
   };
-  EXPECT_NE(message({"bodies.0.position=[5.0, 0.5]"}).find("pierce"), std::string::npos);
+  EXPECT_NE(message({"bodies.0.position=[5.0, 0.5]"}).find("body `hull` must pierce the still water surface exactly "
+                                                          "twice (found 0 crossings of y = 0): lower it, or check"),
+            std::string::npos)
+      << message({"bodies.0.position=[5.0, 0.5]"});
   EXPECT_NE(message({"bodies.0.vertices=[[-0.2, -0.1], [0.2, -0.1], [0.2, 0.1], [-0.1, -0.2], [-0.2, 0.1]]"}).find("intersect"), std::string::npos);
   EXPECT_NE(message({"bodies.0.mass=0"}).find("bodies.0.mass = 0 kg/m"), std::string::npos);
   EXPECT_NE(message({"bodies.0.node_grading=0.5"}).find("bodies.0.node_grading = 0.5: must be in [1, 3]"), std::string::npos);
@@ -450,7 +453,7 @@ TEST(Scenario, FuzzFindingsAreInputErrors) {
               {"gauges.99999999999999999999.x=1"});
   expectError(kBase + "mesh: {free_surface_spacing: 1e-6}\n", "mesh.free_surface_spacing",
               {"t.yaml:19:30", "mesh.free_surface_spacing = 1e-6 m: must be >= tank.length = 10 m / 100000 (it gives 1e+07 nodes"});
-  expectError(with("length: 10", "length: 1e12"), "mesh.bottom_spacing", {"mesh.bottom_spacing = 0.1 m: must be >= tank.length = 1000000000000 m / 100000"},
+  expectError(with("length: 10", "length: 1e12"), "mesh.bottom_spacing", {"mesh.bottom_spacing = 0.1 m: must be >= tank.length = 1e+12 m / 100000"},
               {"mesh.free_surface_spacing=1e12"});
   expectError(kBase + "bodies: [{shape: circle, radius: 0.1, mass: 15.7, inertia: 0.08, position: [5.0, 0.0], "
                       "nodes_per_segment: 1000000}]\n",

@@ -179,6 +179,17 @@ TEST(Bodies, BadPlacementsAreInputErrors) {
   EXPECT_THROW(tank.initialState(b), nwt::InputError);
   b[1].p_WB = {2.0, 0.5};  // out of the water
   EXPECT_THROW(tank.initialState(b), nwt::InputError);
+  // ... named by its hull's name, with what to do (issue 18)
+  HullSection hull2 = box(0.4, 0.1, 7);
+  hull2.name = "hull2";
+  try {
+    Tank(stillTank(3.0, 0.8, 0.05), {box(0.4, 0.1, 7), hull2}).initialState(b);
+    ADD_FAILURE() << "no throw";
+  } catch (const nwt::InputError& e) {
+    EXPECT_EQ(e.key(), "bodies.1");
+    EXPECT_STREQ(e.what(), "body `hull2` must pierce the still water surface exactly twice (found 0 crossings of "
+                           "y = 0): lower it, or check its vertices");
+  }
   b[1].p_WB = {2.0, -0.75};  // through the bottom
   EXPECT_THROW(tank.initialState(b), nwt::InputError);
   EXPECT_THROW(HullSection::polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, 5), nwt::InputError);  // self-intersecting
@@ -370,4 +381,36 @@ TEST(Bodies, FreeSurfaceNodesRefineTowardTheBodies) {
   o.mesh.body_spacing = 0.01;
   o.mesh.body_transition = 0.0;
   EXPECT_THROW(Tank(o, {box(B, D, 9)}), nwt::InputError);
+}
+
+// Issue 18: the distance of a point outside a section (beams' end points, hand values)
+// and the attachment rule: a quarter of the section's size, named in the message.
+TEST(Bodies, DistanceOutsideTheSectionAndAttachment) {
+  HullSection sq = HullSection::polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 5);
+  EXPECT_EQ(sq.distanceOutside({0.5, 0.5}), 0.0);            // inside
+  EXPECT_EQ(sq.distanceOutside({1.0, 0.5}), 0.0);            // on an edge
+  EXPECT_NEAR(sq.distanceOutside({2.0, 0.5}), 1.0, 1e-15);   // beside
+  EXPECT_NEAR(sq.distanceOutside({1.3, 1.4}), 0.5, 1e-15);   // off a corner: a 0.3-0.4-0.5 triangle
+  EXPECT_EQ(sq.attachmentTolerance(), 0.25);
+  // concave (an L): the notch is outside
+  const HullSection ell = HullSection::polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, 5);
+  EXPECT_NEAR(ell.distanceOutside({1.5, 1.5}), 0.5, 1e-15);
+  EXPECT_EQ(ell.distanceOutside({0.5, 1.5}), 0.0);
+  const HullSection c = HullSection::circle(0.5, 9, {3, 0});
+  EXPECT_EQ(c.distanceOutside({3.2, 0.1}), 0.0);
+  EXPECT_NEAR(c.distanceOutside({3, 1.5}), 1.0, 1e-15);
+  EXPECT_EQ(c.attachmentTolerance(), 0.25);
+  sq.requireAttachment({1.2, 0.5}, "a point", "k", "body A");  // 0.2 m <= 0.25 m: accepted
+  sq.name = "hull2";
+  try {
+    sq.requireAttachment({1.0, 1.5}, "beam `b`: its end", "beam.X_endB", "body B");
+    ADD_FAILURE() << "no throw";
+  } catch (const nwt::InputError& e) {
+    EXPECT_EQ(e.key(), "beam.X_endB");
+    EXPECT_STREQ(e.what(), "beam `b`: its end = [1, 1.5] m is 0.5 m outside the section of body `hull2` (in its frame; "
+                           "at most 0.25 m, a quarter of its size): move it onto the hull");
+  }
+  EXPECT_EQ(sq.label(3), "body `hull2`");
+  sq.name.clear();
+  EXPECT_EQ(sq.label(3), "body 3");
 }

@@ -294,6 +294,60 @@ TEST(BeamBuilder, RejectsBadInput) {
                nwt::InputError);
 }
 
+// Issue 18: a beam's ends must be on its hulls (BeamEnds; the rule at
+// bem::HullSection::attachmentTolerance, a quarter of the section's size: 0.173 m for
+// the seed's section, 0.692 m tall). Example 3's beam passes; its start 0.4 m above the
+// deck, or hull 2 welded 0.5 m beyond the beam's end, throw InputError naming both.
+TEST(BeamBuilder, EndsMustBeOnTheirHulls) {
+  auto hull = [](const char* name) {
+    auto h = nwt::bem::HullSection::polygon(
+        {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
+    h.name = name;
+    return h;
+  };
+  const nwt::bem::HullSection h1 = hull("hull1"), h2 = hull("hull2");
+  auto build = [&](const Vec2& p_A, const Vec3& p_EB) {
+    Model m;
+    auto hull1 = nb::addFreeHull(m.matter, 237.3, 20.0, Vec2(-0.006, -0.304), Vec2(3.575, 0));
+    const SimTK::MassProperties mass2 = nb::planarMassProperties(237.3, 20.0, Vec2(0.006, -0.304));
+    const SimTK::Transform X_EB(p_EB);
+    nb::BeamOptions o;
+    o.name = "beam12";
+    try {
+      nb::addBeam(m.matter, m.forces, hull1, p_A, 0.0, o, &mass2, &X_EB, {&h1, &h2});
+    } catch (const nwt::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(build(Vec2(0.225, 0.2), Vec3(0.225, -0.2, 0)), "");  // example 3: deck level, inner sides
+  EXPECT_EQ(build(Vec2(0.225, 0.3), Vec3(0.225, -0.3, 0)), "");  // 0.1 m up (data/catamaran_close.yaml)
+  const std::string air = build(Vec2(0.225, 0.6), Vec3(0.225, -0.2, 0));
+  EXPECT_NE(air.find("beam `beam12`: its start p_A = [0.225, 0.6] m is 0.4 m outside the section of body `hull1`"),
+            std::string::npos)
+      << air;
+  EXPECT_NE(air.find("at most 0.173 m"), std::string::npos) << air;
+  const std::string beyond = build(Vec2(0.225, 0.2), Vec3(0.725, -0.2, 0));  // B's frame 0.5 m farther
+  EXPECT_NE(beyond.find("beam `beam12`: its end (~X_endB).p() = [-0.725, 0.2] m is 0.5 m outside the section of "
+                        "body `hull2`"),
+            std::string::npos)
+      << beyond;
+  // Unnamed sections are "body A" / "body B"; a section for B needs B.
+  Model m;
+  nwt::bem::HullSection anon = h1;
+  anon.name.clear();
+  auto hull1 = nb::addFreeHull(m.matter, 237.3, 20.0, Vec2(0, 0), Vec2(3.575, 0));
+  try {
+    nb::addBeam(m.matter, m.forces, hull1, Vec2(1.0, 0.2), 0.0, {}, nullptr, nullptr, {&anon, nullptr});
+    ADD_FAILURE() << "no throw";
+  } catch (const nwt::InputError& e) {
+    EXPECT_EQ(e.key(), "beam.p_A");
+    EXPECT_NE(std::string(e.what()).find("outside the section of body A"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(nb::addBeam(m.matter, m.forces, hull1, Vec2(0, 0), 0.0, {}, nullptr, nullptr, {nullptr, &h2}),
+               nwt::InputError);
+}
+
 // The seed catamaran: hulls 237.3 kg, 20 kg m^2 (per unit width), hull 1 Planar, link 1
 // welded at hull 1's COM, hull 2 welded to link 7 with its COM at the beam end; COMs at
 // -0.7 and +0.7 m. The seed reports about 4.3 / 11.8 / 23.8 Hz for the first beam modes but

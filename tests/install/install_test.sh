@@ -19,6 +19,19 @@ cmake -S "$src/tests/install/outside" -B "$work/outside" -G Ninja -DCMAKE_BUILD_
 cmake --build "$work/outside" > "$work/build.log"
 "$work/outside/outside"
 
+# Flags that leak (issue 18): no installed target carries -march; the consumer above
+# compiled with the package's multihull_nwt_ARCH_FLAGS, and one compiled for other
+# instruction sets stops at compile time (Eigen's ABI, nwt/bem/detail/isa_check.h).
+targets=$(find "$work/prefix" -name 'multihull_nwtTargets*.cmake')
+test -n "$targets"
+if grep -q -- "-march" $targets; then echo "an installed target carries -march"; exit 1; fi
+set +e
+cmake --build "$work/outside" --target isa_mismatch > "$work/mismatch.log" 2>&1; rc=$?
+set -e
+test "$rc" -ne 0
+grep -q "nwt::bem and this file differ in" "$work/mismatch.log"
+echo "installed targets carry no -march; a file for other instruction sets fails to compile"
+
 # A scenario file through the installed loader: 2 s of data/flap_tank.yaml.
 scenario="$src/data/flap_tank.yaml"; sets=(time.end=2.0)
 "$work/outside/outside_scenario" "$scenario" "${sets[@]}" > "$work/scenario_gauges.csv"

@@ -12,6 +12,8 @@
 #pragma once
 
 #include <Eigen/Dense>
+
+#include "nwt/bem/detail/isa_check.h"
 #include <memory>
 #include <utility>
 #include <vector>

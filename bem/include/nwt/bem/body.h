@@ -7,6 +7,8 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include "nwt/bem/detail/isa_check.h"
 #include <string>
 #include <vector>
 
@@ -16,6 +18,8 @@ namespace nwt::bem {
 struct HullSection {
   enum class Shape { Polygon, Circle };
   Shape shape = Shape::Polygon;
+  /// The hull's name in messages (the scenario's `bodies.#.name`); empty: "body k".
+  std::string name;
   /// Polygon vertices in B [m], counter-clockwise, not repeated at the end (>= 3).
   std::vector<Eigen::Vector2d> vertices_B;
   Eigen::Vector2d center_B{0, 0};  ///< circle centre in B [m]
@@ -43,6 +47,22 @@ struct HullSection {
   /// so that it is continuous over the wetted part. Material: fixed to the hull.
   double contourCoordinate(const Eigen::Vector2d& p_B) const;
   static HullSection polygon(std::vector<Eigen::Vector2d> vertices_B, int nodes_per_segment);
+
+  /// Distance [m] from the point p_B (in B) to the section: 0 on or inside its outline
+  /// (polygon or circle), else the distance to the nearest point of the outline.
+  double distanceOutside(const Eigen::Vector2d& p_B) const;
+  /// How far [m] outside the outline a beam or another body may be attached (a deck
+  /// pillar, a bracket): a quarter of the section's size, the larger side of its
+  /// bounding box (for a circle, its diameter). The seed's hull (0.6 m x 0.692 m): 0.173 m.
+  double attachmentTolerance() const;
+  /// "body `name`" or, unnamed, "body k".
+  std::string label(int k) const;
+  /// Throws InputError(key) when p_B (in B) is more than attachmentTolerance() outside the
+  /// outline: "<who> = [x, y] m is d m outside the section of body `name` (in its frame; at
+  /// most tol m, a quarter of its size): move it onto the hull". `unnamed` labels a section
+  /// without a name (e.g. "body A").
+  void requireAttachment(const Eigen::Vector2d& p_B, const std::string& who, const std::string& key,
+                         const std::string& unnamed) const;
   /// Area [m^2] and centroid in B of the part of the section below y_W = level for a
   /// pose (p_WB, theta); for hydrostatics and initial equilibrium.
   void calcSubmerged(const Eigen::Vector2d& p_WB, double theta, double level, double& area,

@@ -15,6 +15,8 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include "nwt/bem/detail/isa_check.h"
 #include <vector>
 
 #include "nwt/bem/boundary.h"

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include "nwt/bem/detail/isa_check.h"
 #include <array>
 #include <functional>
 

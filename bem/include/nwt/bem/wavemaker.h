@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "nwt/bem/detail/isa_check.h"
+
 #include "nwt/bem/tank_options.h"
 #include "nwt/bem/wave_signal.h"
 

@@ -26,7 +26,10 @@
 
 #include <Simbody.h>
 
+#include <string>
 #include <vector>
+
+#include "nwt/bem/body.h"
 
 namespace nwt::bodies {
 
@@ -45,6 +48,16 @@ struct BeamOptions {
   double damping = 0.1;      ///< d [N m s] of each joint (>= 0)
   bool rigid = false;        ///< weld every joint i (no springs/dampers); the root is kept
   BeamRoot root = BeamRoot::Weld;
+  std::string name = "beam";  ///< the beam's name in messages (the scenario's `beams.#.name`)
+};
+
+/// The hull sections a beam's ends must lie on (addBeam checks them when given). An end
+/// point passes when it is on or inside the section's outline, or at most
+/// bem::HullSection::attachmentTolerance() outside it (a quarter of the section's size:
+/// a deck pillar, a bracket), in the body's frame; farther, the beam would hang in the air.
+struct BeamEnds {
+  const bem::HullSection* A = nullptr;  ///< body A's section, in A's frame (null: not checked)
+  const bem::HullSection* B = nullptr;  ///< body B's section, in B's frame (null: not checked; needs massB)
 };
 
 struct Beam {
@@ -70,11 +83,16 @@ SimTK::MassProperties linkMassProperties(double mass, double length);
 /// link n's end ((l, 0) of L_n, axes of L_n): for a straight beam with B's frame parallel to
 /// A's and the beam ending at B's origin, pass nothing. Without massB the end of link n is
 /// free (nothing is added; add a Constraint for pinned/clamped ends).
-/// Throws InputError for n < 1, m <= 0, l <= 0, c < 0, d < 0, non-finite inputs, or X_endB
-/// without massB; std::invalid_argument if A is not in `matter`.
+/// With `ends`, the start p_A must lie on ends.A and the end of link n, the point
+/// (~X_endB).p() in B's frame, on ends.B (the rule at BeamEnds).
+/// Throws InputError for n < 1, m <= 0, l <= 0, c < 0, d < 0, non-finite inputs, X_endB
+/// or ends.B without massB, or an end off its section ("beam `name`: its start p_A = [x, y] m
+/// is d m outside the section of body `hull1` ..."; keys beam.p_A, beam.X_endB);
+/// std::invalid_argument if A is not in `matter`.
 Beam addBeam(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
              const SimTK::MobilizedBody& A, const SimTK::Vec2& p_A, double alpha_A, const BeamOptions& opts,
-             const SimTK::MassProperties* massB = nullptr, const SimTK::Transform* X_endB = nullptr);
+             const SimTK::MassProperties* massB = nullptr, const SimTK::Transform* X_endB = nullptr,
+             const BeamEnds& ends = {});
 
 /// phi_{i+1} - phi_i [rad] at joint i (1 <= i <= n-1), from the links' rotations in Ground,
 /// wrapped to (-pi, pi]; equals the Pin's q (0 for a weld). Stage::Position.
