@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/regrid.h"
 
@@ -96,7 +97,7 @@ void TankSimulation::step() {
       const double x = y0(i % n);  // where the node was at the last good step
       y_ = y0;
       t_ = t0;
-      throw RunError(t0 + tank_.options().time.dt, x, msg + " (x = " + std::to_string(x) + " m at the last good step)");
+      throw RunError(t0 + tank_.options().time.dt, x, msg + " (x = " + detail::cat(x) + " m at the last good step)");
     }
   const MeshOptions& mesh = tank_.options().mesh;
   if (regridEnabled(mesh)) {
