@@ -4,11 +4,14 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
+#include "nwt/coupling/tank_hydro.h"
 
 namespace nwt::coupling {
 
@@ -221,6 +224,33 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
 };
 
 namespace {
+/// With a TankHydro model: every body joined to a hull by a mobilizer (a beam's link, a
+/// mast), the hull being its parent or its child, is joined on the hull's section
+/// (bem::HullSection::requireAttachment: within a quarter of its size), so that no
+/// beam hangs in the air. Hulls on Ground or on other hulls are not checked.
+void checkAttachments(const SimbodyMatterSubsystem& matter, const HydroModel& model,
+                      const std::vector<MobilizedBody>& hulls) {
+  const auto* tank = dynamic_cast<const TankHydro*>(&model);
+  if (!tank) return;
+  const std::vector<bem::HullSection>& sections = tank->tank().hulls();
+  std::map<int, int> hullOf;  // MobilizedBodyIndex -> hull k
+  for (std::size_t k = 0; k < hulls.size(); ++k) hullOf[hulls[k].getMobilizedBodyIndex()] = static_cast<int>(k);
+  for (MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+    const MobilizedBody& b = matter.getMobilizedBody(i);
+    const MobilizedBody& parent = b.getParentMobilizedBody();
+    const auto self = hullOf.find(i), up = hullOf.find(parent.getMobilizedBodyIndex());
+    if ((self == hullOf.end()) == (up == hullOf.end()) || parent.isGround()) continue;
+    const bool child = self != hullOf.end();  // the hull is b itself, joined at its M frame
+    const int k = child ? self->second : up->second;
+    const Vec3 p = child ? b.getDefaultOutboardFrame().p() : b.getDefaultInboardFrame().p();
+    sections[k].requireAttachment(
+        {p[0], p[1]},
+        bem::detail::cat("HydroForce: the joint of MobilizedBody ", int(child ? parent.getMobilizedBodyIndex() : i),
+                         " (a beam's link?) to hull ", k),
+        "bodies", bem::detail::cat("body ", k));
+  }
+}
+
 HydroForceImpl* checkedImpl(MultibodySystem& system, HydroModel& model, std::vector<MobilizedBody>& bodies) {
   if (bodies.empty()) throw InputError("bodies", "HydroForce: no bodies given");
   if (model.numBodies() != static_cast<int>(bodies.size())) {
@@ -251,6 +281,7 @@ HydroForceImpl* checkedImpl(MultibodySystem& system, HydroModel& model, std::vec
                                                " Constraint(s); constraints are not supported yet by the "
                                                "added-mass solve (use mobilizers, Weld, Motion or force elements)");
   }
+  checkAttachments(matter, model, bodies);
   return new HydroForceImpl(system, model, bodies);
 }
 }  // namespace

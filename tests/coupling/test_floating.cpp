@@ -6,6 +6,7 @@
 #include "floating_util.h"
 #include "nwt/bem/analytic/ursell_heave.h"
 #include "nwt/bem/error.h"
+#include "nwt/bodies/beam_builder.h"
 
 using namespace nwt;
 using nwt::testing::FloatingModel;
@@ -242,4 +243,42 @@ TEST(Floating, ClosedTankConservesTotalEnergy) {
   RecordProperty("drift_rel", std::to_string(drift / E0));
   EXPECT_GT(E0, 0.09);  // about rho g (2a) y^2 / 2 = 0.098 J/m
   EXPECT_LT(drift / E0, 5e-3);
+}
+
+// Issue 18: a C++ model whose beam was built without BeamEnds is still checked, by
+// HydroForce with a TankHydro model: a beam start 0.4 m above hull 1's deck (0.15 m
+// allowed, a quarter of the 0.6 m box), or hull 2 welded 0.5 m beyond the beam's end,
+// throws InputError naming the hull; on the decks it passes.
+TEST(Floating, HydroForceChecksWhereBodiesAreJoinedToHulls) {
+  auto attempt = [](const SimTK::Vec2& p_A, const SimTK::Vec3& p_EB) {
+    bem::TankOptions o = stillTank(12.0, 1.0, 0.1, 0.01);
+    bem::HullSection h1 = bem::HullSection::polygon({{-0.3, -0.4}, {0.3, -0.4}, {0.3, 0.2}, {-0.3, 0.2}}, 9), h2 = h1;
+    h1.name = "hull1";
+    h2.name = "hull2";
+    const bem::Tank tank(o, {h1, h2});
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    auto hull1 = bodies::addFreeHull(matter, 237.3, 20.0, {0, 0}, {5.3, 0.0});
+    const SimTK::MassProperties m2 = bodies::planarMassProperties(237.3, 20.0, {0, 0});
+    const SimTK::Transform X_EB(p_EB);
+    const bodies::Beam beam = bodies::addBeam(matter, forces, hull1, p_A, 0.0, {}, &m2, &X_EB);
+    bem::BodyState b1, b2;
+    b1.p_WB = {5.3, 0.0};
+    b2.p_WB = {5.3 + p_A[0] + 1.4 + p_EB[0], 0.0};
+    coupling::TankHydro hydro(tank, {b1, b2});
+    try {
+      coupling::HydroForce force(system, hydro, {hull1, beam.endBody});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(attempt({0.3, 0.2}, {0.3, -0.2, 0}), "");
+  EXPECT_NE(attempt({0.3, 0.6}, {0.3, -0.2, 0}).find("[0.3, 0.6] m is 0.4 m outside the section of body `hull1`"),
+            std::string::npos)
+      << attempt({0.3, 0.6}, {0.3, -0.2, 0});
+  EXPECT_NE(attempt({0.3, 0.2}, {0.8, -0.2, 0}).find("[-0.8, 0.2] m is 0.5 m outside the section of body `hull2`"),
+            std::string::npos)
+      << attempt({0.3, 0.2}, {0.8, -0.2, 0});
 }

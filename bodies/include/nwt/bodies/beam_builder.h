@@ -51,7 +51,8 @@ struct BeamOptions {
   std::string name = "beam";  ///< the beam's name in messages (the scenario's `beams.#.name`)
 };
 
-/// The hull sections a beam's ends must lie on (addBeam checks them when given). An end
+/// The hull sections a beam's ends must lie on (addBeam checks them when given, naming
+/// the beam; coupling::HydroForce checks every joint on a hull again). An end
 /// point passes when it is on or inside the section's outline, or at most
 /// bem::HullSection::attachmentTolerance() outside it (a quarter of the section's size:
 /// a deck pillar, a bracket), in the body's frame; farther, the beam would hang in the air.
