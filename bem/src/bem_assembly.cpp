@@ -12,6 +12,7 @@
 #include <cmath>
 #include <vector>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/quadrature.h"
@@ -145,7 +146,7 @@ struct Accumulator {
 /// Throws InputError for a tolerance outside (0, 1e-3] or max_iterations < 1.
 void checkOptions(const SolverOptions& options) {
   if (!(options.tolerance > 0.0 && options.tolerance <= 1e-3))
-    throw InputError("solver.tolerance", "solver.tolerance = " + std::to_string(options.tolerance) +
+    throw InputError("solver.tolerance", "solver.tolerance = " + detail::cat(options.tolerance) +
                                               " (expected a relative residual in (0, 1e-3])");
   if (options.max_iterations < 1)
     throw InputError("solver.max_iterations", "solver.max_iterations = " + std::to_string(options.max_iterations) +

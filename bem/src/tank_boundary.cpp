@@ -84,7 +84,7 @@ void Tank::appendBodyPieces(int k, const BodyState& b, const Eigen::Vector2d& ri
   };
   const int eR = edgeOf(right), eL = edgeOf(left);
   if (eR == eL)
-    throw RunError(NAN, detail::cat("body ", k, ": both waterline points lie on hull edge ", eR,
+    throw RunError(NAN, detail::cat(hulls_[k].label(k), ": both waterline points lie on hull edge ", eR,
                                     " (it left the water or sank)"));
   std::vector<Eigen::Vector2d> corners{right};
   for (int i = eR;; i = (i - 1 + n) % n) {
@@ -139,7 +139,7 @@ std::vector<Piece> Tank::buildPieces(double t, const FreeSurfaceState& s, TankEv
   for (int k = 0; k < numBodies(); ++k) {
     const Eigen::Vector2d c = ev.bodies[k].p_WB;
     if (!(c.x() > left.x() && c.x() < L && c.y() > -depthAt(c.x())))
-      throw RunError(t, c.x(), detail::cat("body ", k, " left the tank (origin at x = ", c.x(), " m, y = ", c.y(), " m)"));
+      throw RunError(t, c.x(), detail::cat(hulls_[k].label(k), " left the tank (origin at x = ", c.x(), " m, y = ", c.y(), " m)"));
   }
   std::vector<Piece> P;
   // The bottom: one straight piece per linear piece of the profile (a double node

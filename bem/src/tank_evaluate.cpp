@@ -30,8 +30,8 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
   // Where segment g lies, for the messages: "between body 0 and body 1".
   auto between = [&](int g) {
     const int ng = s.numSegments();
-    return detail::cat("between ", g == 0 ? std::string("the wavemaker") : detail::cat("body ", g - 1), " and ",
-                       g + 1 == ng ? std::string("the far wall") : detail::cat("body ", g));
+    return detail::cat("between ", g == 0 ? std::string("the wavemaker") : hulls_[g - 1].label(g - 1), " and ",
+                       g + 1 == ng ? std::string("the far wall") : hulls_[g].label(g));
   };
   for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++])
     for (int j = o; j < o + s.segments[g]; ++j)

@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include "nwt/bem/detail/isa_check.h"
+
 #include "nwt/bem/tank_options.h"
 #include "nwt/bem/second_order_paddle.h"
 #include "nwt/bem/wave_signal.h"
