@@ -45,6 +45,8 @@ mesh:
   body_transition: 0.5         # m over which it grows to free_surface_spacing
   wall_spacing: 0.1            # m
   bottom_spacing: 0.3          # m
+  regrid_every: 10             # steps: check the spacing every 0.1 s, and
+  regrid_ratio: 1.5            # regrid a free-surface segment whose spacing drifted by 1.5 (docs/validation.md, "Regridding")
 time:
   dt: 0.01             # s (the seed's step)
   end: 600.0           # s
