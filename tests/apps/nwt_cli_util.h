@@ -8,8 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace nwt_test {
 
@@ -37,6 +39,21 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// The columns of a CSV file by header name.
+inline std::map<std::string, std::vector<double>> readColumns(const std::filesystem::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, cell, ',');) names.push_back(cell);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    for (size_t j = 0; j < names.size() && std::getline(ls, cell, ','); ++j) cols[names[j]].push_back(std::stod(cell));
+  }
+  return cols;
 }
 
 }  // namespace nwt_test

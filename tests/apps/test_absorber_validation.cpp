@@ -23,19 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_absorber_validation";
 
-std::map<std::string, std::vector<double>> readColumns(const fs::path& p) {
-  std::istringstream in(nwt_test::slurp(p));
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::istringstream h(line); std::getline(h, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    for (size_t j = 0; j < names.size() && std::getline(ls, cell, ','); ++j) cols[names[j]].push_back(std::stod(cell));
-  }
-  return cols;
-}
 
 /// First-harmonic amplitudes [m] of gauge g06 at 1 Hz over [5, 10), [10, 15), ... [25, 30) s.
 std::vector<double> windows(const std::string& sets, const std::string& tag) {
@@ -45,7 +32,7 @@ std::vector<double> windows(const std::string& sets, const std::string& tag) {
                                         " --quiet --out " + out.string()),
             0)
       << nwt_test::slurp(nwt_test::errPath(kWork));
-  auto c = readColumns(out / "gauges.csv");
+  auto c = nwt_test::readColumns(out / "gauges.csv");
   std::vector<double> a;
   for (double t0 = 5.0; t0 < 29.0; t0 += 5.0)
     a.push_back(nwt::bem::analytic::fitFirstHarmonic(c["t"], c["g06"], 2 * M_PI, t0, t0 + 5.0 - 1e-9).amplitude);

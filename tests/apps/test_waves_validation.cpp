@@ -23,20 +23,6 @@ const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_waves_validation";
 const std::string kData = std::string(NWT_SOURCE_DIR) + "/data/";
 const std::string kQuiet = " --set output.plots=false --set output.snapshot_every=0 --quiet";
 
-/// The columns of a CSV file by header name.
-std::map<std::string, std::vector<double>> readColumns(const fs::path& p) {
-  std::istringstream in(nwt_test::slurp(p));
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::istringstream h(line); std::getline(h, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    for (size_t j = 0; j < names.size() && std::getline(ls, cell, ','); ++j) cols[names[j]].push_back(std::stod(cell));
-  }
-  return cols;
-}
 
 /// Runs the scenario into build/test_waves_validation/TAG. With NWT_VALIDATION_REUSE set,
 /// a folder whose run completed (summary.json) is analysed again without re-running it.
@@ -65,7 +51,7 @@ void checkJonswapSeed(int seed) {
     const fs::path out = run("irregular_tank.yaml", " --set time.end=" + std::to_string(t0 + T + 0.5) +
                                                         " --set wavemaker.seed=" + std::to_string(seed),
                              "jonswap_seed" + std::to_string(seed));
-    auto c = readColumns(out / "gauges.csv");
+    auto c = nwt_test::readColumns(out / "gauges.csv");
     const auto& t = c["t"];
     const auto& eta = c["g3"];
     double sum = 0, sum2 = 0;
@@ -103,7 +89,7 @@ struct Focus {
 /// The largest elevation over the gauges x004..x008 (every 0.25 m) and time, refined by
 /// a parabola through its neighbours in t and in x.
 Focus measuredFocus(const fs::path& out) {
-  auto c = readColumns(out / "gauges.csv");
+  auto c = nwt_test::readColumns(out / "gauges.csv");
   Focus f;
   int gi = -1;
   size_t ti = 0;

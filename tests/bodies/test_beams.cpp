@@ -14,6 +14,7 @@
 #include "nwt/bodies/beam_theory.h"
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/bodies/hull_builder.h"
+#include "simbody_model.h"
 
 namespace nb = nwt::bodies;
 using SimTK::Vec2;
@@ -23,11 +24,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Model {
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-};
+using nwt_test::Model;
 
 /// The elastic frequencies: the values after the `zeros` leading rigid modes, which must be 0.
 std::vector<double> elastic(const std::vector<double>& f, int zeros) {

@@ -8,6 +8,7 @@
 #include "nwt/bem/error.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/bodies/mooring.h"
+#include "simbody_model.h"
 
 namespace nb = nwt::bodies;
 using SimTK::Vec2;
@@ -15,13 +16,7 @@ using SimTK::Vec3;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-struct Model {
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-};
+using nwt_test::Model;
 
 // By hand: station r = (0.1, -0.2) m in B, body at x = 2.3 m, theta = 0, anchor 2.3 m:
 // the station is 0.1 m beyond it. u = [omega, vx, vy] = [0.3, 0.5, 0]: the station's
@@ -66,7 +61,7 @@ TEST(Mooring, FreeSwayPeriodMatchesClosedForm) {
   integ.setAccuracy(1e-10);
   SimTK::TimeStepper ts(m.system, integ);
   ts.initialize(s);
-  const double w = std::sqrt(k / mass), T = 2 * kPi / w;
+  const double w = std::sqrt(k / mass), T = 2 * M_PI / w;
   for (double t : {0.25 * T, 0.5 * T, 1.3 * T, 2.0 * T}) {
     ts.stepTo(t);
     EXPECT_NEAR(integ.getState().getQ()[1], 1.0 + 0.05 * std::cos(w * t), 1e-7) << "t = " << t;
