@@ -339,21 +339,34 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
       failedAt = {{"t_s", tBad}, {"x_m", std::isnan(e.x()) ? nlohmann::json(nullptr) : nlohmann::json(e.x())},
                   {"message", e.what()}};
       code = 3;
-      try {  // final snapshot and a checkpoint of the last good state (the step that failed was undone)
+      // A final snapshot and a checkpoint of the last good state (the step that failed was
+      // undone), each on its own: a state that cannot be evaluated still gets its checkpoint.
+      try {
         rec.recordLastGood(view);
+      } catch (const std::exception&) {
+      }
+      try {
         writeCheckpoint();
       } catch (const std::exception&) {
       }
     }
   }
   progress.done();
-  const bem::TankEvaluation& ev = view.evaluation();
+  // The node counts from the last evaluation; after a failure the state left may not
+  // evaluate (summary.json is still written, without them).
+  const bem::TankEvaluation* ev = nullptr;
+  try {
+    ev = &view.evaluation();
+  } catch (const RunError&) {
+    if (code == 0) throw;
+  }
   nlohmann::json extra;
   if (!failure.empty()) extra["error"] = failure;
   if (!failedAt.is_null()) extra["failed_at"] = failedAt;
   if (bem::regridEnabled(o.mesh)) extra["regrids"] = sim.regrids();
-  extra["nodes"] = {{"free_surface", view.surface().size()}, {"total", ev.mesh.numNodes()},
-                    {"unknowns", ev.mesh.numLocations()}};
+  extra["nodes"] = {{"free_surface", view.surface().size()},
+                    {"total", ev ? nlohmann::json(ev->mesh.numNodes()) : nlohmann::json(nullptr)},
+                    {"unknowns", ev ? nlohmann::json(ev->mesh.numLocations()) : nlohmann::json(nullptr)}};
   extra["wall_time_s"] = wall();
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
     const bem::Profile& p = bem::profile();

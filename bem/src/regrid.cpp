@@ -141,9 +141,20 @@ int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh) {
           (j > o && !(s.x(j) > s.x(j - 1))))
         return 0;
   int done = 0;
-  for (int g = 0; g < s.numSegments(); ++g) {
+  for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++]) {
     if (mesh.regrid_ratio > 0.0 && !(spacingDrift(s, g, mesh) > mesh.regrid_ratio)) continue;
+    const int n = s.segments[g];
+    const Eigen::VectorXd x = s.x.segment(o, n), y = s.y.segment(o, n), phi = s.phi.segment(o, n);
     regridSegment(s, g, mesh);
+    // A surface that folds steeply (a jet running up a hull) can give the new nodes
+    // x out of order: then keep the old ones, so that the next evaluation finds the
+    // surface as the step left it (and stops with the place if it is tangled).
+    bool ordered = true;
+    for (int j = o + 1; j < o + n; ++j) ordered = ordered && s.x(j) > s.x(j - 1) && std::isfinite(s.y(j));
+    if (!ordered) {
+      s.x.segment(o, n) = x, s.y.segment(o, n) = y, s.phi.segment(o, n) = phi;
+      continue;
+    }
     ++done;
   }
   return done;

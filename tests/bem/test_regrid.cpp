@@ -210,3 +210,35 @@ TEST(Regrid, StillTankStaysStill) {
   EXPECT_LT(s.phi.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(sim.stepper().evaluations(), 5 * 5);
 }
+
+// A surface that runs almost straight up at its end (a jet up a hull's side, as in the
+// long irregular catamaran run): its nodes are in order, but the spline x(c) through the
+// near-vertical part bends back, so regridded nodes would come out of order. regridIfDue
+// then keeps that segment as it was (the run goes on, or stops at the next evaluation
+// with the place), and never leaves crossed nodes behind.
+TEST(Regrid, FoldingSurfaceIsNotRegriddedIntoCrossedNodes) {
+  FreeSurfaceState s;
+  const int n = 40;
+  s.x.resize(n);
+  s.y.resize(n);
+  s.phi.resize(n);
+  for (int j = 0; j < n; ++j) {  // flat to x = 1 m, then 0.2 m up within 6 mm
+    const bool wall = j >= n - 6;
+    s.x(j) = wall ? 1.0 + 1e-3 * (j - (n - 7)) : 1.0 * j / (n - 7);
+    s.y(j) = wall ? 0.04 * (j - (n - 7)) : 0.0;
+    s.phi(j) = 0.01 * j;
+  }
+  s.segments = {n};
+  MeshOptions m = uniformMesh();
+  m.regrid_every = 1;
+  FreeSurfaceState plain = s;
+  regridSegment(plain, 0, m);
+  bool crossed = false;
+  for (int j = 1; j < n; ++j) crossed = crossed || !(plain.x(j) > plain.x(j - 1));
+  ASSERT_TRUE(crossed) << "the case must fold under a plain regrid";
+  FreeSurfaceState t = s;
+  EXPECT_EQ(regridIfDue(1, t, m), 0);
+  EXPECT_EQ(t.x, s.x);
+  EXPECT_EQ(t.y, s.y);
+  EXPECT_EQ(t.phi, s.phi);
+}
