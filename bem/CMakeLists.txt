@@ -34,8 +34,13 @@ add_library(nwt_bem
 add_library(nwt::bem ALIAS nwt_bem)
 # The second-order pair sums are O(M^2 J^2) complex products: without the C99 Annex G
 # NaN/overflow recovery of complex * and / (values stay far from overflow there) they
-# run several times faster.
-set_source_files_properties(src/analytic/second_order.cpp PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
+# run several times faster. GCC's flag; clang (the fuzz build) has no such option and
+# compiles the file without it (same results, slower setup).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fcx-limited-range NWT_HAS_CX_LIMITED_RANGE)
+if(NWT_HAS_CX_LIMITED_RANGE)
+  set_source_files_properties(src/analytic/second_order.cpp PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
+endif()
 target_include_directories(nwt_bem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
