@@ -45,13 +45,14 @@ mesh:
   body_transition: 0.5         # m over which it grows to free_surface_spacing
   wall_spacing: 0.1            # m
   bottom_spacing: 0.3          # m
-  regrid_every: 10             # steps: check the spacing every 0.1 s, and
+  regrid_every: 2              # steps: check the spacing every 0.01 s, and
   regrid_ratio: 1.5            # regrid a free-surface segment whose spacing drifted by 1.5 (docs/validation.md, "Regridding")
 time:
-  dt: 0.01             # s (the seed's step)
+  dt: 0.005            # s: c dt / dx = 0.53 at the 0.02 m waterline spacing (at the seed's 0.01 s, 1.06, the
+                       # weather waterline of hull 1 tangled at 158 s; at 0.005 s the run passed 180 s, docs/waves.md)
   end: 600.0           # s
   integrator: abm4     # 2 BEM solves a step (the seed's scheme)
-  structure_substeps: 3  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 2.5, beyond ABM4's limit (w dt / 3 = 0.84)
+  structure_substeps: 3  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 1.26, beyond ABM4's limit of about 0.84
 gauges:
   - {name: g1, x: 0.8}   # the incident wave, between the flap and the zone (the transfer functions' reference)
   - {name: g5, x: 5.0}   # between the zone and the hulls (incident and reflected)
