@@ -12,6 +12,13 @@ namespace nwt::bem {
 
 namespace {
 
+/// Quintic smoothstep S(s) on [0, 1], 0 before and 1 after.
+double smoothstep(double s) {
+  if (s <= 0.0) return 0.0;
+  if (s >= 1.0) return 1.0;
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+
 /// The paddle's components: those of an irregular or focused signal, or the regular sine's.
 std::vector<WaveComponent> paddleComponents(const TankOptions& o, const Wavemaker& wm) {
   if (o.wavemaker.signal != WaveSignal::Regular) return wm.components();
@@ -66,17 +73,15 @@ WaveAbsorber::WaveAbsorber(const TankOptions& o, const Wavemaker& wm)
 }
 
 double WaveAbsorber::ramp(double t) const {
-  double r, rd, rdd;
-  calcRamp(t, ramp_, stop_, r, rd, rdd);
-  return r;
+  // Wavemaker::ramp's r(t) = S(t / T_r) (1 - S((t - t_stop) / T_r)); a step when T_r = 0.
+  auto half = [this](double tau) { return ramp_ > 0.0 ? smoothstep(tau / ramp_) : (tau > 0.0 ? 1.0 : 0.0); };
+  return half(t) * (std::isfinite(stop_) ? 1.0 - half(t - stop_) : 1.0);
 }
 
 double WaveAbsorber::damping(double x, double t) const {
   if (!enabled_ || x <= x0_ || x >= x0_ + L_ || t <= on_) return 0.0;
   const double s = std::sin(M_PI * (x - x0_) / L_);
-  double on, rd, rdd;  // the switch-on: a quintic smoothstep over one period
-  calcRamp(t - on_, 2.0 * M_PI / omega_, INFINITY, on, rd, rdd);
-  return nu_ * s * s * on;
+  return nu_ * s * s * smoothstep((t - on_) * omega_ / (2.0 * M_PI));
 }
 
 void WaveAbsorber::target(double x, double y, double t, double& eta, double& phi) const {

@@ -83,10 +83,9 @@ Wavemaker::Wavemaker(const WavemakerOptions& o, double depth, double gravity)
                      detail::cat("wavemaker.frequency = ", o_.frequency, " Hz: expected a finite value > 0"));
 }
 
-void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const { calcRamp(t, o_.ramp, o_.stop, r, rd, rdd); }
-
-void calcRamp(double t, double Tr, double stop, double& r, double& rd, double& rdd) {
+void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {
   // r = r_up(t) * r_down(t - t_stop): each factor is a quintic smoothstep of duration T_r.
+  const double Tr = o_.ramp;
   auto half = [Tr](double tau, double& f, double& fd, double& fdd) {  // 0 -> 1 over [0, Tr]
     f = 1.0, fd = 0.0, fdd = 0.0;
     if (tau <= 0.0) f = 0.0;
@@ -99,8 +98,8 @@ void calcRamp(double t, double Tr, double stop, double& r, double& rd, double& r
   };
   double u, ud, udd, d = 1.0, dd = 0.0, ddd = 0.0;
   half(t, u, ud, udd);
-  if (std::isfinite(stop)) {
-    half(t - stop, d, dd, ddd);
+  if (std::isfinite(o_.stop)) {
+    half(t - o_.stop, d, dd, ddd);
     d = 1.0 - d, dd = -dd, ddd = -ddd;
   }
   r = u * d;

@@ -50,11 +50,6 @@ double regularAmplitude(const WavemakerOptions& o, double depth, double gravity)
 /// amplitude or wave height > 0, or any other signal.
 bool wavemakerMoves(const WavemakerOptions& o);
 
-/// The ramp r(t) = S(t / T_r) (1 - S((t - t_stop) / T_r)) [-] and its first two time
-/// derivatives [1/s, 1/s^2]; S the quintic smoothstep (0 before, 1 after; a step when
-/// T_r = 0), no stop factor when t_stop is not finite. T_r = ramp_time [s], t_stop [s].
-void calcRamp(double t, double ramp_time, double stop_time, double& r, double& rd, double& rdd);
-
 class Wavemaker {
  public:
   /// Validates the options (InputError, keys wavemaker.*: hinge_height in [0, depth),
