@@ -224,10 +224,20 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
 };
 
 namespace {
-/// With a TankHydro model: every body joined to a hull by a mobilizer (a beam's link, a
-/// mast), the hull being its parent or its child, is joined on the hull's section
-/// (bem::HullSection::requireAttachment: within a quarter of its size), so that no
-/// beam hangs in the air. Hulls on Ground or on other hulls are not checked.
+/// With a TankHydro model: where a body is joined to a hull, the joint is on the hull's
+/// section (bem::HullSection::requireAttachment: within a quarter of its size), so that no
+/// beam hangs in the air. Checked: a hull joined to a body (at the hull's M frame: a hull
+/// welded to a beam's end), a body on a hull by a moving mobilizer (a pin: its hinge), and
+/// a body welded to a hull that carries further bodies (a beam's link 1, at its inboard
+/// end). Not checked: a body welded to a hull that carries nothing (a lumped mass, a
+/// ballast, a rigid beam modelled as one bar): a weld's frame is arbitrary, so its origin
+/// need not touch the hull. Hulls on Ground or on other hulls are not checked.
+bool hasChildren(const SimbodyMatterSubsystem& matter, MobilizedBodyIndex i) {
+  for (MobilizedBodyIndex j(i + 1); j < matter.getNumBodies(); ++j)
+    if (matter.getMobilizedBody(j).getParentMobilizedBody().getMobilizedBodyIndex() == i) return true;
+  return false;
+}
+
 void checkAttachments(const SimbodyMatterSubsystem& matter, const HydroModel& model,
                       const std::vector<MobilizedBody>& hulls) {
   const auto* tank = dynamic_cast<const TankHydro*>(&model);
@@ -241,6 +251,7 @@ void checkAttachments(const SimbodyMatterSubsystem& matter, const HydroModel& mo
     const auto self = hullOf.find(i), up = hullOf.find(parent.getMobilizedBodyIndex());
     if ((self == hullOf.end()) == (up == hullOf.end()) || parent.isGround()) continue;
     const bool child = self != hullOf.end();  // the hull is b itself, joined at its M frame
+    if (!child && MobilizedBody::Weld::isInstanceOf(b) && !hasChildren(matter, i)) continue;  // a welded lone mass
     const int k = child ? self->second : up->second;
     const Vec3 p = child ? b.getDefaultOutboardFrame().p() : b.getDefaultInboardFrame().p();
     sections[k].requireAttachment(

@@ -248,9 +248,10 @@ TEST(Floating, ClosedTankConservesTotalEnergy) {
 // Issue 18: a C++ model whose beam was built without BeamEnds is still checked, by
 // HydroForce with a TankHydro model: a beam start 0.4 m above hull 1's deck (0.15 m
 // allowed, a quarter of the 0.6 m box), or hull 2 welded 0.5 m beyond the beam's end,
-// throws InputError naming the hull; on the decks it passes.
+// throws InputError naming the hull; on the decks it passes. A lone mass welded 1 m
+// above hull 1 (a weld's frame is arbitrary: a ballast, a rigid beam as one bar) passes.
 TEST(Floating, HydroForceChecksWhereBodiesAreJoinedToHulls) {
-  auto attempt = [](const SimTK::Vec2& p_A, const SimTK::Vec3& p_EB) {
+  auto attempt = [](const SimTK::Vec2& p_A, const SimTK::Vec3& p_EB, bool ballast = false) {
     bem::TankOptions o = stillTank(12.0, 1.0, 0.1, 0.01);
     bem::HullSection h1 = bem::HullSection::polygon({{-0.3, -0.4}, {0.3, -0.4}, {0.3, 0.2}, {-0.3, 0.2}}, 9), h2 = h1;
     h1.name = "hull1";
@@ -263,6 +264,11 @@ TEST(Floating, HydroForceChecksWhereBodiesAreJoinedToHulls) {
     const SimTK::MassProperties m2 = bodies::planarMassProperties(237.3, 20.0, {0, 0});
     const SimTK::Transform X_EB(p_EB);
     const bodies::Beam beam = bodies::addBeam(matter, forces, hull1, p_A, 0.0, {}, &m2, &X_EB);
+    if (ballast) {
+      SimTK::MobilizedBody::Weld(hull1, SimTK::Transform(SimTK::Vec3(0, 1.0, 0)),
+                                 SimTK::Body::Rigid(bodies::planarMassProperties(5.0, 0.1, {0, 0})),
+                                 SimTK::Transform());
+    }
     bem::BodyState b1, b2;
     b1.p_WB = {5.3, 0.0};
     b2.p_WB = {5.3 + p_A[0] + 1.4 + p_EB[0], 0.0};
@@ -275,6 +281,7 @@ TEST(Floating, HydroForceChecksWhereBodiesAreJoinedToHulls) {
     return std::string();
   };
   EXPECT_EQ(attempt({0.3, 0.2}, {0.3, -0.2, 0}), "");
+  EXPECT_EQ(attempt({0.3, 0.2}, {0.3, -0.2, 0}, true), "");
   EXPECT_NE(attempt({0.3, 0.6}, {0.3, -0.2, 0}).find("[0.3, 0.6] m is 0.4 m outside the section of body `hull1`"),
             std::string::npos)
       << attempt({0.3, 0.6}, {0.3, -0.2, 0});

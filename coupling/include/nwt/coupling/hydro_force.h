@@ -59,7 +59,7 @@ class HydroForce {
   /// Throws InputError: no bodies, Ground in `bodies`, a body twice, a body of another
   /// matter subsystem, model.numBodies() != bodies.size(), a model with
   /// initialFluidState().size() != fluidStateSize(), or constraints present; and, for a
-  /// TankHydro model, a body joined to a hull by a mobilizer (a beam's link) at a point
+  /// TankHydro model, a joint to a hull (a beam's link or end; not a lone welded mass) at a point
   /// more than bem::HullSection::attachmentTolerance() outside the hull's section.
   HydroForce(SimTK::MultibodySystem& system, HydroModel& model, std::vector<SimTK::MobilizedBody> bodies);
   HydroForce(const HydroForce&) = delete;
