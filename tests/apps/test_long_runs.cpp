@@ -1,8 +1,8 @@
 // Long runs with free-surface regridding (validation label: minutes each). The close
-// catamaran at 0.8 Hz, dt = 0.01 s, whose waterline node on hull 2 passes its neighbour
-// at 19.45 s without regridding (docs/validation.md, check 1), completes its 20 s with
-// mesh.regrid_every = 10, mesh.regrid_ratio = 1.5; without, the failure says where and
-// when. And 80 regrids of the flap tank keep its volume (docs/validation.md,
+// catamaran at 0.8 Hz, dt = 0.01 s, started from its static equilibrium, whose free-surface
+// nodes beside hull 2 cross at 35.40 s without regridding (docs/validation.md,
+// "Regridding"), completes 40 s with mesh.regrid_every = 10, mesh.regrid_ratio = 1.5;
+// without, the failure says where and when. And 80 regrids of the flap tank keep its volume (docs/validation.md,
 // "Regridding and long runs").
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_long_runs";
 int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
 nlohmann::json summary(const fs::path& out) { return nlohmann::json::parse(nwt_test::slurp(out / "summary.json")); }
 const std::string kClose = std::string(NWT_SOURCE_DIR) + "/data/catamaran_close.yaml" +
-                           " --set wavemaker.frequency=0.8 --set time.end=20 --set output.plots=false --quiet -f";
+                           " --set wavemaker.frequency=0.8 --set time.end=40 --set output.plots=false --quiet -f";
 const std::string kRegrid = " --set mesh.regrid_every=10 --set mesh.regrid_ratio=1.5";
 }  // namespace
 
@@ -29,15 +29,16 @@ TEST(LongRuns, CloseCatamaranAt08HzCompletesWithRegridding) {
   EXPECT_EQ(nwt("run " + kClose + " --out " + off.string()), 3);
   const auto a = summary(off);
   ASSERT_TRUE(a["failed_at"].is_object()) << a.dump(2);
-  // measured: t = 19.45 s, x = 5.157 m (hull 2's waterline side, its origin at 4.775 m)
-  EXPECT_NEAR(a["failed_at"]["t_s"].get<double>(), 19.45, 0.05);
-  EXPECT_NEAR(a["failed_at"]["x_m"].get<double>(), 5.16, 0.2);
+  // measured: t = 35.40 s, x = 5.696 m (beside hull 2, on its lee side)
+  EXPECT_NEAR(a["failed_at"]["t_s"].get<double>(), 35.40, 0.05);
+  EXPECT_NEAR(a["failed_at"]["x_m"].get<double>(), 5.70, 0.2);
   ASSERT_EQ(nwt("run " + kClose + kRegrid + " --out " + on.string()), 0);
   const auto b = summary(on);
   EXPECT_EQ(b["status"], "completed");
-  EXPECT_GE(b["regrids"].get<long>(), 1);  // measured: 3
+  EXPECT_GE(b["regrids"].get<long>(), 1);  // measured: 9
   // the regrids keep the volume and the energy balance at the level of the run without
-  // them (measured 2.4e-6 / 2.0e-4 against 3.6e-6 / 2.1e-4 until 19.45 s): 2x tolerance
+  // them or better (measured 8.4e-7 / 2.6e-5 over 40 s against 8.1e-5 / 9.2e-3 until
+  // 35.40 s): 2x tolerance
   EXPECT_LT(b["volume_error_rel"].get<double>(), 2.0 * a["volume_error_rel"].get<double>());
   EXPECT_LT(b["energy_balance_error_rel"].get<double>(), 2.0 * a["energy_balance_error_rel"].get<double>());
 }

@@ -10,14 +10,20 @@
 // (bound + free; k_s from w_s^2 = g k_s tanh k_s h), and at the difference frequency to
 // Z(x) = B e^{i (k2 - k1) x} + F e^{i k_d x} + R e^{-i k_d x} (R: the long wave that the
 // beach reflects). |F| is the spurious free wave; order 2 must cut it by >= 80%.
+//
+// The irregular case does the same for an irregular sea (signal irregular, JONSWAP, random
+// phases): every difference frequency of every pair of components, each pair with its own
+// bound wave.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <map>
 
 #include "nwt/bem/analytic/linear_waves.h"
+#include "nwt/bem/wave_spectrum.h"
 #include "tank_test_util.h"
 
 using namespace nwt::bem;
@@ -118,4 +124,81 @@ TEST(SecondOrderValidation, BichromaticPistonFreeWaves) {
   EXPECT_NEAR(two.sum_bound / one.sum_bound, 1.0, 0.1);
   EXPECT_LE(two.sum_free, 0.2 * one.sum_free);
   EXPECT_LE(two.diff_free, 0.2 * one.diff_free);
+}
+
+namespace {
+// An irregular piston sea: JONSWAP hs = 0.05 m, tp = 1.1 s, gamma 3.3, 4 components over
+// the band [0.55, 1.35] Hz (bin centres 0.65, 0.85, 1.05, 1.25 Hz, df = 0.2 Hz: every sum
+// and difference frequency differs from every component, so that a record separates them),
+// random phases (seed 7), amplitudes sqrt(2 S df) (printed). Differences 0.2, 0.4,
+// 0.6 Hz: long waves of 4-11 m.
+TankOptions irregularTank(int order) {
+  TankOptions o = bichromaticTank(order);
+  auto& w = o.wavemaker;
+  w.signal = WaveSignal::Irregular;
+  w.spectrum.hs = 0.05, w.spectrum.tp = 1.1;
+  w.components = 4, w.f_min = 0.55, w.f_max = 1.35, w.seed = 7;
+  w.frequency = 0.65;
+  o.time.dt = 0.02;  // 20 steps per period of the highest sum (2.5 Hz)
+  o.time.end = 54.0;
+  return o;
+}
+
+struct LongWaves {
+  double free = 0, bound = 0, reflected = 0;  // [m] rms over the difference frequencies
+};
+
+LongWaves measureLongWaves(int order) {
+  const TankOptions o = irregularTank(order);
+  const auto c = irregularComponents(o.wavemaker, kH, kG);
+  std::vector<double> w;  // every frequency in the record: components, sums, differences
+  auto add = [&](double v) {
+    for (size_t i = 0; i < w.size(); ++i)
+      if (std::abs(w[i] - v) < 1e-9) return static_cast<int>(i);
+    w.push_back(v);
+    return static_cast<int>(w.size()) - 1;
+  };
+  for (const auto& ci : c) add(ci.omega), std::printf("component %.3f Hz: a = %.4g m\n", ci.f, ci.a);
+  for (size_t i = 0; i < c.size(); ++i)
+    for (size_t j = i; j < c.size(); ++j) add(c[i].omega + c[j].omega);
+  std::map<int, std::vector<double>> boundK;  // difference frequency index -> the pairs' k_j - k_i
+  for (size_t i = 0; i < c.size(); ++i)
+    for (size_t j = i + 1; j < c.size(); ++j) boundK[add(c[j].omega - c[i].omega)].push_back(c[j].k - c[i].k);
+  const auto r = runTank(o);
+  std::vector<double> x;
+  std::vector<std::vector<Cplx>> z;
+  for (size_t g = 0; g < o.gauges.size(); ++g) x.push_back(o.gauges[g].x), z.push_back(harmonics(r.t, r.eta[g], w, 24.0));
+  LongWaves lw;
+  for (const auto& [d, kb] : boundK) {
+    std::vector<Cplx> zd;
+    for (const auto& zg : z) zd.push_back(zg[d]);
+    const double kd = analytic::waveNumber(w[d], kH, kG);
+    std::vector<double> k = {kd, -kd};
+    k.insert(k.end(), kb.begin(), kb.end());
+    const auto f = waveFit(x, zd, k);
+    Cplx bound6 = 0;  // the pairs' bound waves together at x = 6 m (one by one they are near-collinear)
+    for (size_t p = 2; p < k.size(); ++p) bound6 += f[p] * std::polar(1.0, k[p] * 6.0);
+    std::printf("order %d, %.2f Hz (%zu pairs): free %.4g m, reflected %.4g m, bound at 6 m %.4g m\n", order,
+                w[d] / (2 * M_PI), kb.size(), std::abs(f[0]), std::abs(f[1]), std::abs(bound6));
+    lw.free += std::norm(f[0]), lw.reflected += std::norm(f[1]), lw.bound += std::norm(bound6);
+  }
+  const double n = static_cast<double>(boundK.size());
+  lw.free = std::sqrt(lw.free / n), lw.reflected = std::sqrt(lw.reflected / n), lw.bound = std::sqrt(lw.bound / n);
+  return lw;
+}
+}  // namespace
+
+// Issue 15: "the difference-frequency (long-wave) amplitude in an irregular case is reduced
+// likewise" (at least 80%, as the bichromatic case). Tolerances: the rms free long wave of
+// order 2 at most 20% of order 1's; the bound long waves the same physics in both, within 10%.
+TEST(SecondOrderValidation, IrregularPistonFreeLongWaves) {
+  const LongWaves one = measureLongWaves(1), two = measureLongWaves(2);
+  RecordProperty("long_free_rms_order1_m", std::to_string(one.free));
+  RecordProperty("long_free_rms_order2_m", std::to_string(two.free));
+  RecordProperty("long_bound_rms_order1_m", std::to_string(one.bound));
+  RecordProperty("long_bound_rms_order2_m", std::to_string(two.bound));
+  std::printf("rms: order 1 free %.4g m, bound %.4g m, reflected %.4g m; order 2 free %.4g m, bound %.4g m, "
+              "reflected %.4g m\n", one.free, one.bound, one.reflected, two.free, two.bound, two.reflected);
+  EXPECT_NEAR(two.bound / one.bound, 1.0, 0.1);
+  EXPECT_LE(two.free, 0.2 * one.free);
 }
