@@ -70,7 +70,7 @@ const std::vector<KeyInfo> kKeys = {
     {"wavemaker.file", "", "CSV t [s], stroke [m] or angle [rad] (signal file)"},
     {"wavemaker.frequencies", "Hz", "bichromatic: list of the components' frequencies"},
     {"wavemaker.amplitudes", "m", "bichromatic: list of their linear wave amplitudes"},
-    {"wavemaker.order", "-", "1 | 2: second-order stroke correction (Schaeffer 1996; piston)"},
+    {"wavemaker.order", "-", "1 | 2: second-order stroke correction (Schaeffer 1996; piston or flap)"},
     {"beach.enabled", "", ""},
     {"beach.length", "m", ""},
     {"beach.strength", "-", "nu_max / omega"},

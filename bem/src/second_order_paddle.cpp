@@ -1,4 +1,4 @@
-// The second-order piston stroke from the linear components (second_order_paddle.h).
+// The second-order piston or flap stroke from the linear components (second_order_paddle.h).
 #include "nwt/bem/second_order_paddle.h"
 
 #include <cmath>
@@ -6,18 +6,18 @@
 namespace nwt::bem {
 
 SecondOrderPaddle::SecondOrderPaddle(const std::vector<WaveComponent>& c, double depth, double gravity,
-                                     int evanescent) {
+                                     int evanescent, double arm) {
   using analytic::Complex;
   const size_t M = c.size();
-  std::vector<analytic::PistonModes> pos, neg;  // each component's modes at +w and -w (conjugate)
+  std::vector<analytic::PaddleModes> pos, neg;  // each component's modes at +w and -w (conjugate)
   std::vector<Complex> xi;
   for (const auto& w : c) {
-    pos.push_back(analytic::pistonModes(w.omega, depth, gravity, evanescent));
-    neg.push_back(analytic::pistonModes(-w.omega, depth, gravity, evanescent));
+    pos.push_back(analytic::paddleModes(w.omega, depth, gravity, evanescent, arm));
+    neg.push_back(analytic::paddleModes(-w.omega, depth, gravity, evanescent, arm));
     xi.push_back(Complex(0.0, 1.0) * w.stroke * std::polar(1.0, w.phase));
   }
-  auto g = [&](const analytic::PistonModes& a, const analytic::PistonModes& b) {
-    return analytic::pistonOrderedTransfer(a, b, depth, gravity);
+  auto g = [&](const analytic::PaddleModes& a, const analytic::PaddleModes& b) {
+    return analytic::paddleOrderedTransfer(a, b, depth, gravity);
   };
   for (size_t n = 0; n < M; ++n)
     for (size_t m = n; m < M; ++m) {

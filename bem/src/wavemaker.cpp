@@ -22,10 +22,6 @@ const WavemakerOptions& checked(const WavemakerOptions& w, double depth) {
                      detail::cat("wavemaker.wave_height = ", w.wave_height, " m: must be >= 0"));
   if (w.order != 1 && w.order != 2)
     throw InputError("wavemaker.order", detail::cat("wavemaker.order = ", w.order, ": must be 1 or 2"));
-  if (w.order == 2 && w.type == WavemakerType::Flap)
-    throw InputError("wavemaker.order",
-                     "wavemaker.order = 2 needs wavemaker.type piston: the second-order correction is "
-                     "implemented for a piston only (Schäffer's flap transfer functions are not)");
   if (w.order == 2 && w.signal == WaveSignal::File)
     throw InputError("wavemaker.order",
                      "wavemaker.order = 2 with wavemaker.signal file: a replayed stroke has no linear components "
@@ -38,11 +34,13 @@ const WavemakerOptions& checked(const WavemakerOptions& w, double depth) {
 /// The second-order correction of the signal's linear components (order 2 only).
 SecondOrderPaddle correction(const WavemakerOptions& o, const PaddleSignal& s, double depth, double gravity) {
   if (o.order != 2 || o.type == WavemakerType::None) return {};
-  if (o.signal != WaveSignal::Regular) return SecondOrderPaddle(s.components(), depth, gravity);
+  const double arm = o.type == WavemakerType::Flap ? depth - o.hinge_height : 0.0;  // [m] the flap's hinge depth
+  const int J = analytic::kSecondOrderEvanescentModes;
+  if (o.signal != WaveSignal::Regular) return SecondOrderPaddle(s.components(), depth, gravity, J, arm);
   if (!(o.amplitude > 0.0)) return {};
   WaveComponent c;  // X = A sin(omega t)
   c.f = o.frequency, c.omega = 2.0 * M_PI * o.frequency, c.stroke = o.amplitude;
-  return SecondOrderPaddle({c}, depth, gravity);
+  return SecondOrderPaddle({c}, depth, gravity, J, arm);
 }
 
 WavemakerOptions withAmplitude(WavemakerOptions o, double depth, double gravity) {

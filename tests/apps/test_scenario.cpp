@@ -612,11 +612,11 @@ TEST(Scenario, SignalKeyErrors) {
               "wavemaker.focus_t", {"t.yaml:13:", "must be > wavemaker.ramp = 2 s"});
 }
 
-// wavemaker.order (issue 15): 1 or 2; 2 needs a piston; resolved only when 2.
+// wavemaker.order (issue 15): 1 or 2, for a flap or a piston; resolved only when 2.
 TEST(Scenario, WavemakerOrder) {
   const std::string two = with("stop: .inf", "stop: .inf\n  order: 2");
   expectError(with("stop: .inf", "stop: .inf\n  order: 3"), "wavemaker.order", {"t.yaml:13:10", "must be 1 or 2"});
-  expectError(two, "wavemaker.order", {"t.yaml:13:10", "needs wavemaker.type piston"});
+  EXPECT_EQ(loadScenarioFromString(two, "t.yaml").tank.wavemaker.order, 2);
   const Scenario s = loadScenarioFromString(with("type: flap", "type: piston", two), "t.yaml");
   EXPECT_EQ(s.tank.wavemaker.order, 2);
   EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml").tank.wavemaker.order, 1);

@@ -1,4 +1,4 @@
-// Second-order piston generation (issue 15, wavemaker.order 2): the transfer functions
+// Second-order piston and flap generation (issue 15, wavemaker.order 2): the transfer functions
 // against Madsen's (1971) closed form, their convergence in the evanescent modes and
 // their symmetry, the paddle's pair sum against the pair formula, order 1 untouched,
 // and the rejections. The tank runs that show the free waves cancelled are in
@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/analytic/second_order.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/second_order_paddle.h"
+#include "nwt/bem/wave_spectrum.h"
 #include "nwt/bem/wavemaker.h"
 
 using namespace nwt::bem;
@@ -135,7 +137,7 @@ TEST(SecondOrder, Rejections) {
   WavemakerOptions o = piston(0.8, 0.02, 3);
   EXPECT_EQ(key(o), "wavemaker.order");
   o = piston(0.8, 0.02, 2), o.type = WavemakerType::Flap;
-  EXPECT_EQ(key(o), "wavemaker.order");
+  EXPECT_EQ(key(o), "");  // a flap has its own transfer functions (FlapShapeIntegrals below)
   o = piston(0.8, 0.02, 2), o.signal = WaveSignal::Bichromatic;
   o.frequencies = {0.6, 0.7}, o.amplitudes = {0.01};
   EXPECT_EQ(key(o), "wavemaker.amplitudes");
@@ -144,4 +146,72 @@ TEST(SecondOrder, Rejections) {
   o.frequencies = {0.6, 0.7}, o.amplitudes = {0.01, 0.01};
   EXPECT_EQ(key(o), "");
   EXPECT_EQ(Wavemaker(o, h, kG).secondOrder().terms().size(), 4u);
+}
+
+// The flap's shape integrals (analytic/second_order.h) against brute force: 2000-panel
+// composite Simpson on [h - d, h], for progressive, evanescent (imaginary) and mixed
+// wavenumbers, above and below the |rho| h = 0.5 switch to Gauss-Legendre; relative 1e-9.
+// Hand values: rho -> 0 gives int f dz = d/2 and shapeSlope -> 0; a piston's slope is 0.
+TEST(SecondOrder, FlapShapeIntegrals) {
+  const double h = 0.5;
+  for (double d : {0.5, 0.3}) {
+    const double u0 = h - d;
+    auto simpson = [&](auto g) {
+      const int n = 2000;
+      const double du = d / n;
+      Complex sum = g(u0) + g(h);
+      for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * g(u0 + i * du);
+      return sum * du / 3.0;
+    };
+    for (Complex rho : {Complex(0.3, 0), Complex(0.9, 0), Complex(6.3, 0), Complex(0, 0.4), Complex(0, 37.0),
+                        Complex(2.1, 9.4), Complex(-3.2, 0.7)}) {
+      const Complex c = simpson([&](double u) { return (u - u0) / d * std::cosh(rho * u); });
+      const Complex sl = simpson([&](double u) { return std::sinh(rho * u) / d; });
+      EXPECT_LT(std::abs(analytic::shapeCosh(rho, h, d) - c), 1e-9 * std::abs(c)) << "d " << d << " rho " << rho;
+      EXPECT_LT(std::abs(analytic::shapeSlope(rho, h, d) - sl), 1e-9 * std::abs(sl)) << "d " << d << " rho " << rho;
+    }
+    EXPECT_NEAR(analytic::shapeCosh(0.0, h, d).real(), d / 2, 1e-15);
+    EXPECT_EQ(std::abs(analytic::shapeSlope(0.0, h, d)), 0.0);
+  }
+  EXPECT_EQ(std::abs(analytic::shapeSlope(Complex(2.0, 1.0), h, 0.0)), 0.0);
+  EXPECT_NEAR(analytic::shapeCosh(2.0, h, 0.0).real(), std::sinh(2.0 * h) / 2.0, 1e-15);
+}
+
+// The flap's first-order modes make its linear wave: the progressive amplitude |c_0 cosh(kh)
+// k / w| per metre of stroke is the flap's Biesel transfer (linear_waves.h), within 1e-12,
+// for a flap hinged at the bottom and one 0.2 m above it.
+TEST(SecondOrder, FlapModesGiveBiesel) {
+  const double h = 0.5;
+  for (double hinge : {0.0, 0.2})
+    for (double f : {0.5, 0.9, 1.4}) {
+      const double w = 2.0 * M_PI * f;
+      const analytic::PaddleModes m = analytic::paddleModes(w, h, kG, 8, h - hinge);
+      const Complex k = m.k[0];
+      // eta = (i w / g) phi at z = 0: |a| = w |c_0| cosh(kh) / g
+      const double a = w * std::abs(m.c[0]) * std::cosh(k.real() * h) / kG;
+      WavemakerOptions o;
+      o.type = WavemakerType::Flap, o.hinge_height = hinge;
+      EXPECT_NEAR(a, paddleTransfer(o, k.real(), h), 1e-12) << "hinge " << hinge << " f " << f;
+    }
+}
+
+// The flap's transfer functions converge in the evanescent modes like the piston's
+// (J = 32 within 3% of J = 160), are symmetric in the pair, and differ from the piston's
+// (the shape and the slope term matter: more than 10% apart).
+TEST(SecondOrder, FlapTransferConvergesAndDiffersFromPiston) {
+  const double h = 0.5, w1 = 2.0 * M_PI * 0.8, w2 = 2.0 * M_PI * 0.5;
+  for (double d : {0.5, 0.3}) {
+    const Complex s32 = analytic::flapSumTransfer(w1, w2, h, kG, d, 32), s160 = analytic::flapSumTransfer(w1, w2, h, kG, d, 160);
+    const Complex d32 = analytic::flapDifferenceTransfer(w1, w2, h, kG, d, 32);
+    const Complex d160 = analytic::flapDifferenceTransfer(w1, w2, h, kG, d, 160);
+    std::printf("flap d = %.2f m: G+ = %.6g%+.6gi (J 32), %.6g%+.6gi (J 160); G- = %.6g%+.6gi, %.6g%+.6gi 1/m\n", d,
+                s32.real(), s32.imag(), s160.real(), s160.imag(), d32.real(), d32.imag(), d160.real(), d160.imag());
+    EXPECT_LT(std::abs(s32 - s160), 0.03 * std::abs(s160));
+    EXPECT_LT(std::abs(d32 - d160), 0.03 * std::abs(d160));
+    EXPECT_LT(std::abs(analytic::flapSumTransfer(w2, w1, h, kG, d, 8) - analytic::flapSumTransfer(w1, w2, h, kG, d, 8)),
+              1e-12 * std::abs(s32));
+    const Complex p = analytic::pistonSumTransfer(w1, w2, h, kG, 32);
+    EXPECT_GT(std::abs(s32 - p), 0.1 * std::abs(p));
+  }
+  EXPECT_THROW(analytic::flapSumTransfer(w1, w2, h, kG, 0.6), nwt::InputError);  // hinge below the bottom
 }

@@ -33,11 +33,11 @@ using Cplx = std::complex<double>;
 namespace {
 constexpr double kG = 9.81, kH = 0.5, kF1 = 0.5, kF2 = 0.8, kA = 0.015;
 
-TankOptions bichromaticTank(int order) {
+TankOptions bichromaticTank(int order, WavemakerType type = WavemakerType::Piston) {
   TankOptions o;
   o.tank.depth = kH;
   auto& w = o.wavemaker;
-  w.type = WavemakerType::Piston;
+  w.type = type;
   w.signal = WaveSignal::Bichromatic;
   w.frequencies = {kF1, kF2}, w.amplitudes = {kA, kA};
   w.order = order;
@@ -91,8 +91,8 @@ struct FreeWaves {
   double sum_free = 0, sum_bound = 0, diff_free = 0, diff_bound = 0;
 };
 
-FreeWaves measure(int order) {
-  const TankOptions o = bichromaticTank(order);
+FreeWaves measure(int order, WavemakerType type = WavemakerType::Piston) {
+  const TankOptions o = bichromaticTank(order, type);
   const auto r = runTank(o);
   const double w1 = 2 * M_PI * kF1, w2 = 2 * M_PI * kF2;
   const std::vector<double> w = {w1, w2, 2 * w1, 2 * w2, w1 + w2, w2 - w1};
@@ -108,23 +108,32 @@ FreeWaves measure(int order) {
   const auto s = waveFit(x, zs, {k1 + k2, ks});
   const auto d = waveFit(x, zd, {k2 - k1, kd, -kd});
   FreeWaves f{std::abs(s[1]), std::abs(s[0]), std::abs(d[1]), std::abs(d[0])};
-  std::printf("order %d: sum bound %.4g m, free %.4g m; difference bound %.4g m, free %.4g m, reflected %.4g m\n",
-              order, f.sum_bound, f.sum_free, f.diff_bound, f.diff_free, std::abs(d[2]));
+  std::printf("%s, order %d: sum bound %.4g m, free %.4g m; difference bound %.4g m, free %.4g m, reflected %.4g m\n",
+              type == WavemakerType::Flap ? "flap" : "piston", order, f.sum_bound, f.sum_free, f.diff_bound, f.diff_free, std::abs(d[2]));
   return f;
 }
 }  // namespace
 
-TEST(SecondOrderValidation, BichromaticPistonFreeWaves) {
-  const FreeWaves one = measure(1), two = measure(2);
-  RecordProperty("sum_free_order1_m", std::to_string(one.sum_free));
-  RecordProperty("sum_free_order2_m", std::to_string(two.sum_free));
-  RecordProperty("diff_free_order1_m", std::to_string(one.diff_free));
-  RecordProperty("diff_free_order2_m", std::to_string(two.diff_free));
+namespace {
+/// Runs order 1 and 2 with this paddle and checks the tolerances.
+void expectFreeWavesCut(WavemakerType type) {
+  const FreeWaves one = measure(1, type), two = measure(2, type);
+  ::testing::Test::RecordProperty("sum_free_order1_m", std::to_string(one.sum_free));
+  ::testing::Test::RecordProperty("sum_free_order2_m", std::to_string(two.sum_free));
+  ::testing::Test::RecordProperty("diff_free_order1_m", std::to_string(one.diff_free));
+  ::testing::Test::RecordProperty("diff_free_order2_m", std::to_string(two.diff_free));
   // The bound waves are the same physics in both runs (within 10%).
   EXPECT_NEAR(two.sum_bound / one.sum_bound, 1.0, 0.1);
   EXPECT_LE(two.sum_free, 0.2 * one.sum_free);
   EXPECT_LE(two.diff_free, 0.2 * one.diff_free);
 }
+}  // namespace
+
+TEST(SecondOrderValidation, BichromaticPistonFreeWaves) { expectFreeWavesCut(WavemakerType::Piston); }
+
+// The same sea from a flap hinged at the bottom (d = h = 0.5 m): Schäffer's flap terms
+// (the face's shape and slope, analytic/second_order.h); the same tolerances.
+TEST(SecondOrderValidation, BichromaticFlapFreeWaves) { expectFreeWavesCut(WavemakerType::Flap); }
 
 namespace {
 // An irregular piston sea: JONSWAP hs = 0.05 m, tp = 1.1 s, gamma 3.3, 4 components over

@@ -7,6 +7,7 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/quadrature.h"
 
 namespace nwt::bem::analytic {
 namespace {
@@ -18,7 +19,45 @@ Complex overlap(Complex a, Complex sha, Complex cha, Complex b, Complex shb, Com
   return (a * sha * chb - b * cha * shb) / d;
 }
 
+/// int_{u0}^{u1} g(u) du by 16-point Gauss-Legendre.
+template <class G>
+Complex gauss16(double u0, double u1, G g) {
+  const QuadratureRule& q = gaussLegendre(16);
+  Complex sum = 0.0;
+  for (size_t i = 0; i < q.x.size(); ++i) sum += q.w[i] * g(u0 + (u1 - u0) * q.x[i]);
+  return (u1 - u0) * sum;
+}
+
+/// The paddle terms of the flap's free-mode projection (test wavenumber q: k_s or 0):
+/// (1/2) c k^2 int f cosh(k u) cosh(q u) dz + (1/2) c k int f' sinh(k u) cosh(q u) dz.
+Complex flapPaddleTerm(const Complex& c, const Complex& k, const Complex& q, double h, double d) {
+  const Complex I1 = 0.5 * (shapeCosh(k + q, h, d) + shapeCosh(k - q, h, d));
+  const Complex I2 = 0.5 * (shapeSlope(k + q, h, d) + shapeSlope(k - q, h, d));
+  return 0.5 * c * k * (k * I1 + I2);
+}
+
+void requireArm(double arm, double depth) {
+  if (!(arm >= 0.0 && arm <= depth))
+    throw InputError("wavemaker.hinge_height",
+                     detail::cat("second-order flap: the hinge depth d = ", arm, " m must lie in (0, h = ", depth, " m]"));
+}
+
 }  // namespace
+
+Complex shapeCosh(Complex rho, double h, double d) {
+  const bool small = std::abs(rho) * h < 0.5;
+  if (d == 0.0) return small ? gauss16(0.0, h, [&](double u) { return std::cosh(rho * u); }) : std::sinh(rho * h) / rho;
+  const double u0 = h - d;
+  if (small) return gauss16(u0, h, [&](double u) { return (u - u0) / d * std::cosh(rho * u); });
+  return std::sinh(rho * h) / rho - (std::cosh(rho * h) - std::cosh(rho * u0)) / (rho * rho * d);
+}
+
+Complex shapeSlope(Complex rho, double h, double d) {
+  if (d == 0.0) return 0.0;
+  const double u0 = h - d;
+  if (std::abs(rho) * h < 0.5) return gauss16(u0, h, [&](double u) { return std::sinh(rho * u) / d; });
+  return (std::cosh(rho * h) - std::cosh(rho * u0)) / (rho * d);
+}
 
 double evanescentWaveNumber(double omega, double depth, double gravity, int j) {
   NWT_ASSERT(j >= 1 && depth > 0.0 && gravity > 0.0, "evanescentWaveNumber: j >= 1, h > 0, g > 0");
@@ -33,26 +72,31 @@ double evanescentWaveNumber(double omega, double depth, double gravity, int j) {
   return 0.5 * (a + b);
 }
 
-PistonModes pistonModes(double omega, double depth, double gravity, int evanescent) {
-  PistonModes m;
+PaddleModes paddleModes(double omega, double depth, double gravity, int evanescent, double arm) {
+  requireArm(arm, depth);
+  PaddleModes m;
   m.omega = omega;
+  m.arm = arm;
   const double s = omega < 0.0 ? -1.0 : 1.0;
   m.k.push_back(s * waveNumber(std::abs(omega), depth, gravity));
   for (int j = 1; j <= evanescent; ++j)
     m.k.push_back(Complex(0.0, evanescentWaveNumber(omega, depth, gravity, j)));
   for (const Complex& k : m.k) {
     const Complex N = (std::sinh(2.0 * k * depth) + 2.0 * k * depth) / (4.0 * k);
-    m.c.push_back(-omega * std::sinh(k * depth) / (k * k * N));
+    if (arm == 0.0) m.c.push_back(-omega * std::sinh(k * depth) / (k * k * N));
+    else m.c.push_back(-omega * shapeCosh(k, depth, arm) / (k * N));
     m.sh.push_back(std::sinh(k * depth));
     m.ch.push_back(std::cosh(k * depth));
   }
   return m;
 }
 
-Complex pistonOrderedTransfer(const PistonModes& a, const PistonModes& b, double h, double g,
+Complex paddleOrderedTransfer(const PaddleModes& a, const PaddleModes& b, double h, double g,
                               PaddleProjection proj) {
   const double wn = a.omega, wm = b.omega, ws = wn + wm;
-  NWT_ASSERT(ws != 0.0, "pistonOrderedTransfer: w_a + w_b must not be 0");
+  NWT_ASSERT(ws != 0.0, "paddleOrderedTransfer: w_a + w_b must not be 0");
+  NWT_ASSERT(a.arm == b.arm, "paddleOrderedTransfer: both modes of one paddle");
+  const double d = a.arm;
   const Complex ks = (ws < 0.0 ? -1.0 : 1.0) * waveNumber(std::abs(ws), h, g);
   const Complex shs = std::sinh(ks * h), chs = std::cosh(ks * h);
   const bool free = proj == PaddleProjection::FreeMode;
@@ -62,6 +106,10 @@ Complex pistonOrderedTransfer(const PistonModes& a, const PistonModes& b, double
   Complex total = 0.0;
   for (size_t l = 0; l < b.k.size(); ++l) {
     const Complex& k = b.k[l];
+    if (d > 0.0) {  // a flap: its shape and the face's slope term
+      total += flapPaddleTerm(b.c[l], k, free ? ks : Complex(0.0), h, d);
+      continue;
+    }
     const Complex proj_l = free ? overlap(k, b.sh[l], b.ch[l], ks, shs, chs, h) : b.sh[l] / k;
     total += 0.5 * b.c[l] * k * k * proj_l;
   }
@@ -82,28 +130,47 @@ Complex pistonOrderedTransfer(const PistonModes& a, const PistonModes& b, double
       else total -= I * K * F * (K * shK * chs - ks * chK * shs) / (den * d);
     }
   }
-  const Complex S = free ? shs / ks : Complex(h);
+  const Complex S = d > 0.0 ? shapeCosh(free ? ks : Complex(0.0), h, d) : free ? shs / ks : Complex(h);
   return total / (I * ws * S);
 }
 
-Complex pistonSumTransfer(double w1, double w2, double depth, double gravity, int evanescent,
-                          PaddleProjection p) {
+namespace {
+Complex sumTransfer(double w1, double w2, double depth, double gravity, double arm, int evanescent,
+                    PaddleProjection p, const char* who) {
   if (!(w1 > 0.0 && w2 > 0.0))
-    throw InputError("omega", detail::cat("pistonSumTransfer: omega = ", w1, ", ", w2, " rad/s: must be > 0"));
-  const PistonModes a = pistonModes(w1, depth, gravity, evanescent);
-  if (w1 == w2) return pistonOrderedTransfer(a, a, depth, gravity, p);
-  const PistonModes b = pistonModes(w2, depth, gravity, evanescent);
-  return pistonOrderedTransfer(a, b, depth, gravity, p) + pistonOrderedTransfer(b, a, depth, gravity, p);
+    throw InputError("omega", detail::cat(who, ": omega = ", w1, ", ", w2, " rad/s: must be > 0"));
+  const PaddleModes a = paddleModes(w1, depth, gravity, evanescent, arm);
+  if (w1 == w2) return paddleOrderedTransfer(a, a, depth, gravity, p);
+  const PaddleModes b = paddleModes(w2, depth, gravity, evanescent, arm);
+  return paddleOrderedTransfer(a, b, depth, gravity, p) + paddleOrderedTransfer(b, a, depth, gravity, p);
+}
+
+Complex differenceTransfer(double w1, double w2, double depth, double gravity, double arm, int evanescent,
+                           PaddleProjection p, const char* who) {
+  if (!(w1 > w2 && w2 > 0.0))
+    throw InputError("omega", detail::cat(who, ": omega = ", w1, ", ", w2, " rad/s: need omega1 > omega2 > 0"));
+  const PaddleModes a = paddleModes(w1, depth, gravity, evanescent, arm);
+  const PaddleModes b = paddleModes(-w2, depth, gravity, evanescent, arm);  // the conjugate of mode 2
+  return paddleOrderedTransfer(a, b, depth, gravity, p) + paddleOrderedTransfer(b, a, depth, gravity, p);
+}
+}  // namespace
+
+Complex pistonSumTransfer(double w1, double w2, double depth, double gravity, int evanescent, PaddleProjection p) {
+  return sumTransfer(w1, w2, depth, gravity, 0.0, evanescent, p, "pistonSumTransfer");
 }
 
 Complex pistonDifferenceTransfer(double w1, double w2, double depth, double gravity, int evanescent,
                                  PaddleProjection p) {
-  if (!(w1 > w2 && w2 > 0.0))
-    throw InputError("omega", detail::cat("pistonDifferenceTransfer: omega = ", w1, ", ", w2,
-                                          " rad/s: need omega1 > omega2 > 0"));
-  const PistonModes a = pistonModes(w1, depth, gravity, evanescent);
-  const PistonModes b = pistonModes(-w2, depth, gravity, evanescent);  // the conjugate of mode 2
-  return pistonOrderedTransfer(a, b, depth, gravity, p) + pistonOrderedTransfer(b, a, depth, gravity, p);
+  return differenceTransfer(w1, w2, depth, gravity, 0.0, evanescent, p, "pistonDifferenceTransfer");
+}
+
+Complex flapSumTransfer(double w1, double w2, double depth, double gravity, double arm, int evanescent) {
+  return sumTransfer(w1, w2, depth, gravity, arm, evanescent, PaddleProjection::FreeMode, "flapSumTransfer");
+}
+
+Complex flapDifferenceTransfer(double w1, double w2, double depth, double gravity, double arm, int evanescent) {
+  return differenceTransfer(w1, w2, depth, gravity, arm, evanescent, PaddleProjection::FreeMode,
+                            "flapDifferenceTransfer");
 }
 
 double madsenPistonStroke(double wave_height, double omega, double depth, double gravity) {

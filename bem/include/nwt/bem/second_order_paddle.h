@@ -1,4 +1,4 @@
-// The second-order correction of a piston wavemaker's stroke (wavemaker.order: 2;
+// The second-order correction of a piston's or a flap's stroke (wavemaker.order: 2;
 // Schäffer 1996; the transfer functions in analytic/second_order.h). From the linear
 // components X1(t) = sum_n X_n sin(w_n t - phase_n) = sum_n Re(xi_n e^{-i w_n t}),
 // xi_n = i X_n e^{i phase_n} [m], the correction that cancels the spurious free waves
@@ -27,9 +27,10 @@ class SecondOrderPaddle {
   };
   SecondOrderPaddle() = default;
   /// The pair terms of the components c (w > 0; equal frequencies are one self term).
-  /// depth h [m], gravity g [m/s^2], J evanescent modes.
+  /// depth h [m], gravity g [m/s^2], J evanescent modes; arm [m]: 0 for a piston, else a
+  /// flap's hinge depth below the still water (X1, X2 its strokes at the still-water level).
   SecondOrderPaddle(const std::vector<WaveComponent>& c, double depth, double gravity,
-                    int evanescent = analytic::kSecondOrderEvanescentModes);
+                    int evanescent = analytic::kSecondOrderEvanescentModes, double arm = 0.0);
   /// X2 [m], dX2/dt [m/s], d2X2/dt2 [m/s^2] at t [s] (before the ramps).
   void evaluate(double t, double& s, double& sd, double& sdd) const;
   const std::vector<Term>& terms() const { return terms_; }

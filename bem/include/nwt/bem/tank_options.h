@@ -107,9 +107,9 @@ struct WavemakerOptions {
   std::vector<double> frequencies;
   std::vector<double> amplitudes;  ///< [m] Bichromatic: wave amplitudes, one per frequency
   /// [-] 1: linear paddle motion; 2: plus the second-order correction of Schäffer (1996)
-  /// that cancels the spurious free sum- and difference-frequency waves (piston only;
-  /// every signal but File; second_order_paddle.h). Wavemaker throws InputError
-  /// (wavemaker.order) for other values, a flap or a File signal.
+  /// that cancels the spurious free sum- and difference-frequency waves (piston or
+  /// flap; every signal but File; second_order_paddle.h). Wavemaker throws InputError
+  /// (wavemaker.order) for other values or a File signal.
   int order = 1;
 };
 
