@@ -18,6 +18,7 @@ add_library(nwt_bem
   src/wave_spectrum.cpp
   src/wave_signal.cpp
   src/wave_absorber.cpp
+  src/incident_wave.cpp
   src/second_order_paddle.cpp
   src/csv_table.cpp
   src/body.cpp

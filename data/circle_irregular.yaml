@@ -2,10 +2,11 @@
 # irregular run (issue 15, check 3): radius 0.1 m (data/heave_decay.yaml's body,
 # damped heave frequency 1.44 Hz) in an 8 m x 1 m flap tank with a 2.5 m beach,
 # a JONSWAP sea of Hs = 20 mm, Tp = 0.8 s (kp a = 0.13 at the peak), a gauge 1 m in
-# front of the cylinder. `nwt analyze` gives the transfer function gauge -> heave;
+# front of the cylinder and an incident gauge at it (the paddle's linear wave). `nwt
+# analyze --reference inc` gives the transfer function incident wave -> heave;
 # regular runs at single frequencies (--set wavemaker.signal=regular ...) give the
 # same ratio by a harmonic fit (docs/validation.md, "Wavemaker signals").
-#   nwt run data/circle_irregular.yaml && nwt analyze runs/circle_irregular
+#   nwt run data/circle_irregular.yaml && nwt analyze runs/circle_irregular --reference inc
 name: circle_irregular
 tank:
   length: 8.0         # m
@@ -46,6 +47,7 @@ time:
   integrator: abm4
 gauges:
   - {name: g3, x: 3.0}
+  - {name: inc, x: 4.0, incident: true}  # the paddle's linear wave at the cylinder: the RAO reference
 bodies:
   - name: cylinder
     shape: circle

@@ -1,9 +1,9 @@
 # The regular-wave side of issue 15's check 3: data/circle_irregular.yaml's tank,
 # cylinder and gauge in a regular sea of H = 20 mm (the irregular run's Hs), one
-# frequency a run. The first harmonic of the cylinder's heave over that of gauge g3
-# (apps/plots/nwt_rao_check.py) is the RAO that the irregular run's transfer function
-# must match (docs/validation.md, "Heave RAO from one irregular run").
-#   for f in 1.1 1.3 1.5; do nwt run data/circle_regular.yaml --set wavemaker.frequency=$f --out runs/circle_$f; done
+# frequency a run. The first harmonic of the cylinder's heave over that of the incident
+# gauge `inc` (apps/plots/nwt_rao_check.py --gauge inc) is the RAO that the irregular
+# run's transfer function must match (docs/validation.md, check 3).
+#   for f in 1.1 1.2 1.3 1.5; do nwt run data/circle_regular.yaml --set wavemaker.frequency=$f --out runs/circle_$f; done
 name: circle_regular
 tank:
   length: 8.0         # m
@@ -34,6 +34,7 @@ time:
   integrator: abm4
 gauges:
   - {name: g3, x: 3.0}
+  - {name: inc, x: 4.0, incident: true}  # the paddle's linear wave at the cylinder: the RAO reference
 bodies:
   - name: cylinder
     shape: circle

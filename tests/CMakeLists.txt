@@ -65,6 +65,7 @@ add_test(NAME nwt_analyze_py COMMAND /usr/bin/python3 -m pytest -q -p no:cachepr
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
 nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_absorber SOURCES bem/test_wave_absorber.cpp LIBS nwt::bem)
+nwt_add_test(test_incident_wave SOURCES bem/test_incident_wave.cpp LIBS nwt::bem)
 
 # --- coupling (Simbody force element, synthetic hydro model) ---
 nwt_add_test(test_coupling SOURCES coupling/test_hydro_force.cpp LIBS nwt_coupling)

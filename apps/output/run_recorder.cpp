@@ -274,7 +274,7 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
   if (step % outEvery_ == 0) {
     std::vector<double> row{t};
     for (size_t g = 0; g < o.gauges.size(); ++g) {
-      const double eta = tank_.elevation(s, o.gauges[g].x);
+      const double eta = tank_.calcGauge(s, static_cast<int>(g), t);
       row.push_back(eta);
       etaRec_[g].push_back(eta);
     }

@@ -136,6 +136,7 @@ const std::vector<KeyInfo> kKeys = {
     {"beams.#.rigid", "", "true: weld every joint (rigid coupling)"},
     {"gauges.#.name", "", ""},
     {"gauges.#.x", "m", ""},
+    {"gauges.#.incident", "-", "true: record the paddle's linear incident wave at x, not the surface (an RAO reference)"},
     {"output.snapshot_every", "s", "0 = off"},
     {"output.output_every", "s", "0 = every step"},
     {"output.plots", "", ""},
@@ -588,6 +589,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
     YAML::Node item;
     item["name"] = g.name;
     item["x"] = scalar(g.x);
+    if (g.incident) item["incident"] = true;
     r["gauges"].push_back(item);
   }
   r["output"]["snapshot_every"] = scalar(s.output.snapshot_every);
@@ -961,6 +963,7 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
       const Num x = r.number(item, path + ".x", std::nullopt);
       r.check(x.v >= 0 && x.v <= L, x, "must be in " + inL);
       g.x = x.v;
+      g.incident = r.boolean(item, path + ".incident", bem::GaugeOptions{}.incident);
       o.gauges.push_back(g);
     }
   }

@@ -86,7 +86,7 @@ std::vector<Eigen::Vector2d> bottomCorners(const TankGeometryOptions& tank) {
 }
 
 Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
-    : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity), absorber_(o, wm_) {
+    : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity), absorber_(o, wm_), incident_(o, wm_) {
   o_.wavemaker = wm_.options();  // the amplitude derived from wave_height
   for (size_t k = 0; k < hulls_.size(); ++k) {
     if (hulls_[k].nodes_per_segment < 4 || hulls_[k].nodes_per_segment > MeshOptions::kMaxNodesPerLine)
@@ -151,6 +151,10 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
     if (!(x >= 0.0 && x <= o.tank.length))
       throw InputError(detail::cat("gauges.", i, ".x"),
                        detail::cat("gauges.", i, ".x = ", x, " m: must lie in [0, tank.length = ", o.tank.length, " m]"));
+    if (o.gauges[i].incident && incident_.empty())
+      throw InputError(detail::cat("gauges.", i, ".incident"),
+                       detail::cat("gauges.", i, ".incident = true: an incident gauge records the paddle's linear wave, ",
+                                   "and this wavemaker has none (type none, or signal file)"));
     if (!(depthAt(x) >= minDepth))
       throw InputError(detail::cat("gauges.", i, ".x"),
                        detail::cat("gauges.", i, ".x = ", x, " m: the depth there, ", depthAt(x),

@@ -67,6 +67,11 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
   return out;
 }
 
+double Tank::calcGauge(const FreeSurfaceState& s, int g, double t) const {
+  const GaugeOptions& gauge = o_.gauges.at(g);
+  return gauge.incident ? incident_.calcElevation(gauge.x, t) : elevation(s, gauge.x);
+}
+
 double Tank::elevation(const FreeSurfaceState& s, double x) const {
   for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++]) {
     const int n = s.segments[g];

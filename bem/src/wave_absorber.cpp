@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/wavemaker.h"
@@ -19,22 +18,9 @@ double smoothstep(double s) {
   return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
 }
 
-/// The paddle's components: those of an irregular or focused signal, or the regular sine's.
-std::vector<WaveComponent> paddleComponents(const TankOptions& o, const Wavemaker& wm) {
-  if (o.wavemaker.signal != WaveSignal::Regular) return wm.components();
-  WaveComponent c;
-  c.f = o.wavemaker.frequency;
-  c.omega = 2.0 * M_PI * c.f;
-  c.k = analytic::waveNumber(c.omega, o.tank.depth, o.fluid.gravity);
-  c.stroke = wm.options().amplitude;
-  c.a = c.stroke * paddleTransfer(wm.options(), c.k, o.tank.depth);
-  return {c};
-}
-
 }  // namespace
 
-WaveAbsorber::WaveAbsorber(const TankOptions& o, const Wavemaker& wm)
-    : ramp_(o.wavemaker.ramp), stop_(o.wavemaker.stop) {
+WaveAbsorber::WaveAbsorber(const TankOptions& o, const Wavemaker& wm) {
   const AbsorberOptions& a = o.absorber;
   if (!(a.length >= 0.0) || !std::isfinite(a.length))
     throw InputError("absorber.length", detail::cat("absorber.length = ", a.length, " m: must be >= 0 (0 = no zone)"));
@@ -61,21 +47,9 @@ WaveAbsorber::WaveAbsorber(const TankOptions& o, const Wavemaker& wm)
   L_ = a.length;
   omega_ = 2.0 * M_PI * o.wavemaker.frequency;
   nu_ = a.strength * omega_;
-  depth_ = o.tank.depth;
-  g_ = o.fluid.gravity;
-  c_ = paddleComponents(o, wm);
-  double slowest = INFINITY;
-  for (const auto& c : c_) {
-    cg_.push_back(analytic::groupSpeed(c.omega, depth_, g_));
-    slowest = std::min(slowest, cg_.back());
-  }
+  incident_ = IncidentWave(o, wm);
+  const double slowest = incident_.getSlowestGroupSpeed();
   on_ = std::isnan(a.on) ? o.wavemaker.ramp + (x0_ + L_) / slowest : a.on;
-}
-
-double WaveAbsorber::ramp(double t) const {
-  // Wavemaker::ramp's r(t) = S(t / T_r) (1 - S((t - t_stop) / T_r)); a step when T_r = 0.
-  auto half = [this](double tau) { return ramp_ > 0.0 ? smoothstep(tau / ramp_) : (tau > 0.0 ? 1.0 : 0.0); };
-  return half(t) * (std::isfinite(stop_) ? 1.0 - half(t - stop_) : 1.0);
 }
 
 double WaveAbsorber::damping(double x, double t) const {
@@ -85,18 +59,7 @@ double WaveAbsorber::damping(double x, double t) const {
 }
 
 void WaveAbsorber::target(double x, double y, double t, double& eta, double& phi) const {
-  eta = 0.0, phi = 0.0;
-  for (size_t i = 0; i < c_.size(); ++i) {
-    const WaveComponent& c = c_[i];
-    const double r = ramp(t - x / cg_[i]);
-    if (r == 0.0) continue;
-    const double th = c.k * x - c.omega * t + c.phase;
-    eta += r * c.a * std::cos(th);
-    // cosh(k (y + h)) / cosh(k h) without overflow for deep water: e^{k y} (1 + e^{-2k(y+h)}) / (1 + e^{-2kh}).
-    const double depthFactor = std::exp(c.k * y) * (1.0 + std::exp(-2.0 * c.k * (y + depth_))) /
-                               (1.0 + std::exp(-2.0 * c.k * depth_));
-    phi += r * (g_ * c.a / c.omega) * depthFactor * std::sin(th);
-  }
+  incident_.calc(x, y, t, eta, phi);
 }
 
 }  // namespace nwt::bem

@@ -16,6 +16,7 @@
 #include "nwt/bem/body.h"
 #include "nwt/bem/boundary.h"
 #include "nwt/bem/tank_options.h"
+#include "nwt/bem/incident_wave.h"
 #include "nwt/bem/wave_absorber.h"
 #include "nwt/bem/wavemaker.h"
 
@@ -139,6 +140,11 @@ class Tank {
 
   /// Surface elevation [m] at x [m] from the free-surface spline.
   double elevation(const FreeSurfaceState& s, double x) const;
+  /// What gauge g records at time t [s]: elevation(s, x_g), or for an incident gauge
+  /// (GaugeOptions::incident) the paddle's linear wave eta_I(x_g, t) (incident_wave.h) [m].
+  double calcGauge(const FreeSurfaceState& s, int g, double t) const;
+  /// The paddle's linear incident wave (empty without a wavemaker or with signal file).
+  const IncidentWave& getIncidentWave() const { return incident_; }
 
   /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi (interior nodes).
   static void smooth(FreeSurfaceState& s);
@@ -188,6 +194,7 @@ class Tank {
   std::vector<HullSection> hulls_;
   Wavemaker wm_;
   WaveAbsorber absorber_;  ///< the zone in front of the paddle (absorber.*), after wm_
+  IncidentWave incident_;  ///< the paddle's linear wave (incident gauges), after wm_
   double stillPotential_ = 0, stillVolume_ = 0;
   std::vector<Eigen::Vector2d> bed_;  ///< bottomCorners()
 };

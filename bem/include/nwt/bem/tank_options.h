@@ -218,6 +218,11 @@ struct InitialOptions {
 struct GaugeOptions {
   std::string name;  ///< column name in gauges.csv
   double x = 0.0;    ///< [m] position along the tank
+  /// Record the paddle's linear incident wave eta_I(x, t) (incident_wave.h) instead of
+  /// the free surface: the reference of a body's RAO that the body's own reflection and
+  /// the travel from a gauge elsewhere do not spoil. Tank throws InputError without a
+  /// wavemaker or with signal file.
+  bool incident = false;
 };
 
 struct TankOptions {

@@ -12,19 +12,15 @@
 //   DPhi/Dt = -g y + |u|^2 / 2   - nu(x, t) (Phi - Phi_I(x, y, t)),
 //   nu(x, t) = strength omega sin^2(pi (x - x_a) / L) S((t - t_on) omega / 2 pi),
 // omega = 2 pi wavemaker.frequency, S the quintic smoothstep on [0, 1] (one period).
-// The target is the linear wave of the paddle's components (wave_signal.h; a regular
-// signal is one component of amplitude a = A H/S, phase 0):
-//   eta_I = sum_i r_i a_i cos(theta_i),
-//   Phi_I = sum_i r_i (g a_i / omega_i) cosh(k_i (y + h)) / cosh(k_i h) sin(theta_i),
-//   theta_i = k_i x - omega_i t + phi_i,   r_i = r(t - x / cg_i),
-// r the wavemaker's ramp (wavemaker.h) delayed by the component's group speed cg_i, h
-// the depth at the paddle. The incident wave passes the zone nearly unchanged (it is the
-// target to linear order); a reflected wave, far from the target, is damped. Bound
-// (second-order) waves are relaxed towards zero in the zone: an O((ka)^2) error there.
+// The target eta_I, Phi_I is the paddle's linear incident wave (incident_wave.h). The
+// incident wave passes the zone nearly unchanged (it is the target to linear order); a
+// reflected wave, far from the target, is damped. Bound (second-order) waves are relaxed
+// towards zero in the zone: an O((ka)^2) error there.
 #pragma once
 
 #include <vector>
 
+#include "nwt/bem/incident_wave.h"
 #include "nwt/bem/tank_options.h"
 #include "nwt/bem/wave_spectrum.h"
 
@@ -50,12 +46,8 @@ class WaveAbsorber {
 
  private:
   bool enabled_ = false;
-  double x0_ = 0, L_ = 0, nu_ = 0, omega_ = 0, on_ = 0, depth_ = 1, g_ = 9.81;
-  std::vector<WaveComponent> c_;
-  std::vector<double> cg_;
-  double ramp_ = 0, stop_ = 0;  ///< the wavemaker's ramp T_r and stop time [s]
-  /// The wavemaker's ramp r(t) [-] (wavemaker.h), at the paddle.
-  double ramp(double t) const;
+  double x0_ = 0, L_ = 0, nu_ = 0, omega_ = 0, on_ = 0;
+  IncidentWave incident_;  ///< the target
 };
 
 }  // namespace nwt::bem
