@@ -74,8 +74,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Simbody REQUIRED)  # Debian libsimbody-dev: link ${Simbody_LIBRARIES}, never pkg-config
 find_package(OpenMP)  # optional: the BEM assembly's row loop (nwt run --threads)
 
-# Module graph (docs/architecture.md): bem <- bodies <- coupling <- apps, tests.
-# bem links Eigen only; nothing there can include Simbody.
+# Module graph (docs/architecture.md): core <- bem <- bodies <- coupling <- output,
+# scenario <- the apps (nwt, catamaran, trimaran), tests. core has no dependencies; bem
+# links core and Eigen only, nothing there can include Simbody. Each CMakeLists.txt
+# links only along these arrows.
+include(GNUInstallDirs)  # CMAKE_INSTALL_FULL_DATADIR for nwt::output (apps/)
+add_subdirectory(core)
 add_subdirectory(bem)
 add_subdirectory(bodies)
 add_subdirectory(coupling)
@@ -111,16 +115,18 @@ endif()
 
 # Installation: libraries, public headers, the nwt binary, the plot scripts and a
 # CMake package (find_package(multihull_nwt)); see docs/api.md.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set_target_properties(nwt_core PROPERTIES EXPORT_NAME core)
 set_target_properties(nwt_bem PROPERTIES EXPORT_NAME bem)
 set_target_properties(nwt_bodies PROPERTIES EXPORT_NAME bodies)
 set_target_properties(nwt_coupling PROPERTIES EXPORT_NAME coupling)
+set_target_properties(nwt_output PROPERTIES EXPORT_NAME output)
 set_target_properties(nwt_scenario PROPERTIES EXPORT_NAME scenario)
-install(TARGETS nwt_bem nwt_bodies nwt_coupling nwt_scenario EXPORT multihull_nwtTargets
+install(TARGETS nwt_core nwt_bem nwt_bodies nwt_coupling nwt_output nwt_scenario EXPORT multihull_nwtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS nwt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY bem/include/ bodies/include/ coupling/include/ apps/scenario/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS nwt catamaran trimaran RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY core/include/ bem/include/ bodies/include/ coupling/include/ apps/output/include/
+                  apps/scenario/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES apps/plots/nwt_plot.py apps/plots/nwt_compare.py apps/plots/nwt_phase.py apps/plots/nwt_phase_map.py apps/plots/nwt_hull_fit.py apps/plots/nwt_analyze.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
 install(EXPORT multihull_nwtTargets NAMESPACE nwt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multihull_nwt)
 configure_package_config_file(cmake/multihull_nwtConfig.cmake.in

@@ -1,4 +1,4 @@
-# bem: the 2D boundary-element wave tank. Eigen only, never Simbody.
+# bem: the 2D boundary-element wave tank. nwt::core and Eigen only, never Simbody.
 add_library(nwt_bem
   src/spline.cpp
   src/quadrature.cpp
@@ -44,7 +44,7 @@ endif()
 target_include_directories(nwt_bem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(nwt_bem PUBLIC Eigen3::Eigen)
+target_link_libraries(nwt_bem PUBLIC nwt::core Eigen3::Eigen)
 # OpenMP for the assembly's row loop (BemSolver::setNumThreads; one thread unless asked).
 # Eigen's own kernels stay single-threaded (EIGEN_DONT_PARALLELIZE), whatever the flags.
 if(OpenMP_CXX_FOUND)  # found in the top-level CMakeLists.txt

@@ -38,9 +38,9 @@ nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt:
 nwt_add_test(test_second_order_validation SOURCES bem/test_second_order_validation.cpp LIBS nwt::bem LABELS validation)
 nwt_add_test(test_run SOURCES apps/test_run.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
-                           EXAMPLE_CATAMARAN="$<TARGET_FILE:example_catamaran>"
-                           EXAMPLE_TRIMARAN="$<TARGET_FILE:example_trimaran>")
-add_dependencies(test_run nwt example_catamaran example_trimaran)
+                           EXAMPLE_CATAMARAN="$<TARGET_FILE:catamaran>"
+                           EXAMPLE_TRIMARAN="$<TARGET_FILE:trimaran>")
+add_dependencies(test_run nwt catamaran trimaran)
 nwt_add_test(test_restart SOURCES apps/test_restart.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_restart PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_restart nwt)

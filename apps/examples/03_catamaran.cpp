@@ -5,13 +5,14 @@
 // It prints the roll angles, the bending moments and Simbody's joint reactions as it
 // runs, and writes the outputs of `nwt run data/catamaran.yaml` through the same
 // RunRecorder (gauges.csv, tank.csv, bodies.csv, joints.csv, snapshots/ + tank.pvd,
-// summary.json; a test compares the two).
-//   usage: example_catamaran [END_TIME_s [OUT_DIR]]
+// summary.json, plots/; a test compares the two).
+// Installed as the apps `catamaran` (example 3) and `trimaran` (example 4); both draw
+// plots/ as nwt run does (nwt_plot.py).
+//   usage: catamaran [--end T_s] [--out DIR] [--plots background|wait|none]
 #include <Simbody.h>
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "nwt/bem/analytic/linear_waves.h"
@@ -23,13 +24,15 @@
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/statics.h"
 #include "nwt/coupling/tank_hydro.h"
-#include "output/coupled_recording.h"
-#include "output/run_recorder.h"
+#include "nwt/output/app_options.h"
+#include "nwt/output/coupled_recording.h"
+#include "nwt/output/run_recorder.h"
 
 int main(int argc, char** argv) {
   using namespace nwt;
-  const double tEnd = argc > 1 ? std::atof(argv[1]) : 20.0;                 // [s]
-  const std::filesystem::path out = argc > 2 ? argv[2] : "runs/catamaran_app";
+  const app::AppOptions args =
+      app::parseAppOptions(argc, argv, "catamaran: the outputs of nwt run", {20.0, "runs/catamaran_app"});
+  if (args.exit_code >= 0) return args.exit_code;
 
   // --- the tank: as data/catamaran.yaml -------------------------------------------
   bem::TankOptions o;
@@ -92,13 +95,13 @@ int main(int argc, char** argv) {
   ro.bodies = hulls.names();
   for (const auto& n : app::beamLinkNames("beam", beam.size())) ro.bodies.push_back(n);
   ro.joints = app::beamJointNames("beam", beam.size());
-  app::RunRecorder recorder(tank, out, ro);
+  app::RunRecorder recorder(tank, args.out, ro);
 
   auto roll = [](const SimTK::MobilizedBody& b, const SimTK::State& s) {
     const SimTK::Mat33 R = b.getBodyRotation(s);
     return std::atan2(R(1, 0), R(0, 0));
   };
-  sim.runTo(tEnd, [&](const SimTK::State& s) {
+  sim.runTo(args.end, [&](const SimTK::State& s) {
     recorder.record(sim.getNumSteps(), view);
     if (sim.getNumSteps() % 50 == 0) {
       const std::vector<SimTK::Vec3> R = bodies::beamReactions(s, beam);  // Simbody's reactions
@@ -110,6 +113,7 @@ int main(int argc, char** argv) {
       recorder.finish("completed", 0, sim.getNumSteps(), sim.getNumEvaluations(), sim.getTime());
   std::printf("volume error %.1e, energy balance error %.1e; results in %s/\n",
               summary["volume_error_rel"].get<double>(), summary["energy_balance_error_rel"].get<double>(),
-              out.string().c_str());
+              args.out.c_str());
+  app::drawAppPlots(args);  // plots/ by nwt_plot.py, as nwt run (output.plots)
   return 0;
 }

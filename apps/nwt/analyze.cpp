@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "nwt/python_script.h"
+#include "nwt/output/python_script.h"
 
 namespace nwt::app {
 

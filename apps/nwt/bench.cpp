@@ -16,7 +16,7 @@
 
 #include "nwt/bem/bem_solver.h"
 #include "nwt/bem/profile.h"
-#include "nwt/plots.h"
+#include "nwt/output/plots.h"
 #include "nwt/run.h"
 
 namespace fs = std::filesystem;

@@ -21,8 +21,8 @@
 #include "nwt/bem/error.h"
 #include "nwt/run.h"
 #include "nwt/scenario/scenario.h"
-#include "nwt/statics.h"
-#include "nwt/structure.h"
+#include "nwt/scenario/statics.h"
+#include "nwt/scenario/structure.h"
 #include "nwt/sweep.h"
 
 int main(int argc, char** argv) {

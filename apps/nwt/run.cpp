@@ -29,14 +29,14 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
-#include "nwt/plots.h"
+#include "nwt/output/plots.h"
 #include "nwt/runner.h"
-#include "nwt/statics.h"
-#include "nwt/structure.h"
-#include "output/atomic_file.h"
-#include "output/checkpoint_file.h"
-#include "output/coupled_recording.h"
-#include "output/run_recorder.h"
+#include "nwt/scenario/statics.h"
+#include "nwt/scenario/structure.h"
+#include "nwt/output/atomic_file.h"
+#include "nwt/output/checkpoint_file.h"
+#include "nwt/output/coupled_recording.h"
+#include "nwt/output/run_recorder.h"
 
 namespace fs = std::filesystem;
 

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "nwt/bem/error.h"
-#include "nwt/statics.h"
-#include "nwt/structure.h"
+#include "nwt/scenario/statics.h"
+#include "nwt/scenario/structure.h"
 
 namespace nwt::app {
 

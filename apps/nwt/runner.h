@@ -20,9 +20,9 @@
 #include "nwt/coupling/statics.h"
 #include "nwt/coupling/tank_hydro.h"
 #include "nwt/scenario/scenario.h"
-#include "output/checkpoint_file.h"
-#include "output/coupled_recording.h"
-#include "output/run_recorder.h"
+#include "nwt/output/checkpoint_file.h"
+#include "nwt/output/coupled_recording.h"
+#include "nwt/output/run_recorder.h"
 
 namespace nwt::app {
 

@@ -23,8 +23,8 @@
 #include <thread>
 
 #include "nwt/bem/error.h"
-#include "nwt/python_script.h"
-#include "output/atomic_file.h"
+#include "nwt/output/python_script.h"
+#include "nwt/output/atomic_file.h"
 #include "nwt/scenario/scenario.h"
 
 extern char** environ;

@@ -1,4 +1,4 @@
-#include "output/atomic_file.h"
+#include "nwt/output/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "output/checkpoint_file.h"
+#include "nwt/output/checkpoint_file.h"
 
 #include <cstdint>
 #include <cstring>
@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "nwt/bem/error.h"
-#include "output/atomic_file.h"
+#include "nwt/output/atomic_file.h"
 
 namespace nwt::app {
 namespace {

@@ -1,4 +1,4 @@
-#include "output/csv_writer.h"
+#include "nwt/output/csv_writer.h"
 
 #include <cerrno>
 #include <charconv>

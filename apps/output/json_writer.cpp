@@ -1,6 +1,6 @@
-#include "output/json_writer.h"
+#include "nwt/output/json_writer.h"
 
-#include "output/atomic_file.h"
+#include "nwt/output/atomic_file.h"
 
 namespace nwt::app {
 

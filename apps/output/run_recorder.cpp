@@ -1,4 +1,4 @@
-#include "output/run_recorder.h"
+#include "nwt/output/run_recorder.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/wavemaker.h"
-#include "output/json_writer.h"
+#include "nwt/output/json_writer.h"
 
 namespace fs = std::filesystem;
 

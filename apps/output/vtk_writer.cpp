@@ -1,10 +1,10 @@
-#include "output/vtk_writer.h"
+#include "nwt/output/vtk_writer.h"
 
 #include <fmt/format.h>
 
 #include <stdexcept>
 
-#include "output/atomic_file.h"
+#include "nwt/output/atomic_file.h"
 
 namespace nwt::app {
 namespace {

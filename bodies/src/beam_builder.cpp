@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "nwt/bem/detail/str.h"
-#include "nwt/bem/error.h"
+#include "nwt/core/detail/str.h"
+#include "nwt/core/error.h"
 
 namespace nwt::bodies {
 
@@ -17,13 +17,13 @@ namespace {
 
 void requirePositive(double v, const char* key, const char* unit) {
   if (!(v > 0) || !std::isfinite(v)) {
-    throw InputError(key, std::string(key) + " = " + bem::detail::cat(v) + " " + unit + ": expected > 0");
+    throw InputError(key, std::string(key) + " = " + detail::cat(v) + " " + unit + ": expected > 0");
   }
 }
 
 void requireNonNegative(double v, const char* key, const char* unit) {
   if (!(v >= 0) || !std::isfinite(v)) {
-    throw InputError(key, std::string(key) + " = " + bem::detail::cat(v) + " " + unit + ": expected >= 0");
+    throw InputError(key, std::string(key) + " = " + detail::cat(v) + " " + unit + ": expected >= 0");
   }
 }
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "nwt/bem/detail/str.h"
-#include "nwt/bem/error.h"
+#include "nwt/core/detail/str.h"
+#include "nwt/core/error.h"
 
 namespace nwt::bodies {
 
@@ -70,10 +70,10 @@ SimTK::MassProperties planarMassProperties(double mass, double inertia_about_com
                                            const char* key) {
   const std::string k(key);
   if (!(mass > 0) || !std::isfinite(mass)) {
-    throw InputError(k + ".mass", k + ".mass = " + bem::detail::cat(mass) + " kg/m: expected > 0");
+    throw InputError(k + ".mass", k + ".mass = " + detail::cat(mass) + " kg/m: expected > 0");
   }
   if (!(inertia_about_com > 0) || !std::isfinite(inertia_about_com)) {
-    throw InputError(k + ".inertia", k + ".inertia = " + bem::detail::cat(inertia_about_com) +
+    throw InputError(k + ".inertia", k + ".inertia = " + detail::cat(inertia_about_com) +
                                          " kg m^2/m: expected > 0 (about the centre of mass)");
   }
   requireFinite(com_B, k + ".center_of_mass");
@@ -104,11 +104,11 @@ MobilizedBody::Planar addPrescribedHull(SimTK::SimbodyMatterSubsystem& matter, d
                                         double inertia_about_com, const Vec2& com_B, const Vec2& p_WB0,
                                         double theta0, const PrescribedOscillation& motion) {
   if (!(motion.frequency > 0) || !std::isfinite(motion.frequency)) {
-    throw InputError("body.motion.frequency", "body.motion.frequency = " + bem::detail::cat(motion.frequency) +
+    throw InputError("body.motion.frequency", "body.motion.frequency = " + detail::cat(motion.frequency) +
                                                   " Hz: expected > 0");
   }
   if (!(motion.ramp_time >= 0) || !std::isfinite(motion.ramp_time)) {
-    throw InputError("body.motion.ramp_time", "body.motion.ramp_time = " + bem::detail::cat(motion.ramp_time) +
+    throw InputError("body.motion.ramp_time", "body.motion.ramp_time = " + detail::cat(motion.ramp_time) +
                                                   " s: expected >= 0");
   }
   if (!std::isfinite(motion.amplitude)) {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "nwt/bem/detail/str.h"
-#include "nwt/bem/error.h"
+#include "nwt/core/detail/str.h"
+#include "nwt/core/error.h"
 
 namespace nwt::bodies {
 namespace {
@@ -45,15 +45,15 @@ SimTK::Force::Custom addMooring(SimTK::GeneralForceSubsystem& forces, const SimT
                                 const MooringOptions& m, const std::string& key) {
   auto nonNegative = [&](double v, const char* name, const char* unit) {
     if (!std::isfinite(v) || v < 0.0)
-      throw InputError(key + "." + name, bem::detail::cat(key, ".", name, " = ", v, " ", unit, ": must be a finite number >= 0"));
+      throw InputError(key + "." + name, detail::cat(key, ".", name, " = ", v, " ", unit, ": must be a finite number >= 0"));
   };
   nonNegative(m.stiffness, "stiffness", "N/m");
   nonNegative(m.damping, "damping", "N s/m");
   if (m.stiffness == 0.0 && m.damping == 0.0)
-    throw InputError(key, bem::detail::cat(key, ": stiffness 0 N/m and damping 0 N s/m: the mooring would do nothing "
+    throw InputError(key, detail::cat(key, ": stiffness 0 N/m and damping 0 N s/m: the mooring would do nothing "
                                                 "(leave it out, or give a stiffness)"));
   if (!std::isfinite(m.point_B[0]) || !std::isfinite(m.point_B[1]) || !std::isfinite(m.anchor_x))
-    throw InputError(key, bem::detail::cat(key, ": the point or the anchor is not finite"));
+    throw InputError(key, detail::cat(key, ": the point or the anchor is not finite"));
   return SimTK::Force::Custom(forces, new HorizontalMooring(body, m));
 }
 

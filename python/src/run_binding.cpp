@@ -9,7 +9,7 @@
 #include "nwt/bem/bem_solver.h"
 #include "nwt/run.h"
 #include "nwt/runner.h"
-#include "output/checkpoint_file.h"
+#include "nwt/output/checkpoint_file.h"
 
 namespace nwt::py_module {
 

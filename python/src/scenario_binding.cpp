@@ -7,8 +7,8 @@
 #include <cstdlib>
 
 #include "bindings.h"
-#include "nwt/statics.h"
-#include "nwt/structure.h"
+#include "nwt/scenario/statics.h"
+#include "nwt/scenario/structure.h"
 
 namespace nwt::py_module {
 

@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "nwt/bem/error.h"
-#include "output/atomic_file.h"
-#include "output/checkpoint_file.h"
-#include "output/csv_writer.h"
-#include "output/json_writer.h"
-#include "output/vtk_writer.h"
+#include "nwt/output/atomic_file.h"
+#include "nwt/output/checkpoint_file.h"
+#include "nwt/output/csv_writer.h"
+#include "nwt/output/json_writer.h"
+#include "nwt/output/vtk_writer.h"
 
 namespace fs = std::filesystem;
 using namespace nwt::app;

@@ -15,6 +15,7 @@
 #include <vector>
 #include <regex>
 #include <string>
+#include <tuple>
 
 #include "nwt_cli_util.h"
 
@@ -249,44 +250,63 @@ TEST(Run, TrimaranRunsAndTheMiddleHullCarriesBothBeams) {
 }
 
 namespace {
-// Largest difference |a - b| / (1 + |b|) between two CSV files with the same header.
-double csvDifference(const fs::path& a, const fs::path& b) {
-  std::ifstream ia(a), ib(b);
-  std::string la, lb;
-  std::getline(ia, la);
-  std::getline(ib, lb);
-  EXPECT_EQ(la, lb) << a << " vs " << b;
-  double worst = 0.0;
-  int rows = 0;
-  while (std::getline(ia, la) && std::getline(ib, lb)) {
-    std::stringstream sa(la), sb(lb);
-    for (std::string x, y; std::getline(sa, x, ',') && std::getline(sb, y, ',');)
-      worst = std::max(worst, std::abs(std::stod(x) - std::stod(y)) / (1.0 + std::abs(std::stod(y))));
-    ++rows;
+// The largest |a - b| / (1e-12 S + 1e-9 |b|) over two CSV files with the same header
+// and rows, S the largest |value| of file b: <= 1 when every value agrees to 1e-12 of
+// the file's scale or to the CSV's own precision (10 significant digits: a value
+// 1e-16 off may print with its 10th digit 1 apart).
+double csvRoundOffRatio(const fs::path& a, const fs::path& b) {
+  auto read = [](const fs::path& f, std::string& header) {
+    std::ifstream in(f);
+    std::getline(in, header);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+      std::stringstream ss(line);
+      rows.emplace_back();
+      for (std::string x; std::getline(ss, x, ',');) rows.back().push_back(std::stod(x));
+    }
+    return rows;
+  };
+  std::string ha, hb;
+  const auto ra = read(a, ha), rb = read(b, hb);
+  EXPECT_EQ(ha, hb) << a << " vs " << b;
+  EXPECT_EQ(ra.size(), rb.size()) << a << " vs " << b;
+  EXPECT_GT(rb.size(), 5u) << b;
+  double scale = 0.0, worst = 0.0;
+  for (const auto& r : rb)
+    for (double y : r) scale = std::max(scale, std::abs(y));
+  for (size_t i = 0; i < std::min(ra.size(), rb.size()); ++i) {
+    EXPECT_EQ(ra[i].size(), rb[i].size()) << a << " row " << i;
+    for (size_t j = 0; j < std::min(ra[i].size(), rb[i].size()); ++j)
+      worst = std::max(worst, std::abs(ra[i][j] - rb[i][j]) / (1e-12 * scale + 1e-9 * std::abs(rb[i][j])));
   }
-  EXPECT_GT(rows, 5);
   return worst;
 }
 }  // namespace
 
-// The catamaran and trimaran apps (apps/examples/03, 04: built with the C++ API, no
-// scenario file) give the results of `nwt run` on data/catamaran.yaml and
+// The installed apps `catamaran` and `trimaran` (apps/examples/03, 04: built with the C++
+// API, no scenario file) give the results of `nwt run` on data/catamaran.yaml and
 // data/trimaran.yaml: the same model and the same RunRecorder, so the same rows of
-// every CSV file to round-off (1e-8) and the same summary.
+// every CSV file to round-off and the same summary. Not bit for bit: the loader places
+// a hull carried by a beam from its scenario position (its frame X_EB at 5.425 -
+// (5.425 - 0.225) = 0.22499999999999964 m from the beam's end), the app at 0.225 m, so
+// the static equilibrium and every value after it differ in the last bits (measured
+// over 1 s: the hulls' fx at t = 0, 8e-12 vs -2e-12 N/m on a weight of 2359 N/m; the
+// others in the CSV's 10th digit at most). Tolerance: csvRoundOffRatio <= 1.
 TEST(Run, ExampleAppsMatchTheScenarioRuns) {
   fs::create_directories(kWork);
-  for (const auto& [exe, scenario] : {std::pair<std::string, std::string>{EXAMPLE_CATAMARAN, "catamaran"},
-                                      std::pair<std::string, std::string>{EXAMPLE_TRIMARAN, "trimaran"}}) {
+  for (const auto& [exe, scenario, end] : {std::tuple<std::string, std::string, std::string>{EXAMPLE_CATAMARAN, "catamaran", "1"},
+                                           {EXAMPLE_TRIMARAN, "trimaran", "0.2"}}) {
     const fs::path app = kWork / (scenario + "_app"), cli = kWork / (scenario + "_cli");
     fs::remove_all(app);
     fs::remove_all(cli);
-    ASSERT_EQ(std::system(("'" + exe + "' 0.1 '" + app.string() + "' > /dev/null").c_str()), 0);
+    ASSERT_EQ(std::system(("'" + exe + "' --end " + end + " --out '" + app.string() + "' --plots none > /dev/null").c_str()), 0);
     ASSERT_EQ(nwt("run " + std::string(NWT_SOURCE_DIR) + "/data/" + scenario + ".yaml --out " + cli.string() +
-                  " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0 --quiet"),
+                  " --set time.end=" + end + " --set output.plots=false --quiet"),
               0)
         << slurp(nwt_test::errPath(kWork));
-    for (const char* f : {"gauges.csv", "tank.csv", "bodies.csv", "joints.csv"})
-      EXPECT_LT(csvDifference(app / f, cli / f), 1e-8) << scenario << " " << f;
+    for (const char* f : {"gauges.csv", "tank.csv", "paddle.csv", "bodies.csv", "joints.csv"})
+      EXPECT_LE(csvRoundOffRatio(app / f, cli / f), 1.0) << scenario << " " << f;
+    EXPECT_EQ(slurp(app / "tank.pvd"), slurp(cli / "tank.pvd")) << scenario;
     const auto ja = nlohmann::json::parse(slurp(app / "summary.json"));
     const auto jc = nlohmann::json::parse(slurp(cli / "summary.json"));
     EXPECT_EQ(ja["steps"], jc["steps"]);
@@ -300,6 +320,10 @@ TEST(Run, ExampleAppsMatchTheScenarioRuns) {
     EXPECT_NE(vtp.find("Name=\"body\""), std::string::npos);
     EXPECT_NE(slurp(app / "tank.pvd").find("snapshots/tank_000001.vtp"), std::string::npos);
   }
+  // A bad command line exits 2, as nwt does for bad input; --help 0.
+  EXPECT_EQ(WEXITSTATUS(std::system(("'" + std::string(EXAMPLE_CATAMARAN) + "' --end -1 2> /dev/null").c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system(("'" + std::string(EXAMPLE_TRIMARAN) + "' --bogus 2> /dev/null").c_str())), 2);
+  EXPECT_EQ(WEXITSTATUS(std::system(("'" + std::string(EXAMPLE_TRIMARAN) + "' --help > /dev/null").c_str())), 0);
 }
 
 // Plots (output.plots) come last and off the critical path: by default nwt returns as

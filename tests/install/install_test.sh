@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs the build tree into a temporary prefix, then configures, builds and
 # runs an outside project against it (find_package(multihull_nwt)): example 2 (a
-# floating box, nwt::coupling) and example 5 (a tank from a scenario file,
-# nwt::scenario), whose gauge rows must equal those of the installed `nwt run`.
+# floating box, nwt::coupling), example 5 (a tank from a scenario file,
+# nwt::scenario), whose gauge rows must equal those of the installed `nwt run`, and
+# outside/quadrimaran.cpp (data/trimaran.yaml through nwt::scenario, one hull and one
+# beam added in C++, the outputs through nwt::output). The installed apps `catamaran`
+# and `trimaran` run from the prefix.
 # With a third argument (the Python of a build with the module multihull_nwt), the
 # installed module must import from the prefix's site-packages and run.
 set -euo pipefail
@@ -12,7 +15,9 @@ cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 test -x "$work/prefix/bin/nwt"
 test -f "$work/prefix/share/multihull-nwt/nwt_plot.py" && test -f "$work/prefix/share/multihull-nwt/nwt_compare.py"
 test -f "$work/prefix/share/multihull-nwt/nwt_analyze.py"
-test -f "$work/prefix/include/nwt/scenario/scenario.h"
+test -f "$work/prefix/include/nwt/scenario/scenario.h" && test -f "$work/prefix/include/nwt/scenario/structure.h"
+test -f "$work/prefix/include/nwt/core/error.h" && test -f "$work/prefix/include/nwt/output/run_recorder.h"
+test -x "$work/prefix/bin/catamaran" && test -x "$work/prefix/bin/trimaran"
 cmake -S "$src/tests/install/outside" -B "$work/outside" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$work/prefix" -DNWT_EXAMPLE="$src/apps/examples/02_floating_box.cpp" \
       -DNWT_SCENARIO_EXAMPLE="$src/apps/examples/05_scenario_file.cpp" > "$work/configure.log"
@@ -41,6 +46,27 @@ rows=$(wc -l < "$work/scenario_gauges.csv")
 test "$rows" -eq 82  # header, t = 0 and 80 steps of 0.025 s
 diff "$work/nwt_run/gauges.csv" "$work/scenario_gauges.csv"
 echo "outside_scenario: $((rows - 2)) steps, gauge rows equal to nwt run's gauges.csv"
+# The outside quadrimaran: 0.3 s of data/trimaran.yaml with a fourth hull (the tank 2 m
+# longer for it); bodies.csv has its 4 hulls and 3 beams of 7 links, a row a step.
+"$work/outside/quadrimaran" "$src/data/trimaran.yaml" "$work/quad" time.end=0.3 tank.length=11 > "$work/quad.log"
+for f in gauges.csv tank.csv bodies.csv joints.csv summary.json tank.pvd; do test -s "$work/quad/$f"; done
+header=$(head -n 1 "$work/quad/bodies.csv")
+for h in hull1 hull2 hull3 hull4; do echo "$header" | grep -q ",$h.x,"; done
+test "$(echo "$header" | tr ',' '\n' | grep -c '\.x$')" -eq 25  # 4 hulls + 3 x 7 links
+test "$(echo "$header" | tr ',' '\n' | grep -c '^hull4\.')" -eq 6
+test "$(wc -l < "$work/quad/bodies.csv")" -eq 32  # header, t = 0 and 30 steps of 0.01 s
+test "$(head -n 1 "$work/quad/joints.csv" | tr ',' '\n' | grep -c '^beam34\..*\.moment$')" -eq 8
+grep -q '"status": "completed"' "$work/quad/summary.json"
+# hull4 floats where its beam puts it: x = 8.2 m (hull3 at 6.35 m + 1.85 m), near the waterline.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) { if ($i == "hull4.x") cx = i; if ($i == "hull4.y") cy = i } }
+         NR > 1 { x = $cx; y = $cy }
+         END { if (!(cx && cy && x > 8.1 && x < 8.3 && y > -0.05 && y < 0.05)) { print "hull4 at", x, y; exit 1 } }' \
+    "$work/quad/bodies.csv"
+echo "outside quadrimaran: $(cat "$work/quad.log")"
+# The installed app: 0.1 s of the catamaran, the outputs of nwt run.
+"$work/prefix/bin/catamaran" --end 0.1 --out "$work/catamaran" --plots none > "$work/catamaran.log"
+for f in gauges.csv tank.csv bodies.csv joints.csv summary.json; do test -s "$work/catamaran/$f"; done
+
 # The installed nwt analyze runs the installed nwt_analyze.py (beside nwt_plot.py, nwt_phase.py).
 "$work/prefix/bin/nwt" analyze "$work/nwt_run" --from 0.5 --segment 0.5 > "$work/analyze.log"
 grep -q "^$work/nwt_run/spectra.csv$" "$work/analyze.log" && test -f "$work/nwt_run/extremes.csv"

@@ -22,3 +22,8 @@ target_link_libraries(isa_mismatch PRIVATE nwt::bem)
 if(NOT multihull_nwt_ARCH_FLAGS)
   target_compile_options(isa_mismatch PRIVATE -mavx2 -mfma)
 endif()
+# A program written from docs/api.md alone: data/trimaran.yaml through nwt::scenario,
+# one hull and one beam added in C++, the outputs of nwt run through nwt::output.
+add_executable(quadrimaran quadrimaran.cpp)
+target_link_libraries(quadrimaran PRIVATE nwt::scenario nwt::output)
+target_compile_options(quadrimaran PRIVATE ${multihull_nwt_ARCH_FLAGS})

@@ -1,18 +1,8 @@
-// Message building without extra dependencies (bem links Eigen only).
+// Forwarding header: the message helper lives in nwt::core (nwt/core/detail/str.h).
 #pragma once
 
-#include <sstream>
-#include <string>
+#include "nwt/core/detail/str.h"
 
 namespace nwt::bem::detail {
-
-/// Concatenates the arguments with operator<<, numbers with 6 significant digits.
-template <class... A>
-std::string cat(const A&... a) {
-  std::ostringstream o;
-  o.precision(6);
-  (o << ... << a);
-  return o.str();
-}
-
+using nwt::detail::cat;
 }  // namespace nwt::bem::detail

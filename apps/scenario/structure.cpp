@@ -1,4 +1,6 @@
-#include "nwt/structure.h"
+#include "nwt/scenario/structure.h"
+
+#include <fmt/format.h>
 
 #include <cmath>
 
@@ -83,6 +85,15 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
     bodies::addMooring(forces, out.hulls[k], mo, "bodies." + std::to_string(k) + ".mooring");
   }
   return out;
+}
+
+coupling::HullSet hullSet(const Scenario& sc, const Structure& structure) {
+  if (structure.hulls.size() != sc.bodies.size())
+    throw InputError("hulls", fmt::format("the structure has {} hulls, the scenario {} bodies: build it from this "
+                                          "scenario (buildStructure)", structure.hulls.size(), sc.bodies.size()));
+  coupling::HullSet hulls;
+  for (size_t k = 0; k < sc.bodies.size(); ++k) hulls.add(sc.bodies[k].name, structure.hulls[k], sc.bodies[k].section);
+  return hulls;
 }
 
 std::vector<double> dryModes(const Scenario& sc) {

@@ -1,4 +1,4 @@
-#include "nwt/statics.h"
+#include "nwt/scenario/statics.h"
 
 #include <fmt/format.h>
 

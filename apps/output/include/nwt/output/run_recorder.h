@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "nwt/bem/tank.h"
-#include "output/checkpoint_file.h"
-#include "output/csv_writer.h"
-#include "output/vtk_writer.h"
+#include "nwt/output/checkpoint_file.h"
+#include "nwt/output/csv_writer.h"
+#include "nwt/output/vtk_writer.h"
 
 namespace nwt::app {
 

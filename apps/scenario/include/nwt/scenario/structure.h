@@ -1,7 +1,15 @@
 // Builds the Simbody model of a scenario's bodies and beams (docs/structure.md):
 // every body not carried by a beam is a root (free: Planar on Ground; fixed: Weld;
 // prescribed: Planar with a Motion); a beam hangs its links off body `from` and
-// carries body `to`, welded to its last link.
+// carries body `to`, welded to its last link. Part of nwt::scenario (installed,
+// docs/api.md "A scenario's Simbody model"); files including it need -UNDEBUG
+// (linking nwt::scenario adds it).
+//
+//   const nwt::app::Scenario sc = nwt::app::loadScenario("data/catamaran.yaml");
+//   SimTK::MultibodySystem system;  SimTK::SimbodyMatterSubsystem matter(system);
+//   SimTK::GeneralForceSubsystem forces(system);
+//   const nwt::app::Structure structure = nwt::app::buildStructure(sc, matter, forces);
+//   nwt::coupling::HullSet hulls = nwt::app::hullSet(sc, structure);  // add your own after
 #pragma once
 
 #include <Simbody.h>
@@ -9,6 +17,7 @@
 #include <vector>
 
 #include "nwt/bodies/beam_builder.h"
+#include "nwt/coupling/hull_set.h"
 #include "nwt/scenario/scenario.h"
 
 namespace nwt::app {
@@ -21,6 +30,13 @@ struct Structure {
 /// Adds the bodies and beams to `matter`/`forces` (no gravity, no water).
 Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matter,
                          SimTK::GeneralForceSubsystem& forces);
+
+/// The hulls of `structure` (built by buildStructure from `sc`): each body of sc.bodies
+/// with its name and section and the MobilizedBody carrying it, in the order of
+/// sc.bodies, so the tank's sections and HydroForce's bodies agree. Hulls added to the
+/// model in C++ go on with HullSet::add. Throws InputError("hulls") as HullSet::add does
+/// (a structure not built from `sc`).
+coupling::HullSet hullSet(const Scenario& sc, const Structure& structure);
 
 /// The natural frequencies [Hz] of the dry structure of `sc` (no water, no gravity;
 /// bodies::calcDryModes), lowest first, rigid-body modes as 0: `nwt modes`.

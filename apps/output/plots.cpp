@@ -1,4 +1,4 @@
-#include "nwt/plots.h"
+#include "nwt/output/plots.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "nwt/python_script.h"
+#include "nwt/output/python_script.h"
 
 namespace fs = std::filesystem;
 

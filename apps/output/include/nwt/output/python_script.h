@@ -1,5 +1,5 @@
 // The Python scripts of apps/plots/ (nwt_plot.py, nwt_compare.py, nwt_analyze.py): where
-// they are and how `nwt` runs them. Implemented in python_script.cpp.
+// they are and how `nwt` runs them. Implemented in apps/output/python_script.cpp (nwt::output).
 #pragma once
 
 #include <string>
@@ -7,8 +7,10 @@
 
 namespace nwt::app {
 
-/// The installed script <prefix>/share/multihull-nwt/NAME beside <prefix>/bin/nwt, else
-/// the source tree's apps/plots/NAME; "" if neither exists.
+/// The installed script <prefix>/share/multihull-nwt/NAME beside <prefix>/bin/ of the
+/// running program (nwt, catamaran, trimaran), else the one under the configured install
+/// prefix (a program of your own linking nwt::output), else the source tree's
+/// apps/plots/NAME; "" if none exists.
 std::string plotScript(const std::string& name);
 
 /// /usr/bin/python3 when present (Debian's numpy, scipy and matplotlib live with it, and a

@@ -12,7 +12,7 @@
 
 #include "nwt/coupling/statics.h"
 #include "nwt/scenario/scenario.h"
-#include "nwt/structure.h"
+#include "nwt/scenario/structure.h"
 
 namespace nwt::app {
 

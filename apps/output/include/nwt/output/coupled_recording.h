@@ -17,7 +17,7 @@
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/tank_hydro.h"
-#include "output/run_recorder.h"
+#include "nwt/output/run_recorder.h"
 
 namespace nwt::app {
 

@@ -1,4 +1,4 @@
-#include "nwt/python_script.h"
+#include "nwt/output/python_script.h"
 
 #include <fmt/format.h>
 #include <spawn.h>
@@ -18,7 +18,7 @@ namespace nwt::app {
 std::string plotScript(const std::string& name) {
   const fs::path exe = fs::read_symlink("/proc/self/exe");
   for (const fs::path& p : {exe.parent_path().parent_path() / "share" / "multihull-nwt" / name,
-                            fs::path(NWT_SOURCE_DIR) / "apps" / "plots" / name})
+                            fs::path(NWT_INSTALL_DATADIR) / name, fs::path(NWT_SOURCE_DIR) / "apps" / "plots" / name})
     if (fs::exists(p)) return p.string();
   return "";
 }
