@@ -85,6 +85,31 @@ add_subdirectory(bodies)
 add_subdirectory(coupling)
 add_subdirectory(apps)
 
+# The module graph, enforced: each library links only the project targets below it in
+# docs/architecture.md §1 (external packages are not checked). A link against the graph
+# (bem -> bodies, output -> scenario, ...) stops the configuration.
+function(nwt_check_graph target)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    get_target_property(libs ${target} INTERFACE_LINK_LIBRARIES)
+  else()
+    get_target_property(libs ${target} LINK_LIBRARIES)
+  endif()
+  string(REGEX MATCHALL "nwt(_|::)[a-z_]+" used "${libs}")
+  string(REPLACE "nwt::" "nwt_" used "${used}")
+  foreach(lib ${used})
+    if(NOT lib IN_LIST ARGN)
+      message(FATAL_ERROR "module graph (docs/architecture.md): ${target} must not link ${lib}; it may link: ${ARGN}")
+    endif()
+  endforeach()
+endfunction()
+nwt_check_graph(nwt_core)
+nwt_check_graph(nwt_bem nwt_core nwt_native)
+nwt_check_graph(nwt_bodies nwt_core nwt_bem)
+nwt_check_graph(nwt_coupling nwt_core nwt_bem nwt_bodies)
+nwt_check_graph(nwt_output nwt_core nwt_bem nwt_bodies nwt_coupling)
+nwt_check_graph(nwt_scenario nwt_core nwt_bem nwt_bodies nwt_coupling)
+
 # The Python module multihull_nwt (python/, docs/python.md): built when pybind11
 # (Debian's pybind11-dev) and the Python headers are found; not in sanitizer or
 # fuzzing builds (an instrumented module cannot load into an uninstrumented python3).

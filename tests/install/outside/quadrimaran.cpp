@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nwt/bodies/beam_builder.h"
+#include "nwt/bodies/hull_builder.h"
 #include "nwt/core/error.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
