@@ -57,10 +57,13 @@ test "$(echo "$header" | tr ',' '\n' | grep -c '^hull4\.')" -eq 6
 test "$(wc -l < "$work/quad/bodies.csv")" -eq 32  # header, t = 0 and 30 steps of 0.01 s
 test "$(head -n 1 "$work/quad/joints.csv" | tr ',' '\n' | grep -c '^beam34\..*\.moment$')" -eq 8
 grep -q '"status": "completed"' "$work/quad/summary.json"
-# hull4 floats where its beam puts it: x = 8.2 m (hull3 at 6.35 m + 1.85 m), near the waterline.
-awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) { if ($i == "hull4.x") cx = i; if ($i == "hull4.y") cy = i } }
-         NR > 1 { x = $cx; y = $cy }
-         END { if (!(cx && cy && x > 8.1 && x < 8.3 && y > -0.05 && y < 0.05)) { print "hull4 at", x, y; exit 1 } }' \
+# hull4 floats where its beam puts it: x = 8.2 m (hull3 at 6.35 m + 1.85 m), near the
+# waterline, the water carrying its weight (237.3 kg/m g = 2328 N/m, and part of its beam's).
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) { if ($i == "hull4.x") cx = i; if ($i == "hull4.y") cy = i;
+                                                if ($i == "hull4.fy") cf = i } }
+         NR > 1 { x = $cx; y = $cy; f = $cf }
+         END { if (!(cx && cy && cf && x > 8.1 && x < 8.3 && y > -0.05 && y < 0.05 && f > 2300 && f < 2420)) {
+                 print "hull4 at", x, y, "fy", f; exit 1 } }' \
     "$work/quad/bodies.csv"
 echo "outside quadrimaran: $(cat "$work/quad.log")"
 # The installed app: 0.1 s of the catamaran, the outputs of nwt run.
