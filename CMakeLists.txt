@@ -74,12 +74,41 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Simbody REQUIRED)  # Debian libsimbody-dev: link ${Simbody_LIBRARIES}, never pkg-config
 find_package(OpenMP)  # optional: the BEM assembly's row loop (nwt run --threads)
 
-# Module graph (docs/architecture.md): bem <- bodies <- coupling <- apps, tests.
-# bem links Eigen only; nothing there can include Simbody.
+# Module graph (docs/architecture.md): core <- bem <- bodies <- coupling <- output,
+# scenario <- the apps (nwt, catamaran, trimaran), tests. core has no dependencies; bem
+# links core and Eigen only, nothing there can include Simbody. Each CMakeLists.txt
+# links only along these arrows.
+include(GNUInstallDirs)  # CMAKE_INSTALL_FULL_DATADIR for nwt::output (apps/)
+add_subdirectory(core)
 add_subdirectory(bem)
 add_subdirectory(bodies)
 add_subdirectory(coupling)
 add_subdirectory(apps)
+
+# The module graph, enforced: each library links only the project targets below it in
+# docs/architecture.md §1 (external packages are not checked). A link against the graph
+# (bem -> bodies, output -> scenario, ...) stops the configuration.
+function(nwt_check_graph target)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    get_target_property(libs ${target} INTERFACE_LINK_LIBRARIES)
+  else()
+    get_target_property(libs ${target} LINK_LIBRARIES)
+  endif()
+  string(REGEX MATCHALL "nwt(_|::)[a-z_]+" used "${libs}")
+  string(REPLACE "nwt::" "nwt_" used "${used}")
+  foreach(lib ${used})
+    if(NOT lib IN_LIST ARGN)
+      message(FATAL_ERROR "module graph (docs/architecture.md): ${target} must not link ${lib}; it may link: ${ARGN}")
+    endif()
+  endforeach()
+endfunction()
+nwt_check_graph(nwt_core)
+nwt_check_graph(nwt_bem nwt_core nwt_native)
+nwt_check_graph(nwt_bodies nwt_core nwt_bem)
+nwt_check_graph(nwt_coupling nwt_core nwt_bem nwt_bodies)
+nwt_check_graph(nwt_output nwt_core nwt_bem nwt_bodies nwt_coupling)
+nwt_check_graph(nwt_scenario nwt_core nwt_bem nwt_bodies nwt_coupling)
 
 # The Python module multihull_nwt (python/, docs/python.md): built when pybind11
 # (Debian's pybind11-dev) and the Python headers are found; not in sanitizer or
@@ -111,16 +140,18 @@ endif()
 
 # Installation: libraries, public headers, the nwt binary, the plot scripts and a
 # CMake package (find_package(multihull_nwt)); see docs/api.md.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set_target_properties(nwt_core PROPERTIES EXPORT_NAME core)
 set_target_properties(nwt_bem PROPERTIES EXPORT_NAME bem)
 set_target_properties(nwt_bodies PROPERTIES EXPORT_NAME bodies)
 set_target_properties(nwt_coupling PROPERTIES EXPORT_NAME coupling)
+set_target_properties(nwt_output PROPERTIES EXPORT_NAME output)
 set_target_properties(nwt_scenario PROPERTIES EXPORT_NAME scenario)
-install(TARGETS nwt_bem nwt_bodies nwt_coupling nwt_scenario EXPORT multihull_nwtTargets
+install(TARGETS nwt_core nwt_bem nwt_bodies nwt_coupling nwt_output nwt_scenario EXPORT multihull_nwtTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS nwt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY bem/include/ bodies/include/ coupling/include/ apps/scenario/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS nwt catamaran trimaran RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY core/include/ bem/include/ bodies/include/ coupling/include/ apps/output/include/
+                  apps/scenario/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES apps/plots/nwt_plot.py apps/plots/nwt_compare.py apps/plots/nwt_phase.py apps/plots/nwt_phase_map.py apps/plots/nwt_hull_fit.py apps/plots/nwt_analyze.py DESTINATION ${CMAKE_INSTALL_DATADIR}/multihull-nwt)
 install(EXPORT multihull_nwtTargets NAMESPACE nwt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multihull_nwt)
 configure_package_config_file(cmake/multihull_nwtConfig.cmake.in
