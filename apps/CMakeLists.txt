@@ -3,7 +3,8 @@
 # Scenario files (YAML) -> validated bem::TankOptions (docs/scenario.md). Installed
 # as nwt::scenario, header nwt/scenario/scenario.h (docs/api.md). yaml-cpp is public
 # (Scenario::resolved is a YAML::Node); fmt is used inside only.
-add_library(nwt_scenario STATIC scenario/scenario.cpp)
+add_library(nwt_scenario STATIC scenario/scenario.cpp scenario/scenario_schema.cpp scenario/scenario_waves.cpp
+                                 scenario/scenario_bodies.cpp scenario/scenario_resolved.cpp)
 add_library(nwt::scenario ALIAS nwt_scenario)
 target_include_directories(nwt_scenario PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/scenario/include>
                                                $<INSTALL_INTERFACE:include>)

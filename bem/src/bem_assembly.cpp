@@ -143,17 +143,16 @@ struct Accumulator {
   }
 };
 
-/// Throws InputError for a tolerance outside (0, 1e-3] or max_iterations < 1.
-void checkOptions(const SolverOptions& options) {
-  if (!(options.tolerance > 0.0 && options.tolerance <= 1e-3))
-    throw InputError("solver.tolerance", "solver.tolerance = " + detail::cat(options.tolerance) +
-                                              " (expected a relative residual in (0, 1e-3])");
-  if (options.max_iterations < 1)
-    throw InputError("solver.max_iterations", "solver.max_iterations = " + std::to_string(options.max_iterations) +
-                                                  " (expected an integer >= 1)");
-}
-
 }  // namespace
+
+void checkSolverOptions(const SolverOptions& options) {
+  if (!(options.tolerance > 0.0 && options.tolerance <= 1e-3))
+    throw InputError("solver.tolerance",
+                     detail::cat("solver.tolerance = ", options.tolerance, ": must be in (0, 1e-3] (a relative residual)"));
+  if (!(options.max_iterations >= 1 && options.max_iterations <= kMaxGmresIterations))
+    throw InputError("solver.max_iterations", detail::cat("solver.max_iterations = ", options.max_iterations,
+                                                          ": must be an integer in [1, ", kMaxGmresIterations, "]"));
+}
 
 void BemSolver::Workspace::setElementRules(const BoundaryMesh& mesh) {
   const int ne = mesh.numElements();
@@ -363,7 +362,7 @@ void BemSolver::Workspace::gatherFar(int nn, RowScratch& sc) const {
 }
 
 void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options) {
-  checkOptions(options);
+  checkSolverOptions(options);
   options_ = options;
   Profile& prof = profile();
   ++prof.assemblies;

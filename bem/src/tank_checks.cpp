@@ -1,10 +1,13 @@
 // Tank: the option checks (the constructor) and the bottom profile's corners.
 #include "nwt/bem/tank.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "nwt/bem/error.h"
 #include "nwt/bem/detail/str.h"
+#include "nwt/bem/bem_solver.h"
+#include "nwt/bem/time_stepper.h"
 
 namespace nwt::bem {
 
@@ -15,12 +18,107 @@ void requirePositive(double v, const char* key, const char* unit) {
     throw InputError(key, detail::cat(key, " = ", v, " ", unit, ": must be > 0"));
 }
 
-/// A spacing [m] must give at most MeshOptions::kMaxNodesPerLine nodes along `length` [m]
-/// (else the node count overflows an int and the matrix any memory).
-void requireNodeCount(double spacing, const char* key, double length, const char* of) {
-  if (!(length / spacing <= MeshOptions::kMaxNodesPerLine))
-    throw InputError(key, detail::cat(key, " = ", spacing, " m: gives ", length / spacing, " nodes along ", of, " = ",
-                                      length, " m, at most ", MeshOptions::kMaxNodesPerLine, " allowed"));
+/// `v` [unit] must satisfy `ok`; else InputError "key = v unit: <what>".
+template <class V>
+void require(bool ok, const std::string& key, V v, const char* unit, const std::string& what) {
+  if (!ok) throw InputError(key, detail::cat(key, " = ", v, *unit ? " " : "", unit, ": ", what));
+}
+
+/// A spacing [m] must lie in (0, max] (`of` names max) and give at most
+/// MeshOptions::kMaxNodesPerLine nodes along `length` [m] (`along` names it; else the
+/// node count overflows an int and the matrix any memory).
+void requireSpacing(double spacing, const char* key, double max, const char* of, double length, const char* along) {
+  require(spacing > 0.0 && spacing <= max, key, spacing, "m", detail::cat("must be in (0, ", of, " = ", max, " m]"));
+  const double most = MeshOptions::kMaxNodesPerLine;
+  require(length / spacing <= most, key, spacing, "m",
+          detail::cat("must be >= ", along, " = ", length, " m / ", most, " (it gives ", length / spacing,
+                      " nodes along it)"));
+}
+
+/// fluid.*, tank.length, tank.depth, time.*, solver.*, initial.*: the rules of single
+/// sections, checked before anything is built from them.
+const TankOptions& checkSections(const TankOptions& o) {
+  requirePositive(o.tank.length, "tank.length", "m");
+  requirePositive(o.tank.depth, "tank.depth", "m");
+  requirePositive(o.fluid.density, "fluid.density", "kg/m^3");
+  requirePositive(o.fluid.gravity, "fluid.gravity", "m/s^2");
+  const double L = o.tank.length, h = o.tank.depth, end = o.time.end;
+  requirePositive(end, "time.end", "s");
+  require(o.time.dt > 0.0 && o.time.dt <= end, "time.dt", o.time.dt, "s",
+          detail::cat("must be in (0, time.end = ", end, " s]"));
+  // At most 1e8 steps: a 1e-8 s step or a 1e6 s run is a typo (the step counter and the
+  // output rows stay in range).
+  require(end / o.time.dt <= 1e8, "time.dt", o.time.dt, "s",
+          detail::cat("must be >= time.end / 1e8 = ", end / 1e8, " s (it gives ", end / o.time.dt, " steps)"));
+  checkStructureSubsteps(o.time.structure_substeps, o.time.integrator);
+  checkSolverOptions(o.solver);
+  const auto& ini = o.initial;
+  if (ini.type == InitialSurface::SolitaryWave)
+    require(ini.amplitude > 0.0 && ini.amplitude < h, "initial.amplitude", ini.amplitude, "m",
+            detail::cat("must be in (0, tank.depth = ", h, " m)"));
+  else
+    require(ini.amplitude >= 0.0 && ini.amplitude < h, "initial.amplitude", ini.amplitude, "m",
+            detail::cat("must be in [0, tank.depth = ", h, " m)"));
+  require(ini.mode >= 1, "initial.mode", ini.mode, "", "must be >= 1");
+  require(ini.x0 >= 0.0 && ini.x0 <= L, "initial.x0", ini.x0, "m", detail::cat("must be in [0, tank.length = ", L, " m]"));
+  return o;
+}
+
+/// mesh.*; `farDepth` [m]: the depth of the far wall.
+void checkMesh(const MeshOptions& m, const TankGeometryOptions& t, double farDepth) {
+  const double L = t.length, fs = m.free_surface_spacing;
+  requireSpacing(fs, "mesh.free_surface_spacing", L, "tank.length", L, "tank.length");
+  requireSpacing(m.wall_spacing, "mesh.wall_spacing", t.depth, "tank.depth", std::max(t.depth, farDepth),
+                 farDepth > t.depth ? "the far wall's depth" : "tank.depth");
+  requireSpacing(m.bottom_spacing, "mesh.bottom_spacing", L, "tank.length", L, "tank.length");
+  require(m.smoothing_every >= 0, "mesh.smoothing_every", m.smoothing_every, "steps", "must be >= 0 (0 = off)");
+  require(m.regrid_every >= 0, "mesh.regrid_every", m.regrid_every, "steps", "must be >= 0 (0 = off)");
+  require(m.regrid_ratio == 0.0 || (m.regrid_ratio > 1.0 && std::isfinite(m.regrid_ratio)), "mesh.regrid_ratio",
+          m.regrid_ratio, "", "must be 0 (regrid at every check) or > 1");
+  require(m.body_spacing == 0.0 || (m.body_spacing >= fs / 100.0 && m.body_spacing <= fs), "mesh.body_spacing",
+          m.body_spacing, "m",
+          detail::cat("must be 0 (off) or in [mesh.free_surface_spacing / 100, mesh.free_surface_spacing] = [",
+                      fs / 100.0, ", ", fs, "] m"));
+  require(m.body_transition > 0.0 && std::isfinite(m.body_transition), "mesh.body_transition", m.body_transition, "m",
+          "must be > 0 and finite");
+}
+
+/// beach.*: the damping zone at the far wall, and the one at x = 0 (wavemaker type
+/// none); their damping scales with wavemaker.frequency (after the Wavemaker's checks,
+/// which name a moving wavemaker's frequency first).
+void checkBeach(const TankOptions& o) {
+  const auto& b = o.beach;
+  const double L = o.tank.length, f = o.wavemaker.frequency;
+  require(f >= 0.0 && std::isfinite(f), "wavemaker.frequency", f, "Hz", "must be >= 0 and finite");
+  if (b.enabled) require(f > 0.0, "wavemaker.frequency", f, "Hz", "must be > 0 when beach.enabled (damping ~ 2 pi f)");
+  require(b.left_length >= 0.0 && b.left_length < L, "beach.left_length", b.left_length, "m",
+          detail::cat("must be in [0, tank.length = ", L, " m)"));
+  if (b.left_length > 0.0) {
+    require(o.wavemaker.type == WavemakerType::None, "beach.left_length", b.left_length, "m",
+            "a left beach needs wavemaker.type none (it would absorb the generated waves)");
+    require(b.enabled, "beach.left_length", b.left_length, "m", "needs beach.enabled: true");
+  }
+  if (!b.enabled) return;
+  require(b.length > 0.0 && b.length < L, "beach.length", b.length, "m",
+          detail::cat("must be in (0, tank.length = ", L, " m)"));
+  requirePositive(b.strength, "beach.strength", "(-)");
+  require(b.left_length + b.length < L, "beach.left_length", b.left_length, "m",
+          detail::cat("the two zones must fit in the tank: beach.left_length + beach.length = ", b.left_length + b.length,
+                      " m must be < tank.length = ", L, " m"));
+}
+
+/// bodies.<k>.nodes_per_segment and node_grading of every hull.
+void checkHulls(const std::vector<HullSection>& hulls) {
+  for (size_t k = 0; k < hulls.size(); ++k) {
+    const std::string key = detail::cat("bodies.", k);
+    const double most = MeshOptions::kMaxNodesPerLine, q = hulls[k].node_grading;
+    require(hulls[k].nodes_per_segment >= 4 && hulls[k].nodes_per_segment <= most, key + ".nodes_per_segment",
+            hulls[k].nodes_per_segment, "", detail::cat("must be in [4, ", most, "]"));
+    require(q >= 1.0 && q <= HullSection::kMaxNodeGrading, key + ".node_grading", q, "",
+            detail::cat("must be in [1, ", HullSection::kMaxNodeGrading, "] (1 = uniform spacing)"));
+    require(hulls[k].shape != HullSection::Shape::Circle || q == 1.0, key + ".node_grading", q, "",
+            "a circle's nodes are uniform: polygon hulls only");
+  }
 }
 
 std::string pointText(const BottomPoint& b) { return detail::cat("[", b.x, ", ", b.depth, "] m"); }
@@ -86,61 +184,17 @@ std::vector<Eigen::Vector2d> bottomCorners(const TankGeometryOptions& tank) {
 }
 
 Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
-    : o_(o), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity), absorber_(o, wm_) {
+    : o_(checkSections(o)), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity), absorber_(o, wm_) {
   o_.wavemaker = wm_.options();  // the amplitude derived from wave_height
-  for (size_t k = 0; k < hulls_.size(); ++k) {
-    if (hulls_[k].nodes_per_segment < 4 || hulls_[k].nodes_per_segment > MeshOptions::kMaxNodesPerLine)
-      throw InputError(detail::cat("bodies.", k, ".nodes_per_segment"),
-                       detail::cat("bodies.", k, ".nodes_per_segment = ", hulls_[k].nodes_per_segment,
-                                   ": must be in [4, ", MeshOptions::kMaxNodesPerLine, "]"));
-    const double q = hulls_[k].node_grading;
-    if (!(q >= 1.0 && q <= HullSection::kMaxNodeGrading))
-      throw InputError(detail::cat("bodies.", k, ".node_grading"),
-                       detail::cat("bodies.", k, ".node_grading = ", q, " (dimensionless): must be in [1, ",
-                                   HullSection::kMaxNodeGrading, "]"));
-    if (hulls_[k].shape == HullSection::Shape::Circle && q != 1.0)
-      throw InputError(detail::cat("bodies.", k, ".node_grading"),
-                       detail::cat("bodies.", k, ".node_grading = ", q, ": a circle's nodes are uniform (polygons only)"));
-  }
-  requirePositive(o.tank.length, "tank.length", "m");
-  requirePositive(o.tank.depth, "tank.depth", "m");
-  requirePositive(o.fluid.density, "fluid.density", "kg/m^3");
-  requirePositive(o.fluid.gravity, "fluid.gravity", "m/s^2");
-  requirePositive(o.time.dt, "time.dt", "s");
-  requirePositive(o.time.end, "time.end", "s");
-  requirePositive(o.mesh.free_surface_spacing, "mesh.free_surface_spacing", "m");
-  requirePositive(o.mesh.wall_spacing, "mesh.wall_spacing", "m");
-  requirePositive(o.mesh.bottom_spacing, "mesh.bottom_spacing", "m");
-  requireNodeCount(o.mesh.free_surface_spacing, "mesh.free_surface_spacing", o.tank.length, "tank.length");
-  if (o.mesh.body_spacing != 0.0 && !(o.mesh.body_spacing >= o.mesh.free_surface_spacing / 100.0 &&
-                                      o.mesh.body_spacing <= o.mesh.free_surface_spacing))
-    throw InputError("mesh.body_spacing",
-                     detail::cat("mesh.body_spacing = ", o.mesh.body_spacing, " m: must be 0 (off) or in [",
-                                 o.mesh.free_surface_spacing / 100.0, ", ", o.mesh.free_surface_spacing,
-                                 "] m (mesh.free_surface_spacing / 100 to mesh.free_surface_spacing)"));
-  if (!(o.mesh.body_transition > 0.0 && std::isfinite(o.mesh.body_transition)))
-    throw InputError("mesh.body_transition",
-                     detail::cat("mesh.body_transition = ", o.mesh.body_transition, " m: must be > 0 and finite"));
+  checkHulls(hulls_);
   bed_ = nwt::bem::bottomCorners(o.tank);
-  checkBottomUse(o, bed_);
-  requireNodeCount(o.mesh.wall_spacing, "mesh.wall_spacing", std::max(o.tank.depth, -bed_.back().y()),
-                   "the far wall's depth");
-  if (o.mesh.regrid_every < 0)
-    throw InputError("mesh.regrid_every",
-                     detail::cat("mesh.regrid_every = ", o.mesh.regrid_every, " steps: must be >= 0 (0 = off)"));
-  if (!(o.mesh.regrid_ratio == 0.0 || (o.mesh.regrid_ratio > 1.0 && std::isfinite(o.mesh.regrid_ratio))))
-    throw InputError("mesh.regrid_ratio", detail::cat("mesh.regrid_ratio = ", o.mesh.regrid_ratio,
-                                                      " (dimensionless): must be 0 (regrid at every check) or > 1"));
-  requireNodeCount(o.mesh.bottom_spacing, "mesh.bottom_spacing", o.tank.length, "tank.length");
-  // The wavemaker's options were checked by wm_ (Wavemaker's constructor).
-  if (o.beach.enabled) {
-    if (!(o.beach.length > 0.0 && o.beach.length < o.tank.length))
-      throw InputError("beach.length", detail::cat("beach.length = ", o.beach.length, " m: must lie in (0, tank.length = ", o.tank.length, " m)"));
-    requirePositive(o.beach.strength, "beach.strength", "(-)");
-    if (!(o.beach.left_length >= 0.0 && o.beach.left_length + o.beach.length < o.tank.length))
-      throw InputError("beach.left_length", detail::cat("beach.left_length = ", o.beach.left_length,
-                                                        " m: the two zones must fit in the tank"));
-  }
+  checkMesh(o.mesh, o.tank, -bed_.back().y());
+  checkBottomUse(o_, bed_);
+  checkBeach(o);
+  const auto& w = o_.wavemaker;
+  if (w.type != WavemakerType::None && w.signal == WaveSignal::Focused)
+    require(w.focus_x >= 0.0 && w.focus_x <= o.tank.length, "wavemaker.focus_x", w.focus_x, "m",
+            detail::cat("must be in [0, tank.length = ", o.tank.length, " m]"));
   // A gauge reads the free-surface spline; where the water is shallower than the
   // elements (the larger of the free-surface and bottom spacing), the free surface
   // and the bottom are closer than one element and the BEM's near-singular
@@ -148,14 +202,11 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
   const double minDepth = std::max(o.mesh.free_surface_spacing, o.mesh.bottom_spacing);
   for (size_t i = 0; i < o.gauges.size(); ++i) {
     const double x = o.gauges[i].x;
-    if (!(x >= 0.0 && x <= o.tank.length))
-      throw InputError(detail::cat("gauges.", i, ".x"),
-                       detail::cat("gauges.", i, ".x = ", x, " m: must lie in [0, tank.length = ", o.tank.length, " m]"));
-    if (!(depthAt(x) >= minDepth))
-      throw InputError(detail::cat("gauges.", i, ".x"),
-                       detail::cat("gauges.", i, ".x = ", x, " m: the depth there, ", depthAt(x),
-                                   " m, is below the mesh's element length max(mesh.free_surface_spacing, "
-                                   "mesh.bottom_spacing) = ", minDepth, " m: the mesh cannot resolve it"));
+    const std::string key = detail::cat("gauges.", i, ".x");
+    require(x >= 0.0 && x <= o.tank.length, key, x, "m", detail::cat("must be in [0, tank.length = ", o.tank.length, " m]"));
+    require(depthAt(x) >= minDepth, key, x, "m",
+            detail::cat("the depth there, ", depthAt(x), " m, is below the mesh's element length max(mesh.free_surface_spacing, "
+                        "mesh.bottom_spacing) = ", minDepth, " m: the mesh cannot resolve it"));
   }
   for (size_t i = 0; i + 1 < bed_.size(); ++i) {
     const double dx = bed_[i + 1].x() - bed_[i].x(), d0 = -bed_[i].y(), d1 = -bed_[i + 1].y();

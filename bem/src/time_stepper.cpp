@@ -6,6 +6,15 @@
 
 namespace nwt::bem {
 
+void checkStructureSubsteps(int substeps, Integrator method) {
+  if (substeps < 1)
+    throw InputError("time.structure_substeps",
+                     "time.structure_substeps = " + std::to_string(substeps) + ": must be an integer >= 1");
+  if (substeps > 1 && method != Integrator::ABM4)
+    throw InputError("time.structure_substeps", "time.structure_substeps = " + std::to_string(substeps) +
+                                                    ": needs time.integrator: abm4 (RK4 steps the structure with the fluid)");
+}
+
 void TimeStepper::push(const Eigen::VectorXd& fn) {
   for (int k = 3; k > 0; --k) hist_[k] = hist_[k - 1];
   hist_[0] = fn;

@@ -63,11 +63,14 @@ PaddleSignal::PaddleSignal(const WavemakerOptions& o, double depth, double gravi
   if (kind_ == WaveSignal::Irregular) c_ = irregularComponents(o, depth, gravity);
   if (kind_ == WaveSignal::Bichromatic) c_ = givenComponents(o, depth, gravity);
   if (kind_ == WaveSignal::Focused) {
-    if (!(std::isfinite(o.crest) && o.crest >= 0.0))
-      throw InputError("wavemaker.crest", detail::cat("wavemaker.crest = ", o.crest, " m: must be >= 0 and finite"));
-    if (!std::isfinite(o.focus_x) || !std::isfinite(o.focus_t))
-      throw InputError("wavemaker.focus_x", detail::cat("wavemaker.focus_x = ", o.focus_x, " m, focus_t = ",
-                                                        o.focus_t, " s: must be finite"));
+    if (!(o.crest > 0.0 && o.crest < depth))
+      throw InputError("wavemaker.crest",
+                       detail::cat("wavemaker.crest = ", o.crest, " m: must be in (0, tank.depth = ", depth, " m)"));
+    if (!std::isfinite(o.focus_x))
+      throw InputError("wavemaker.focus_x", detail::cat("wavemaker.focus_x = ", o.focus_x, " m: must be finite"));
+    if (!(o.focus_t > o.ramp && std::isfinite(o.focus_t)))
+      throw InputError("wavemaker.focus_t", detail::cat("wavemaker.focus_t = ", o.focus_t, " s: must be > wavemaker.ramp = ",
+                                                        o.ramp, " s (the group must not be ramped) and finite"));
     c_ = focusedComponents(o, depth, gravity);
   }
   if (kind_ == WaveSignal::File) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/detail/str.h"
@@ -60,6 +61,8 @@ WaveSpectrum::WaveSpectrum(const SpectrumOptions& o) : o_(o) {
       if (S[i] > smax) smax = S[i], fp_ = f[i];
     }
     if (!(smax > 0.0)) throw InputError(key, detail::cat(key, ": S is 0 everywhere"));
+    if (!(o.tp >= 0.0 && std::isfinite(o.tp)))
+      throw InputError("wavemaker.tp", detail::cat("wavemaker.tp = ", o.tp, " s: must be >= 0 (0 = the table's peak)"));
     if (o.tp > 0.0) fp_ = 1.0 / o.tp;
     return;
   }
@@ -97,6 +100,9 @@ ComponentBand componentBand(const WavemakerOptions& o, const WaveSpectrum& s) {
   if (!(o.components >= 1 && o.components <= 100000))
     throw InputError("wavemaker.components",
                      detail::cat("wavemaker.components = ", o.components, ": must be an integer in [1, 100000]"));
+  for (const auto& [key, f] : {std::pair{"wavemaker.f_min", o.f_min}, std::pair{"wavemaker.f_max", o.f_max}})
+    if (!(f >= 0.0 && std::isfinite(f)))
+      throw InputError(key, detail::cat(key, " = ", f, " Hz: must be > 0 (0 = the default band edge)"));
   ComponentBand b;
   b.n = o.components;
   const double fp = s.peakFrequency();
@@ -163,6 +169,9 @@ std::vector<WaveComponent> givenComponents(const WavemakerOptions& o, double dep
 }
 
 std::vector<WaveComponent> irregularComponents(const WavemakerOptions& o, double depth, double gravity) {
+  if (o.spectrum.type != SpectrumType::Table && !(o.spectrum.hs < depth))
+    throw InputError("wavemaker.hs", detail::cat("wavemaker.hs = ", o.spectrum.hs, " m: must be in (0, tank.depth = ",
+                                                 depth, " m)"));
   std::vector<WaveComponent> c = bandComponents(o, depth, gravity, [](int, double sdf) { return std::sqrt(2.0 * sdf); });
   PortableUniform u(o.seed);
   for (auto& w : c) w.phase = 2.0 * M_PI * u.next();

@@ -12,9 +12,9 @@ namespace {
 /// The checks of the options common to every signal, before any is built.
 const WavemakerOptions& checked(const WavemakerOptions& w, double depth) {
   if (w.type == WavemakerType::None) return w;
-  if (!(w.hinge_height >= 0.0 && w.hinge_height < depth))
+  if (w.type == WavemakerType::Flap && !(w.hinge_height >= 0.0 && w.hinge_height < depth))
     throw InputError("wavemaker.hinge_height", detail::cat("wavemaker.hinge_height = ", w.hinge_height,
-                                                           " m: must lie in [0, tank.depth = ", depth, " m)"));
+                                                           " m: must be in [0, tank.depth = ", depth, " m)"));
   if (!(w.amplitude >= 0.0))
     throw InputError("wavemaker.amplitude", detail::cat("wavemaker.amplitude = ", w.amplitude, " m: must be >= 0"));
   if (!(w.wave_height >= 0.0))
@@ -32,7 +32,16 @@ const WavemakerOptions& checked(const WavemakerOptions& w, double depth) {
                      "to correct; correct it before writing the file, or use order 1");
   if (!(w.ramp >= 0.0))
     throw InputError("wavemaker.ramp", detail::cat("wavemaker.ramp = ", w.ramp, " s: must be >= 0"));
+  if (!(w.stop > 0.0))
+    throw InputError("wavemaker.stop", detail::cat("wavemaker.stop = ", w.stop, " s: must be > 0 (.inf = never)"));
   return w;
+}
+
+/// A regular wave needs a frequency: InputError (wavemaker.frequency) unless finite and > 0.
+void requireMovingFrequency(double f) {
+  if (!(std::isfinite(f) && f > 0.0))
+    throw InputError("wavemaker.frequency",
+                     detail::cat("wavemaker.frequency = ", f, " Hz: must be > 0 when the wavemaker moves"));
 }
 
 /// The second-order correction of the signal's linear components (order 2 only).
@@ -55,15 +64,14 @@ WavemakerOptions withAmplitude(WavemakerOptions o, double depth, double gravity)
 
 double regularAmplitude(const WavemakerOptions& o, double depth, double gravity) {
   if (o.type == WavemakerType::None || !(o.wave_height > 0.0)) return o.amplitude;
-  if (!(std::isfinite(o.frequency) && o.frequency > 0.0))
-    throw InputError("wavemaker.frequency",
-                     detail::cat("wavemaker.frequency = ", o.frequency, " Hz: must be > 0 with a wave_height"));
+  requireMovingFrequency(o.frequency);
   const double k = analytic::waveNumber(2.0 * M_PI * o.frequency, depth, gravity);
   const double a = o.wave_height / (2.0 * paddleTransfer(o, k, depth));  // H = (H/S) 2 A
   if (o.amplitude > 0.0 && std::abs(o.amplitude - a) > 1e-12 * a)
     throw InputError("wavemaker.wave_height",
                      detail::cat("wavemaker.wave_height = ", o.wave_height, " m gives the amplitude ", a,
-                                 " m, but wavemaker.amplitude = ", o.amplitude, " m: give one of them"));
+                                 " m, but wavemaker.amplitude = ", o.amplitude,
+                                 " m: give wavemaker.amplitude or wavemaker.wave_height, not both > 0; set the other to 0"));
   return a;
 }
 
@@ -77,10 +85,8 @@ Wavemaker::Wavemaker(const WavemakerOptions& o, double depth, double gravity)
       depth_(depth),
       signal_(o_, depth, gravity),
       order2_(correction(o_, signal_, depth, gravity)) {
-  if (o_.type != WavemakerType::None && o_.signal == WaveSignal::Regular && o_.amplitude > 0.0 &&
-      !(std::isfinite(o_.frequency) && o_.frequency > 0.0))
-    throw InputError("wavemaker.frequency",
-                     detail::cat("wavemaker.frequency = ", o_.frequency, " Hz: expected a finite value > 0"));
+  if (o_.type != WavemakerType::None && o_.signal == WaveSignal::Regular && o_.amplitude > 0.0)
+    requireMovingFrequency(o_.frequency);
 }
 
 void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {

@@ -20,15 +20,7 @@ CoupledSimulation::CoupledSimulation(const SimTK::MultibodySystem& system, const
 CoupledSimulation::CoupledSimulation(const SimTK::MultibodySystem& system, const SimTK::State& initial, double dt,
                                      bem::Integrator method, HydroForce& hydro, int structureSubsteps)
     : CoupledSimulation(system, initial, dt, method) {
-  if (structureSubsteps < 1) {
-    throw InputError("time.structure_substeps",
-                     "time.structure_substeps = " + std::to_string(structureSubsteps) + " (expected an integer >= 1)");
-  }
-  if (structureSubsteps > 1 && method != bem::Integrator::ABM4) {
-    throw InputError("time.structure_substeps",
-                     "time.structure_substeps = " + std::to_string(structureSubsteps) +
-                         " needs time.integrator: abm4 (RK4 steps the structure with the fluid)");
-  }
+  bem::checkStructureSubsteps(structureSubsteps, method);
   hydro_ = &hydro;
   m_ = structureSubsteps;
   z0_ = hydro.getFluidYIndex(state_);

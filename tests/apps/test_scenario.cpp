@@ -249,8 +249,8 @@ TEST(Scenario, RangeErrors) {
   expectError(with("amplitude: 0.02", "amplitude: -0.02"), "wavemaker.amplitude",
               {"t.yaml:9:14", "wavemaker.amplitude = -0.02 m: must be >= 0"});
   expectError(with("wave_height: 0", "wave_height: 0.05"), "wavemaker.wave_height",
-              {"t.yaml:10:16", "wavemaker.wave_height = 0.05 m: give wavemaker.amplitude (= 0.02 m) or "
-                               "wavemaker.wave_height, not both > 0"});
+              {"t.yaml:10:16", "wavemaker.wave_height = 0.05 m gives the amplitude 0.0165341 m, but "
+                               "wavemaker.amplitude = 0.02 m: give wavemaker.amplitude or wavemaker.wave_height, not both > 0"});
   expectError(with("frequency: 1", "frequency: 0"), "wavemaker.frequency",
               {"t.yaml:8:14", "wavemaker.frequency = 0 Hz: must be > 0 when the wavemaker moves"});
   expectError(with("  frequency: 1\n", ""), "wavemaker.frequency", {"missing required key `wavemaker.frequency`"});
@@ -265,7 +265,7 @@ TEST(Scenario, RangeErrors) {
   expectError(with("ramp: 2", "ramp: -2"), "wavemaker.ramp", {"t.yaml:11:9", "= -2 s: must be >= 0"});
   expectError(with("stop: .inf", "stop: 0"), "wavemaker.stop", {"= 0 s: must be > 0"});
   // At most 1e8 steps (time.end 5 s / 1e8 = 5e-8 s).
-  expectError(with("dt: 0.01", "dt: 1e-9"), "time.dt", {"t.yaml:14:7", "time.dt = 1e-9 s: must be >= time.end / 1e8 = 5e-08 s"});
+  expectError(with("dt: 0.01", "dt: 1e-9"), "time.dt", {"t.yaml:14:7", "time.dt = 1e-09 s: must be >= time.end / 1e8 = 5e-08 s (it gives 5e+09 steps)"});
   expectError(kBase + "solver: {tolerance: 0.1}\n", "solver.tolerance", {"t.yaml:19:21", "solver.tolerance = 0.1: must be in (0, 1e-3]"});
   expectError(kBase + "solver: {linear: lu}\n", "solver.linear", {"t.yaml:19:18", "solver.linear"});
   expectError(kBase + "mesh: {free_surface_spacing: 0.05, body_spacing: 0.1}\n", "mesh.body_spacing",
@@ -471,7 +471,7 @@ TEST(Scenario, FuzzFindingsAreInputErrors) {
               {"--set gauges.99999999999999999999.x=1: index 99999999999999999999 is beyond the list `gauges` of 2 entries"},
               {"gauges.99999999999999999999.x=1"});
   expectError(kBase + "mesh: {free_surface_spacing: 1e-6}\n", "mesh.free_surface_spacing",
-              {"t.yaml:19:30", "mesh.free_surface_spacing = 1e-6 m: must be >= tank.length = 10 m / 100000 (it gives 1e+07 nodes"});
+              {"t.yaml:19:30", "mesh.free_surface_spacing = 1e-06 m: must be >= tank.length = 10 m / 100000 (it gives 1e+07 nodes"});
   expectError(with("length: 10", "length: 1e12"), "mesh.bottom_spacing", {"mesh.bottom_spacing = 0.1 m: must be >= tank.length = 1e+12 m / 100000"},
               {"mesh.free_surface_spacing=1e12"});
   expectError(kBase + "bodies: [{shape: circle, radius: 0.1, mass: 15.7, inertia: 0.08, position: [5.0, 0.0], "
@@ -587,7 +587,7 @@ TEST(Scenario, SignalKeyErrors) {
               {"t.yaml:14:", "focused only, not irregular"});
   expectError(with("  amplitude: 0\n", "  amplitude: 0.01\n", kIrregular), "wavemaker.amplitude",
               {"t.yaml:9:", "regular only"});
-  expectError(with("  hs: 0.03\n", "  hs: -1\n", kIrregular), "wavemaker.hs", {"t.yaml:11:", "-1 m: must be in (0"});
+  expectError(with("  hs: 0.03\n", "  hs: -1\n", kIrregular), "wavemaker.hs", {"t.yaml:11:", "-1 m: must be > 0"});
   expectError(with("  hs: 0.03\n", "", kIrregular), "wavemaker.hs", {"missing required key `wavemaker.hs`"});
   expectError(with("  tp: 1.2\n", "  tp: 0\n", kIrregular), "wavemaker.tp", {"t.yaml:12:", "must be > 0"});
   expectError(with("  seed: 7\n", "  seed: 7\n  gamma: 0.5\n", kIrregular), "wavemaker.gamma",
@@ -639,4 +639,32 @@ TEST(Scenario, Bichromatic) {
   expectError(with("[0.5, 0.8]", "[0.5, -0.8]", bi), "wavemaker.frequencies", {"t.yaml:14:16", "must be finite, > 0"});
   expectError(with("[0.5, 0.8]", "fast", bi), "wavemaker.frequencies", {"t.yaml:14:16", "expected a list of numbers in Hz"});
   expectError(with("  amplitudes: [0.01, 0.02]", "", bi), "wavemaker.amplitudes", {"missing required key"});
+}
+
+// One set of rules (issue 18): the loader reads, bem checks, and every rejection of
+// bem's has the file:line of the key it names. Where the two disagreed, bem's rule
+// (tests/bem/test_option_checks.cpp) is the one that holds here too.
+TEST(Scenario, TheLibrarysRulesAtTheirLine) {
+  // solver.max_iterations: [1, 200] (bem::kMaxGmresIterations)
+  expectError(kBase + "solver: {max_iterations: 201}\n", "solver.max_iterations",
+              {"t.yaml:19:26", "solver.max_iterations = 201: must be an integer in [1, 200]"});
+  EXPECT_EQ(loadScenarioFromString(kBase + "solver: {max_iterations: 200}\n", "t.yaml").tank.solver.max_iterations, 200);
+  // beach.left_length: with beach.length the two zones must fit in the tank
+  const std::string idle = with("type: flap", "type: none");
+  EXPECT_EQ(loadScenarioFromString(idle + "beach: {enabled: true, length: 6, left_length: 3}\n", "t.yaml").tank.beach.left_length, 3.0);
+  expectError(idle + "beach: {enabled: true, length: 6, left_length: 5}\n", "beach.left_length",
+              {"t.yaml:19:48", "beach.left_length = 5 m: the two zones must fit in the tank"});
+  expectError(kBase + "beach: {enabled: true, length: 6, left_length: 3}\n", "beach.left_length",
+              {"t.yaml:19:48", "needs wavemaker.type none"});
+  // a piston's hinge is not used, so not checked (the flap's is: RangeErrors)
+  EXPECT_EQ(loadScenarioFromString(with("type: flap", "type: piston", with("hinge_height: 0", "hinge_height: 3")), "t.yaml")
+                .tank.wavemaker.hinge_height, 3.0);
+  // the library's own keys: a mesh finer than the node limit, a negative band edge
+  expectError(kBase + "mesh: {smoothing_every: -2}\n", "mesh.smoothing_every", {"t.yaml:19:25", "must be >= 0"});
+  expectError(with("  seed: 7\n", "  seed: 7\n  f_min: -0.2\n", kIrregular), "wavemaker.f_min",
+              {"t.yaml:14:10", "wavemaker.f_min = -0.2 Hz: must be > 0"});
+  expectError(kBase, "time.structure_substeps", {"t.yaml (--set time.structure_substeps=2):", "needs time.integrator: abm4"},
+              {"time.structure_substeps=2"});
+  // a default that breaks a rule is reported at its section (or the file) with its key
+  expectError(kBase + "initial: {type: solitary_wave}\n", "initial.amplitude", {"t.yaml:19:10", "initial.amplitude = 0 m"});
 }

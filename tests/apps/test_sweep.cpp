@@ -177,7 +177,7 @@ TEST(Sweep, BadSweepFilesExitTwoAndWriteNothing) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"scenario: tiny.yaml\ngrid: {wavemaker.frequency: [1.0, -1.0]}\n",
        "bad.yaml:2:35: case 1 (001_frequency--1.0): "},  // then the scenario's own message
-      {"scenario: tiny.yaml\ngrid: {wavemaker.frequency: [1.0, -1.0]}\n", "wavemaker.frequency = -1.0 Hz: must be > 0"},
+      {"scenario: tiny.yaml\ngrid: {wavemaker.frequency: [1.0, -1.0]}\n", "wavemaker.frequency = -1 Hz: must be > 0"},
       {"scenario: tiny.yaml\ngrid: {wavemaker.freq: [1.0]}\n", "bad.yaml:2:25: case 0 (000_freq-1.0): --set wavemaker.freq=1.0: "
                                                             "unknown key `wavemaker.freq`; did you mean"},
       {"scenario: tiny.yaml\ngrdi: {wavemaker.frequency: [1.0]}\n", "bad.yaml:2:1: unknown key `grdi`"},

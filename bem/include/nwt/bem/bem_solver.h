@@ -23,6 +23,16 @@
 
 namespace nwt::bem {
 
+/// Most GMRES iterations before a refactorisation (SolverOptions::max_iterations).
+/// The Krylov basis holds 2 m vectors of n doubles and m iterations cost 2 m n^2
+/// flops: past m ~ n / 3 a fresh LU (2/3 n^3) is cheaper, and the stale-LU
+/// preconditioner converges in a few iterations, so more than 200 only spends memory.
+constexpr int kMaxGmresIterations = 200;
+
+/// Throws InputError for solver.tolerance outside (0, 1e-3] or solver.max_iterations
+/// outside [1, kMaxGmresIterations].
+void checkSolverOptions(const SolverOptions& options);
+
 class BemSolver {
  public:
   using Matrix = Eigen::MatrixXd;  // column-major
@@ -30,8 +40,7 @@ class BemSolver {
   /// LinearSolver::Direct, or when there is no earlier factorisation of the same
   /// size, A is factorised now (PartialPivLU); otherwise the LU of an earlier
   /// assembly of this solver is kept as the preconditioner of solve(). The mesh must
-  /// outlive the solver's use of it. Throws InputError for a tolerance outside
-  /// (0, 1e-3] or max_iterations < 1.
+  /// outlive the solver's use of it. Throws InputError (checkSolverOptions).
   void assemble(const BoundaryMesh& mesh, const SolverOptions& options = {});
 
   /// Solves for the unknowns of m right-hand sides at once. `phi` and `phin` are

@@ -2,7 +2,7 @@
 // states its unit. The tank frame W has x along the tank (the wavemaker at rest
 // stands at x = 0), y up, and y = 0 at the still-water level; the bottom is at
 // y = -depth (or on the piecewise-linear profile TankGeometryOptions::bottom).
-// A TankOptions is validated by Tank's constructor (InputError).
+// A TankOptions is validated by Tank's constructor (InputError): the one set of rules (the scenario loader's too).
 #pragma once
 
 #include <cstdint>
@@ -80,7 +80,7 @@ struct PaddleTable {
 /// as a whole by X(t). Signal Regular: amplitude * sin(2 pi f t).
 struct WavemakerOptions {
   WavemakerType type = WavemakerType::Flap;
-  double hinge_height = 0.0;  ///< l [m] of the flap hinge above the bottom, 0 <= l < h
+  double hinge_height = 0.0;  ///< l [m] of the flap hinge above the bottom, 0 <= l < h (a flap only)
   double frequency = 1.0;     ///< f [Hz]; Regular: of the sine; every signal: sets the beach damping
   double amplitude = 0.0;     ///< [m] half the stroke at the still-water level (Regular)
   /// [m] target linear wave height (Regular); when > 0 the Wavemaker derives the
@@ -88,7 +88,7 @@ struct WavemakerOptions {
   /// (regularAmplitude in wavemaker.h); an amplitude > 0 given too must equal it.
   double wave_height = 0.0;
   double ramp = 2.0;  ///< [s] duration of the smooth (quintic) start-up and stop ramps
-  /// [s] time at which the motion starts to ramp down (over `ramp`); +inf = never.
+  /// [s] time at which the motion starts to ramp down (over `ramp`); > 0, +inf = never.
   double stop = std::numeric_limits<double>::infinity();
 
   WaveSignal signal = WaveSignal::Regular;
@@ -122,7 +122,7 @@ struct BeachOptions {
   double length = 0.0;    ///< [m] length of the damping zone
   double strength = 1.0;  ///< [-] nu_max / omega
   /// [m] length of a second zone at x = 0 (nu = strength omega ((x1 - x)/x1)^2,
-  /// x1 = left_length); 0 = none. Only with wavemaker type None.
+  /// x1 = left_length); 0 = none. Only with wavemaker type None, enabled, and left_length + length < L.
   double left_length = 0.0;
 };
 
@@ -191,12 +191,12 @@ struct SolverOptions {
   BodyLoadsMethod body_loads = BodyLoadsMethod::GreenIdentity;
   /// [-] GMRES stops at ||A x - b|| <= tolerance ||b|| (each right-hand side).
   double tolerance = 1e-12;
-  /// [-] GMRES iterations before it gives up and refactorises (then solves directly).
+  /// [-] GMRES iterations before it refactorises (then solves directly), in [1, kMaxGmresIterations = 200].
   int max_iterations = 12;
 };
 
 struct TimeOptions {
-  double dt = 0.01;   ///< [s] time step
+  double dt = 0.01;   ///< [s] time step, in (0, end], end / dt <= 1e8
   double end = 10.0;  ///< [s] simulated end time
   Integrator integrator = Integrator::RK4;
   DphiDtMethod dphidt = DphiDtMethod::BoundaryValueProblem;

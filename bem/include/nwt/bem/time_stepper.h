@@ -14,6 +14,12 @@
 
 namespace nwt::bem {
 
+/// The structure's RK4 sub-steps per fluid step of a coupled run (TimeOptions::
+/// structure_substeps, coupling::CoupledSimulation): an integer >= 1, and > 1 only
+/// with ABM4 (RK4 steps the structure with the fluid). Throws InputError
+/// (time.structure_substeps) otherwise.
+void checkStructureSubsteps(int substeps, Integrator method);
+
 class TimeStepper {
  public:
   using Rhs = std::function<void(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt)>;
