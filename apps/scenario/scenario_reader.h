@@ -163,13 +163,17 @@ class Reader {
   /// Runs `f` (a call of the library, which holds the rules of the values) and
   /// rethrows its InputError located at the node of its key(): the key's value, or
   /// its nearest given ancestor (a section); the file alone when nothing of it is given.
+  /// A message that does not begin with the key's section ("body `hull` must ...")
+  /// gets the key in front ("bodies.0: body `hull` must ...").
   template <class F>
   decltype(auto) library(F&& f) const {
     try {
       return f();
     } catch (const InputError& e) {
       const YAML::Node at = nodeAt(root_, e.key());
-      fail(e.key(), at.is(root_) ? YAML::Node(YAML::NodeType::Undefined) : at, e.what());
+      const std::string what = e.what(), section = e.key().substr(0, e.key().find('.'));
+      fail(e.key(), at.is(root_) ? YAML::Node(YAML::NodeType::Undefined) : at,
+           section.empty() || what.rfind(section, 0) == 0 ? what : e.key() + ": " + what);
     }
   }
 
