@@ -52,7 +52,7 @@ class CoupledRecording : public RecordedSystem {
   std::vector<double> bodyRow() override {
     sim_.realizeCurrent();
     const SimTK::State& s = sim_.getState();
-    const Eigen::VectorXd& F = force_.getLastAppliedLoads();
+    const Eigen::VectorXd& F = force_.getAppliedLoads(s);
     std::vector<double> row;
     for (size_t k = 0; k < hulls_.size(); ++k) {
       const SimTK::Vec3 p = hulls_[k].getBodyOriginLocation(s);

@@ -37,10 +37,10 @@ CoupledSimulation::CoupledSimulation(const SimTK::MultibodySystem& system, const
 }
 
 void CoupledSimulation::fullEval(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, Eigen::VectorXd& loads) {
-  hydro_->setFrozenLoads(nullptr);
+  hydro_->clearFrozenLoads(state_);
   rhs(t, y, ydot);
   ++evals_;
-  const bem::BodyLoads& L = hydro_->getLastLoads();
+  const bem::BodyLoads& L = hydro_->getLoads(state_);
   const int n3 = static_cast<int>(L.F0.size());
   loads.resize(n3 + n3 * n3);
   loads.head(n3) = L.F0;
@@ -60,7 +60,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
                                  const double tau[4], int m) {
   bem::ScopedTimer timer(substepTime_);
   const double H = stepper_.dt(), h = H / m;
-  const int n3 = static_cast<int>(hydro_->getLastLoads().F0.size());
+  const int n3 = 3 * hydro_->getNumBodies();
   Eigen::VectorXd loads(L[0].size());
   auto f = [&](double ts, const Eigen::VectorXd& ys, Eigen::VectorXd& d) {
     double w[4];
@@ -69,7 +69,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
     frozen_.F0 = loads.head(n3);
     frozen_.Ma = Eigen::Map<const Eigen::MatrixXd>(loads.data() + n3, n3, n3);
     frozen_.Ma = 0.5 * (frozen_.Ma + frozen_.Ma.transpose()).eval();
-    hydro_->setFrozenLoads(&frozen_);
+    hydro_->setFrozenLoads(state_, frozen_);
     rhs(ts, ys, d, /*structureOnly=*/true);
   };
   for (int k = 0; k < m; ++k) {
@@ -83,7 +83,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
     f(ts + h, tmp_, k4_);
     y += h / 6.0 * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
   }
-  hydro_->setFrozenLoads(nullptr);
+  hydro_->clearFrozenLoads(state_);
   lastEvalTime_ = NAN;  // the state is no longer realised at a full evaluation
 }
 
@@ -201,7 +201,7 @@ void CoupledSimulation::setSteppingState(const SteppingState& s) {
     throw InputError("restart", "the checkpoint's integrator history has " + std::to_string(s.history.size()) +
                                     " entries (at most 4)");
   }
-  const int nl = m_ > 1 ? static_cast<int>(hydro_->getLastLoads().F0.size()) : 0;
+  const int nl = m_ > 1 ? 3 * hydro_->getNumBodies() : 0;
   for (const auto& h : s.history)
     if (h.size() != y_.size() + nl + nl * nl)
       throw InputError("restart", "the checkpoint's integrator history has the wrong size");
@@ -257,7 +257,7 @@ void CoupledSimulation::step() {
     } catch (const RunError&) {
       y_ = y0;
       nhist_ = nh0;
-      hydro_->setFrozenLoads(nullptr);
+      hydro_->clearFrozenLoads(state_);
       Eigen::VectorXd d;
       rhs(t0, y_, d);  // leave the state realised at the last good step
       throw;

@@ -25,20 +25,41 @@ using SimTK::State;
 using SimTK::UIndex;
 using SimTK::Vec3;
 
+/// The results of one force evaluation: a lazy Stage::Dynamics cache entry of the
+/// State (calcForce writes it and marks it realised).
+struct HydroResults {
+  std::vector<bem::BodyState> bodies;  ///< the body states passed to the model
+  bem::BodyLoads loads;                ///< F0 [N/m, N/m, N m/m], Ma [kg/m, kg m/m, kg m^2/m]
+  Eigen::VectorXd applied;             ///< F0 - Ma a (3 nb)
+  Eigen::VectorXd accel;               ///< a (3 nb) [m/s^2, m/s^2, rad/s^2]
+};
+
+/// The loads of a structure sub-step: a discrete variable of the State (it
+/// invalidates Stage::Dynamics).
+struct FrozenLoads {
+  bool active = false;
+  bem::BodyLoads loads;
+};
+
 class HydroForceImpl : public SimTK::Force::Custom::Implementation {
  public:
   HydroForceImpl(const MultibodySystem& system, HydroModel& model, std::vector<MobilizedBody> bodies)
       : system_(system), model_(model), bodies_(std::move(bodies)) {
-    const int nb = static_cast<int>(bodies_.size());
     for (const MobilizedBody& b : bodies_) {
       ids_.push_back(b.getMobilizedBodyIndex());
       stations_.push_back(Vec3(0));
     }
-    loads_.F0 = Eigen::VectorXd::Zero(3 * nb);
-    loads_.Ma = Eigen::MatrixXd::Zero(3 * nb, 3 * nb);
-    applied_ = Eigen::VectorXd::Zero(3 * nb);
-    accel_ = Eigen::VectorXd::Zero(3 * nb);
-    states_.resize(nb);
+  }
+
+  int numBodies() const { return static_cast<int>(bodies_.size()); }
+  const HydroResults& results(const State& s) const {
+    return SimTK::Value<HydroResults>::downcast(subsystem().getCacheEntry(s, resultsIndex_));
+  }
+  const FrozenLoads& frozen(const State& s) const {
+    return SimTK::Value<FrozenLoads>::downcast(subsystem().getDiscreteVariable(s, frozenIndex_));
+  }
+  FrozenLoads& updFrozen(State& s) const {
+    return SimTK::Value<FrozenLoads>::updDowncast(subsystem().updDiscreteVariable(s, frozenIndex_));
   }
 
   void setSubsystemIndex(SimTK::SubsystemIndex ix) { subsys_ = ix; }
@@ -69,6 +90,13 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     SimTK::Vector zinit(nz);
     for (int i = 0; i < nz; ++i) zinit[i] = z0[i];
     z0_index_ = subsystem().allocateZ(s, zinit);
+    const int nb = numBodies();
+    HydroResults empty;
+    empty.bodies.resize(nb);
+    empty.loads.F0 = empty.applied = empty.accel = Eigen::VectorXd::Zero(3 * nb);
+    empty.loads.Ma = Eigen::MatrixXd::Zero(3 * nb, 3 * nb);
+    resultsIndex_ = subsystem().allocateLazyCacheEntry(s, SimTK::Stage::Dynamics, new SimTK::Value<HydroResults>(empty));
+    frozenIndex_ = subsystem().allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<FrozenLoads>());
   }
 
   SimTK::Real calcPotentialEnergy(const State&) const override { return 0; }
@@ -79,6 +107,8 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     const int nb = static_cast<int>(bodies_.size());
     const int n = matter.getNumMobilities();
     const double t = s.getTime();
+    HydroResults& res = SimTK::Value<HydroResults>::updDowncast(subsystem().updCacheEntry(s, resultsIndex_));
+    bem::BodyLoads& loads = res.loads;
 
     // 1. Body states and the fluid model.
     for (int k = 0; k < nb; ++k) {
@@ -88,7 +118,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
       if (std::abs(R(2, 2) - 1.0) > 1e-9 || std::abs(V[0][0]) + std::abs(V[0][1]) + std::abs(V[1][2]) > 1e-9) {
         throw RunError(t, "HydroForce: body " + std::to_string(k) + " left the x-y plane (its mobilizer is not planar)");
       }
-      bem::BodyState& b = states_[k];
+      bem::BodyState& b = res.bodies[k];
       b.p_WB = {X.p()[0], X.p()[1]};
       b.theta = std::atan2(R(1, 0), R(0, 0));
       b.v_WB = {V[1][0], V[1][1]};
@@ -96,21 +126,22 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     }
     const int nz = model_.fluidStateSize();
     Eigen::VectorXd& zdot = zdot_;  // persistent: no allocation per evaluation
-    if (frozen_) {
+    const FrozenLoads& fz = frozen(s);
+    if (fz.active) {
       zdot.setZero(nz);
-      loads_.F0 = frozen_->F0;
-      loads_.Ma = frozen_->Ma;
+      loads.F0 = fz.loads.F0;
+      loads.Ma = fz.loads.Ma;
     } else {
       ++evaluations_;
       const SimTK::Vector& zs = subsystem().getZ(s);
       Eigen::VectorXd z(nz);
       for (int i = 0; i < nz; ++i) z[i] = zs[z0_index_ + i];
-      model_.evaluate(t, z, states_, zdot, loads_);
+      model_.evaluate(t, z, res.bodies, zdot, loads);
     }
-    if (zdot.size() != nz || loads_.F0.size() != 3 * nb || loads_.Ma.rows() != 3 * nb || loads_.Ma.cols() != 3 * nb) {
+    if (zdot.size() != nz || loads.F0.size() != 3 * nb || loads.Ma.rows() != 3 * nb || loads.Ma.cols() != 3 * nb) {
       throw RunError(t, "HydroForce: HydroModel::evaluate returned zdot of size " + std::to_string(zdot.size()) +
-                            " (expected " + std::to_string(nz) + "), F0 of size " + std::to_string(loads_.F0.size()) +
-                            " and Ma of " + std::to_string(loads_.Ma.rows()) + "x" + std::to_string(loads_.Ma.cols()) +
+                            " (expected " + std::to_string(nz) + "), F0 of size " + std::to_string(loads.F0.size()) +
+                            " and Ma of " + std::to_string(loads.Ma.rows()) + "x" + std::to_string(loads.Ma.cols()) +
                             " (expected " + std::to_string(3 * nb) + ")");
     }
     SimTK::Vector& zd = subsystem().updZDot(s);
@@ -178,9 +209,9 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
         for (int j = 0; j < nf; ++j) A(i, j) = Mm(int(freeU[i]), int(freeU[j]));
       }
     }
-    const Eigen::MatrixXd& Ma = loads_.Ma;
+    const Eigen::MatrixXd& Ma = loads.Ma;
     A.noalias() += JFree.transpose() * Ma * JFree;
-    rhs.noalias() += JFree.transpose() * (loads_.F0 - Ma * bias);
+    rhs.noalias() += JFree.transpose() * (loads.F0 - Ma * bias);
     Eigen::VectorXd udotF = Eigen::VectorXd::Zero(nf);
     if (nf > 0) {
       ldlt_.compute(A);
@@ -192,15 +223,17 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     }
 
     // 5. a = J_F udot_F + b', and F = F0 - Ma a applied at each origin, in Ground.
-    accel_ = JFree * udotF + bias;
-    applied_ = loads_.F0 - Ma * accel_;
-    if (!applied_.allFinite() || !zdot.allFinite()) {
+    res.accel = JFree * udotF + bias;
+    res.applied = loads.F0 - Ma * res.accel;
+    if (!res.applied.allFinite() || !zdot.allFinite()) {
       throw RunError(t, "HydroForce: non-finite hydrodynamic load or fluid derivative");
     }
     for (int k = 0; k < nb; ++k) {
-      bodyForces[ids_[k]] += SpatialVec(Vec3(0, 0, applied_[3 * k + 2]), Vec3(applied_[3 * k], applied_[3 * k + 1], 0));
+      bodyForces[ids_[k]] +=
+          SpatialVec(Vec3(0, 0, res.applied[3 * k + 2]), Vec3(res.applied[3 * k], res.applied[3 * k + 1], 0));
     }
-    if (!frozen_) model_.setAccelerations(accel_);
+    subsystem().markCacheValueRealized(s, resultsIndex_);
+    if (!fz.active) model_.setAccelerations(res.accel);
   }
 
   const MultibodySystem& system_;
@@ -209,13 +242,15 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
   SimTK::Array_<MobilizedBodyIndex> ids_;
   SimTK::Array_<Vec3> stations_;
   SimTK::SubsystemIndex subsys_;
+  // Indices into the State, set at realizeTopology (Simbody's own elements keep
+  // theirs the same way).
   mutable SimTK::ZIndex z0_index_;
+  mutable SimTK::CacheEntryIndex resultsIndex_;
+  mutable SimTK::DiscreteVariableIndex frozenIndex_;
+  // A statistic over every State, not a result of one (as Simbody's realization counts).
   mutable long evaluations_ = 0;
-  mutable std::vector<bem::BodyState> states_;
-  mutable bem::BodyLoads loads_;
-  mutable Eigen::VectorXd applied_, accel_;
-  const bem::BodyLoads* frozen_ = nullptr;
-  // Work buffers of calcForce.
+  // Work buffers of calcForce: they hold no result (each evaluation overwrites them
+  // before reading them), only allocations reused between evaluations.
   mutable SimTK::Vector r_, JFdotu_;
   mutable SimTK::Matrix M_, JF_;
   mutable Eigen::MatrixXd J_, JFree_, A_;
@@ -295,15 +330,36 @@ HydroForce::HydroForce(MultibodySystem& system, HydroModel& model, std::vector<M
 
 HydroForce::~HydroForce() = default;
 
-const bem::BodyLoads& HydroForce::getLastLoads() const { return impl_->loads_; }
-const Eigen::VectorXd& HydroForce::getLastAppliedLoads() const { return impl_->applied_; }
-const Eigen::VectorXd& HydroForce::getLastAccelerations() const { return impl_->accel_; }
-const std::vector<bem::BodyState>& HydroForce::getLastBodyStates() const { return impl_->states_; }
+const bem::BodyLoads& HydroForce::getLoads(const State& state) const { return impl_->results(state).loads; }
+const Eigen::VectorXd& HydroForce::getAppliedLoads(const State& state) const {
+  return impl_->results(state).applied;
+}
+const Eigen::VectorXd& HydroForce::getAccelerations(const State& state) const { return impl_->results(state).accel; }
+const std::vector<bem::BodyState>& HydroForce::getBodyStates(const State& state) const {
+  return impl_->results(state).bodies;
+}
 long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
+int HydroForce::getNumBodies() const { return impl_->numBodies(); }
 
 bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z) { return impl_->model_.remapFluidState(step, z); }
 
-void HydroForce::setFrozenLoads(const bem::BodyLoads* loads) { impl_->frozen_ = loads; }
+void HydroForce::setFrozenLoads(State& state, const bem::BodyLoads& loads) const {
+  const int n3 = 3 * impl_->numBodies();
+  if (loads.F0.size() != n3 || loads.Ma.rows() != n3 || loads.Ma.cols() != n3) {
+    throw InputError("loads", bem::detail::cat("HydroForce::setFrozenLoads: F0 of size ", loads.F0.size(), " and Ma of ",
+                                               loads.Ma.rows(), "x", loads.Ma.cols(), " (expected ", n3, ")"));
+  }
+  FrozenLoads& f = impl_->updFrozen(state);
+  f.active = true;
+  f.loads.F0 = loads.F0;  // no reallocation after the first sub-step
+  f.loads.Ma = loads.Ma;
+}
+
+void HydroForce::clearFrozenLoads(State& state) const {
+  if (impl_->frozen(state).active) impl_->updFrozen(state).active = false;
+}
+
+bool HydroForce::isFrozen(const State& state) const { return impl_->frozen(state).active; }
 
 int HydroForce::getFluidYIndex(const State& state) const {
   return state.getNQ() + state.getNU() + state.getZStart(forces_->getMySubsystemIndex()) + impl_->z0_index_;

@@ -75,7 +75,7 @@ Eigen::VectorXd eomResidual(const SimTK::MultibodySystem& system, const HydroFor
   SimTK::Vector fm = system.getMobilityForces(s2, SimTK::Stage::Dynamics);
   SimTK::Vector_<SpatialVec> fb = system.getRigidBodyForces(s2, SimTK::Stage::Dynamics);
   const Eigen::VectorXd a = bodyAccelerations(s, bodies);
-  const nwt::bem::BodyLoads& L = hf.getLastLoads();
+  const nwt::bem::BodyLoads& L = hf.getLoads(s);
   EXPECT_NEAR((L.Ma - model.Ma).norm(), 0.0, 0.0);
   const Eigen::VectorXd F = L.F0 - L.Ma * a;
   for (std::size_t k = 0; k < bodies.size(); ++k)
@@ -107,12 +107,12 @@ TEST(HydroForce, DiagonalAddedMassEqualsHeavierBody) {
   EXPECT_NEAR(a[0], 30.0 / (m + 120.0), 1e-10);
   EXPECT_NEAR(a[1], (2500.0 - m * g) / (m + 310.0), 1e-10);
   EXPECT_NEAR(a[2], -4.0 / (I + 7.5), 1e-10);
-  EXPECT_NEAR((hf.getLastAccelerations() - a).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((hf.getAccelerations(s) - a).norm(), 0.0, 1e-12);
   EXPECT_NEAR((model.last_a - a).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(hf.getLastAppliedLoads()[0], 30.0 - 120.0 * a[0], 1e-9);
-  EXPECT_NEAR(hf.getLastBodyStates()[0].theta, 0.1, 1e-15);
-  EXPECT_NEAR(hf.getLastBodyStates()[0].omega, 0.7, 1e-15);
-  EXPECT_NEAR(hf.getLastBodyStates()[0].p_WB.x(), 1.0, 1e-15);
+  EXPECT_NEAR(hf.getAppliedLoads(s)[0], 30.0 - 120.0 * a[0], 1e-9);
+  EXPECT_NEAR(hf.getBodyStates(s)[0].theta, 0.1, 1e-15);
+  EXPECT_NEAR(hf.getBodyStates(s)[0].omega, 0.7, 1e-15);
+  EXPECT_NEAR(hf.getBodyStates(s)[0].p_WB.x(), 1.0, 1e-15);
 }
 
 // Ma = 0: exactly F0 is applied.
@@ -128,8 +128,54 @@ TEST(HydroForce, ZeroAddedMassAppliesF0) {
   State s = system.realizeTopology();
   body.setOneU(s, 0, 1.3);
   system.realize(s, SimTK::Stage::Acceleration);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(hf.getLastAppliedLoads()[i], model.F0c[i]);
-  EXPECT_NEAR((hf.getLastAccelerations() - bodyAccelerations(s, {body})).norm(), 0.0, 1e-12);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(hf.getAppliedLoads(s)[i], model.F0c[i]);
+  EXPECT_NEAR((hf.getAccelerations(s) - bodyAccelerations(s, {body})).norm(), 0.0, 1e-12);
+}
+
+// The results belong to the State (a lazy cache entry): two States realised one
+// after the other keep their own loads; a changed State has none until realised.
+// Frozen loads are a discrete variable: they act only in the State that holds them.
+TEST(HydroForce, ResultsAndFrozenLoadsArePerState) {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  MobilizedBody body = nwt::bodies::addFreeHull(matter, 10.0, 2.0, Vec2(0, 0), Vec2(0, 0));
+  SyntheticModel model(1);
+  model.F0c << 1.0, 50.0, 0.3;
+  model.K << 0.0, 100.0, 0.0;  // F0_y = 50 - 100 y
+  HydroForce hf(system, model, {body});
+  State s1 = system.realizeTopology();
+  State s2 = s1;
+  body.setOneQ(s2, 2, 0.1);  // y = 0.1 m
+  system.realize(s1, SimTK::Stage::Acceleration);
+  system.realize(s2, SimTK::Stage::Acceleration);
+  EXPECT_EQ(hf.getLoads(s1).F0[1], 50.0);
+  EXPECT_EQ(hf.getLoads(s2).F0[1], 50.0 - 100.0 * 0.1);
+  EXPECT_EQ(hf.getBodyStates(s2)[0].p_WB.y(), 0.1);
+  EXPECT_EQ(hf.getBodyStates(s1)[0].p_WB.y(), 0.0);
+  EXPECT_EQ(hf.getAppliedLoads(s1)[1], 50.0);  // Ma = 0: F0 itself
+  body.setOneQ(s1, 2, 0.2);  // s1 changed: its results are out of date
+  EXPECT_THROW(hf.getLoads(s1), SimTK::Exception::Base);
+
+  nwt::bem::BodyLoads frozen;
+  frozen.F0 = Eigen::Vector3d(0.0, 7.0, 0.0);
+  frozen.Ma = Eigen::Matrix3d::Identity();
+  EXPECT_FALSE(hf.isFrozen(s1));
+  hf.setFrozenLoads(s1, frozen);
+  EXPECT_TRUE(hf.isFrozen(s1));
+  EXPECT_FALSE(hf.isFrozen(s2));
+  const long before = hf.getNumEvaluations();
+  system.realize(s1, SimTK::Stage::Acceleration);
+  EXPECT_EQ(hf.getNumEvaluations(), before);  // the model was not called
+  EXPECT_EQ(hf.getLoads(s1).F0[1], 7.0);
+  EXPECT_NEAR(hf.getAccelerations(s1)[1], 7.0 / (10.0 + 1.0), 1e-12);  // (m + Ma) a = F0
+  EXPECT_EQ(hf.getLoads(s2).F0[1], 50.0 - 100.0 * 0.1);  // s2 untouched
+  hf.clearFrozenLoads(s1);
+  system.realize(s1, SimTK::Stage::Acceleration);
+  EXPECT_EQ(hf.getNumEvaluations(), before + 1);
+  EXPECT_EQ(hf.getLoads(s1).F0[1], 50.0 - 100.0 * 0.2);
+  frozen.Ma = Eigen::Matrix2d::Identity();
+  EXPECT_THROW(hf.setFrozenLoads(s1, frozen), nwt::InputError);
 }
 
 /// Two hulls with offset centres of mass, joined by a Pin at a deck point with a
@@ -167,9 +213,9 @@ TEST(HydroForce, CoupledAddedMassIsConsistent) {
   system.realize(s, SimTK::Stage::Acceleration);
   const Eigen::VectorXd r = eomResidual(system, hf, s, bodies, model);
   EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9) << r.transpose();
-  EXPECT_LT((hf.getLastAccelerations() - bodyAccelerations(s, bodies)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((hf.getAccelerations(s) - bodyAccelerations(s, bodies)).cwiseAbs().maxCoeff(), 1e-10);
   // The solve is not trivial: without Ma the accelerations differ.
-  EXPECT_GT((hf.getLastAppliedLoads() - model.F0c).norm(), 1.0);
+  EXPECT_GT((hf.getAppliedLoads(s) - model.F0c).norm(), 1.0);
 }
 
 // (c) A body five times lighter than its added mass, stiffness from F0: stable and
@@ -240,8 +286,8 @@ TEST(HydroForce, FluidStateIsIntegratedAndCallsPerStep) {
     system.realize(fin, SimTK::Stage::Acceleration);
     const long forOutput = hf.getNumEvaluations() - before;
     EXPECT_EQ(forOutput, 1) << integ->getMethodName();
-    EXPECT_EQ(hf.getLastBodyStates()[1].p_WB.y(), bodies[1].getBodyOriginLocation(fin)[1]);
-    EXPECT_LT((hf.getLastAccelerations() - bodyAccelerations(fin, bodies)).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_EQ(hf.getBodyStates(fin)[1].p_WB.y(), bodies[1].getBodyOriginLocation(fin)[1]);
+    EXPECT_LT((hf.getAccelerations(fin) - bodyAccelerations(fin, bodies)).cwiseAbs().maxCoeff(), 1e-10);
     const Eigen::VectorXd z = hf.getFluidState(fin);
     const double t1 = integ->getTime();
     ts.stepTo(t1 + 0.01);  // one more step
@@ -296,7 +342,7 @@ TEST(HydroForce, PrescribedAndWeldedBodies) {
   const Vec3 y = osc.eval(t);
   EXPECT_NEAR(forced.getBodyOriginLocation(e)[1], y[0], 1e-12);
   EXPECT_NEAR(forced.getBodyOriginLocation(e)[0], -1.0, 1e-12);
-  const Eigen::VectorXd a = hf.getLastAccelerations();
+  const Eigen::VectorXd a = hf.getAccelerations(e);
   EXPECT_NEAR(a[1], y[2], 1e-10);
   EXPECT_NEAR(a[0], 0.0, 1e-12);
   EXPECT_NEAR(a.segment<3>(6).norm(), 0.0, 1e-14);  // welded

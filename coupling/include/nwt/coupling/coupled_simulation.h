@@ -14,7 +14,8 @@
 // F0(t), Ma(t) that are the cubic
 // through the BEM evaluations at t_n, t_{n-1}, t_{n-2} and t_{n-3} (predictor:
 // extrapolated) or t_{n+1}^P, t_n, t_{n-1}, t_{n-2} (corrector: interpolated).
-// The added mass stays implicit in every sub-step (HydroForce::setFrozenLoads),
+// The added mass stays implicit in every sub-step (HydroForce::setFrozenLoads: a
+// discrete variable of the State),
 // the load interpolation is O(H^4), so the scheme stays fourth order; a sub-step
 // costs one Simbody realize and no BEM solve. The first three steps are RK4 steps
 // of the whole system with step H/m, landing on the macro points.

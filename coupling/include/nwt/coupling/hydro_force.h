@@ -66,23 +66,35 @@ class HydroForce {
   HydroForce& operator=(const HydroForce&) = delete;
   ~HydroForce();
 
-  /// F0 and Ma of the last evaluation.
-  const bem::BodyLoads& getLastLoads() const;
-  /// Loads actually applied at the last evaluation: F0 - Ma a (3 nb) [N/m, N/m, N m/m].
-  const Eigen::VectorXd& getLastAppliedLoads() const;
-  /// a_j = [ax, ay, alpha] of each body origin in W at the last evaluation (3 nb)
-  /// [m/s^2, m/s^2, rad/s^2]: equal to what realize(Stage::Acceleration) gives.
-  const Eigen::VectorXd& getLastAccelerations() const;
-  /// Body states passed to the model at the last evaluation.
-  const std::vector<bem::BodyState>& getLastBodyStates() const;
-  /// Number of calcForce calls (model evaluations) so far.
+  /// The results of the force evaluation at `state` (Simbody's idiom: a lazy
+  /// Stage::Dynamics cache entry of the State, written by calcForce), valid while
+  /// `state` stays realised to Dynamics; the references point into `state`'s cache.
+  /// Each throws SimTK::Exception::CacheEntryOutOfDate when `state` was not realised
+  /// to Stage::Dynamics since its last change.
+  ///
+  /// F0 and Ma (under frozen loads: the frozen ones).
+  const bem::BodyLoads& getLoads(const SimTK::State& state) const;
+  /// Loads actually applied: F0 - Ma a (3 nb) [N/m, N/m, N m/m].
+  const Eigen::VectorXd& getAppliedLoads(const SimTK::State& state) const;
+  /// a_j = [ax, ay, alpha] of each body origin in W (3 nb) [m/s^2, m/s^2, rad/s^2]:
+  /// equal to what realize(Stage::Acceleration) gives.
+  const Eigen::VectorXd& getAccelerations(const SimTK::State& state) const;
+  /// Body states passed to the model.
+  const std::vector<bem::BodyState>& getBodyStates(const SimTK::State& state) const;
+  /// Number of calcForce calls that evaluated the model, over every State, so far.
   long getNumEvaluations() const;
+  /// Number of bodies nb.
+  int getNumBodies() const;
 
-  /// Multirate sub-stepping (CoupledSimulation): while `loads` is non-null, force
-  /// evaluations do not call the model; they apply F0 - Ma a with the given F0, Ma
-  /// (a still solved exactly) and set dz/dt = 0. Pass nullptr to go back. `loads`
-  /// must stay alive while set. Not counted in getNumEvaluations().
-  void setFrozenLoads(const bem::BodyLoads* loads);
+  /// Multirate sub-stepping (CoupledSimulation): while `state` holds frozen loads (a
+  /// discrete variable of the State, Stage::Dynamics), its force evaluations do not
+  /// call the model; they apply F0 - Ma a with the frozen F0 (3 nb), Ma (3 nb x 3 nb)
+  /// (a still solved exactly) and set dz/dt = 0. Not counted in getNumEvaluations().
+  /// Throws InputError when the sizes are not 3 nb.
+  void setFrozenLoads(SimTK::State& state, const bem::BodyLoads& loads) const;
+  /// Back to evaluating the model at `state`.
+  void clearFrozenLoads(SimTK::State& state) const;
+  bool isFrozen(const SimTK::State& state) const;
   /// First index of z in the system's Y vector, and its size.
   int getFluidYIndex(const SimTK::State& state) const;
   int getFluidStateSize() const;
