@@ -95,8 +95,8 @@ double stepCost(const Tank& tank, int k, int reps, double* t = nullptr, FreeSurf
     const auto t0 = Clock::now();
     for (int i = 5; i <= k; ++i) sim.step();
     best = std::min(best, msSince(t0) / (k - 4));
-    if (t) *t = sim.time();
-    if (s) *s = sim.state();
+    if (t) *t = sim.getTime();
+    if (s) *s = sim.getSurface();
   }
   return best;
 }

@@ -26,10 +26,10 @@ int main() {
   const Tank tank(o);
   TankSimulation sim(tank);
   std::vector<double> t, eta;
-  while (sim.time() < 12.0 - 1e-9) {
+  while (sim.getTime() < 12.0 - 1e-9) {
     sim.step();
-    t.push_back(sim.time());
-    eta.push_back(tank.elevation(sim.state(), xg));
+    t.push_back(sim.getTime());
+    eta.push_back(tank.elevation(sim.getSurface(), xg));
   }
   const double omega = 2.0 * M_PI * o.wavemaker.frequency;
   const double k = analytic::waveNumber(omega, o.tank.depth, o.fluid.gravity);

@@ -15,8 +15,8 @@ namespace {
 
 void printRow(const nwt::bem::Tank& tank, const nwt::bem::TankSimulation& sim,
               const std::vector<nwt::bem::GaugeOptions>& gauges) {
-  std::printf("%.10g", sim.time());
-  for (const auto& g : gauges) std::printf(",%.10g", tank.elevation(sim.state(), g.x));  // [m]
+  std::printf("%.10g", sim.getTime());
+  for (const auto& g : gauges) std::printf(",%.10g", tank.elevation(sim.getSurface(), g.x));  // [m]
   std::printf("\n");
 }
 
@@ -42,11 +42,11 @@ int main(int argc, char** argv) {
     std::printf("\n");
     printRow(tank, sim, sc.tank.gauges);
     const double dt = sc.tank.time.dt;
-    while (sim.time() < sc.tank.time.end - 0.5 * dt) {  // whole steps of dt [s]
+    while (sim.getTime() < sc.tank.time.end - 0.5 * dt) {  // whole steps of dt [s]
       sim.step();
       printRow(tank, sim, sc.tank.gauges);
     }
-    std::fprintf(stderr, "%s: %ld steps of %g s\n", sc.name.c_str(), sim.steps(), dt);
+    std::fprintf(stderr, "%s: %ld steps of %g s\n", sc.name.c_str(), sim.getNumSteps(), dt);
     return 0;
   } catch (const nwt::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/regrid.h"
@@ -220,17 +221,18 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   const bem::Tank tank(o, sc.hullSections());  // validates before anything is written
   const std::unique_ptr<Runner> runner = makeRunner(tank, sc);
   Runner& sim = *runner;
+  bem::Driver& driver = sim.driver();
   RecordedSystem& view = sim.view();
-  if (resume) sim.setStepping(Stepping::load(*resume));
+  if (resume) driver.setSteppingState(loadSteppingState(*resume));
   if (initial) {
-    Stepping s = Stepping::load(*initial);
-    const Stepping mine = sim.stepping();
+    bem::SteppingState s = loadSteppingState(*initial);
+    const bem::SteppingState mine = driver.getSteppingState();
     if (s.kind != mine.kind || s.y.size() != mine.y.size() || s.segments != mine.segments)
       throw InputError("--initial-state",
                        fmt::format("--initial-state {}: the checkpoint's state ({}, {} values, free-surface segments "
                                    "[{}]) does not fit this scenario's ({}, {} values, [{}])",
-                                   ro.initial_state, s.kind, s.y.size(), joined(s.segments), mine.kind,
-                                   mine.y.size(), joined(mine.segments)));
+                                   ro.initial_state, s.kind, s.y.size(), bem::detail::joined(s.segments), mine.kind,
+                                   mine.y.size(), bem::detail::joined(mine.segments)));
     // The wavemaker restarts from rest at t = 0: the checkpoint's must be at rest too.
     const Scenario old = scenarioOf(*initial);
     double Xold, Xnew, v, a;
@@ -246,7 +248,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     s.t = 0.0;
     s.steps = s.evaluations = 0;
     s.history.clear();  // a fresh start of the integrator
-    sim.setStepping(s);
+    s.model.resize(0);  // and of the fluid model
+    driver.setSteppingState(s);
   }
 
   // The output folder: the checkpoint's run folder for a restart, else new.
@@ -254,7 +257,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   if (resume) {
     out = resumePath.parent_path().parent_path();
     if (out.empty()) out = ".";
-    pruneCheckpoints(resumePath.parent_path(), sim.steps());  // the killed run's later checkpoints
+    pruneCheckpoints(resumePath.parent_path(), driver.getNumSteps());  // the killed run's later checkpoints
   } else {
     out = ro.out_dir.empty() ? fs::path("runs") / sc.name : fs::path(ro.out_dir);
     if (fs::exists(out)) {
@@ -289,23 +292,23 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   std::string status = "completed", failure, lastCheckpoint;
   nlohmann::json failedAt;  // summary.json "failed_at": where and when a run went bad
   int code = 0;
-  long checkpointStep = resume ? sim.steps() : -1;
+  long checkpointStep = resume ? driver.getNumSteps() : -1;
 
   auto writeCheckpoint = [&] {
     CheckpointFile c;
     c.putString("format", "nwt checkpoint 1");
     c.putString("scenario.yaml", resolvedYaml(sc));
     c.putString("scenario.path", sc.path);
-    sim.stepping().save(c);
+    saveSteppingState(c, driver.getSteppingState());
     rec.save(c);
     c.putDouble("run.checkpoint_every", ckEverySeconds);
     c.putDouble("run.wall_s", wall());
-    const std::string name = fmt::format("ckpt_{:08d}.bin", sim.steps());
+    const std::string name = fmt::format("ckpt_{:08d}.bin", driver.getNumSteps());
     c.write((ckptDir / name).string());
     writeFileAtomic((ckptDir / "LATEST").string(), name + "\n");
-    pruneCheckpoints(ckptDir, sim.steps());
+    pruneCheckpoints(ckptDir, driver.getNumSteps());
     lastCheckpoint = (ckptDir / name).string();
-    checkpointStep = sim.steps();
+    checkpointStep = driver.getNumSteps();
   };
 
   {
@@ -316,8 +319,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
         rec.record(0, view);
         progress.update(view.time(), 0, wall(), rec.lastVolumeError());
       }
-      for (long i = sim.steps() + 1; i <= nsteps && !g_signal; ++i) {
-        sim.step();
+      for (long i = driver.getNumSteps() + 1; i <= nsteps && !g_signal; ++i) {
+        driver.step();
         {
           const bem::ScopedTimer t(outputTime);
           rec.record(i, view);
@@ -330,7 +333,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
         code = 128 + g_signal;
         failure = fmt::format("interrupted by {} at t = {:.4f} s", signalName(g_signal), view.time());
       }
-      if (checkpointStep != sim.steps()) writeCheckpoint();  // the end state (or where the signal stopped it)
+      if (checkpointStep != driver.getNumSteps()) writeCheckpoint();  // the end state (or where the signal stopped it)
     } catch (const RunError& e) {
       status = "failed";
       const double tBad = std::isnan(e.time()) ? view.time() : e.time();
@@ -363,7 +366,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   nlohmann::json extra;
   if (!failure.empty()) extra["error"] = failure;
   if (!failedAt.is_null()) extra["failed_at"] = failedAt;
-  if (bem::regridEnabled(o.mesh)) extra["regrids"] = sim.regrids();
+  if (bem::regridEnabled(o.mesh)) extra["regrids"] = driver.getNumRegrids();
   extra["nodes"] = {{"free_surface", view.surface().size()},
                     {"total", ev ? nlohmann::json(ev->mesh.numNodes()) : nlohmann::json(nullptr)},
                     {"unknowns", ev ? nlohmann::json(ev->mesh.numLocations()) : nlohmann::json(nullptr)}};
@@ -382,7 +385,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   if (sim.statics()) extra["statics"] = staticsJson(*sim.statics());
   if (resume) extra["restarted_from"] = resumePath.string();
   if (initial) extra["initial_state"] = initialPath.string();
-  const nlohmann::json j = rec.finish(status, code, sim.steps(), sim.evaluations(), view.time(), extra);
+  const nlohmann::json j = rec.finish(status, code, driver.getNumSteps(), driver.getNumEvaluations(), view.time(), extra);
 
   // The plots last: in a background process unless asked to wait (docs/benchmarks.md).
   const bool plotted = sc.output.plots && status == "completed";
@@ -397,8 +400,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     // The one-screen report.
     std::string r = fmt::format("nwt: run {} (exit code {})\n", status, code);
     r += fmt::format("  simulated  {:.3f} of {:.3f} s in {:.1f} s wall ({:.2f}x real time), {} steps, {} evaluations\n",
-                     view.time(), o.time.end, wall(), wall() > 0 ? view.time() / wall() : 0.0, sim.steps(),
-                     sim.evaluations());
+                     view.time(), o.time.end, wall(), wall() > 0 ? view.time() / wall() : 0.0, driver.getNumSteps(),
+                     driver.getNumEvaluations());
     {
       const nlohmann::json& tj = j["timing_s"];
       r += fmt::format("  wall time  assembly {:.1f} s, LU {:.1f} s, solves {:.1f} s, structure sub-steps {:.1f} s, "

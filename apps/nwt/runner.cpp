@@ -10,24 +10,26 @@
 
 namespace nwt::app {
 
-std::string joined(const std::vector<int>& v) {
-  std::string s;
-  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
-  return s;
+namespace {
+std::vector<double> vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+Eigen::VectorXd eig(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+}  // namespace
+
+void saveSteppingState(CheckpointFile& c, const bem::SteppingState& s) {
+  c.putString("sim.kind", s.kind);
+  c.putDouble("sim.t", s.t);
+  c.putInts("sim.counts", {s.steps, s.evaluations, s.regrids});
+  c.putDoubles("sim.y", vec(s.y));
+  c.putInt("sim.history", static_cast<long long>(s.history.size()));
+  for (size_t k = 0; k < s.history.size(); ++k) c.putDoubles(fmt::format("sim.history.{}", k), vec(s.history[k]));
+  c.putInts("sim.segments", {s.segments.begin(), s.segments.end()});
+  if (s.model.size() > 0) c.putDoubles("sim.model", vec(s.model));  // none in checkpoints of the exact coupling
 }
 
-void Stepping::save(CheckpointFile& c) const {
-  c.putString("sim.kind", kind);
-  c.putDouble("sim.t", t);
-  c.putInts("sim.counts", {steps, evaluations, regrids});
-  c.putDoubles("sim.y", vec(y));
-  c.putInt("sim.history", static_cast<long long>(history.size()));
-  for (size_t k = 0; k < history.size(); ++k) c.putDoubles(fmt::format("sim.history.{}", k), vec(history[k]));
-  c.putInts("sim.segments", {segments.begin(), segments.end()});
-}
-
-Stepping Stepping::load(const CheckpointFile& c) {
-  Stepping s;
+bem::SteppingState loadSteppingState(const CheckpointFile& c) {
+  bem::SteppingState s;
   s.kind = c.getString("sim.kind");
   s.t = c.getDouble("sim.t");
   const auto& n = c.getInts("sim.counts");
@@ -39,6 +41,7 @@ Stepping Stepping::load(const CheckpointFile& c) {
   for (long long k = 0; k < c.getInt("sim.history"); ++k)
     s.history.push_back(eig(c.getDoubles(fmt::format("sim.history.{}", k))));
   for (long long g : c.getInts("sim.segments")) s.segments.push_back(static_cast<int>(g));
+  if (c.has("sim.model")) s.model = eig(c.getDoubles("sim.model"));
   return s;
 }
 
@@ -65,14 +68,6 @@ CoupledRunner::CoupledRunner(const bem::Tank& tank, const Scenario& sc, const be
                                                        o.time.structure_substeps);
   view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,
                                              linkLength);
-}
-
-void CoupledRunner::setStepping(const Stepping& s) {
-  const std::vector<int> segments = view_->surface().segments;
-  if (s.segments != segments)
-    throw InputError("restart", fmt::format("the checkpoint's free surface has segments of [{}] nodes, this "
-                                            "tank [{}]", joined(s.segments), joined(segments)));
-  sim_->setSteppingState({s.t, s.steps, s.evaluations, s.regrids, s.y, s.history});
 }
 
 std::unique_ptr<Runner> makeRunner(const bem::Tank& tank, const Scenario& sc) {

@@ -1,7 +1,7 @@
 // The simulated system of `nwt run` (and of the Python module's Simulation): the
 // tank alone (TankRunner) or the tank with bodies and beams through Simbody
-// (CoupledRunner), stepped one time step at a time, with its integrator state as
-// checkpoint records "sim.*" (Stepping; docs/restart.md). Includes Simbody: files
+// (CoupledRunner), stepped one time step at a time through its bem::Driver, with
+// the driver's stepping state as checkpoint records "sim.*" (docs/restart.md). Includes Simbody: files
 // including it need -UNDEBUG (linking nwt_coupling adds it).
 #pragma once
 
@@ -26,39 +26,20 @@
 
 namespace nwt::app {
 
-/// "1, 2, 3"
-std::string joined(const std::vector<int>& v);
-
-// --- the integrator state of either runner, as checkpoint records "sim.*" --------
-struct Stepping {
-  std::string kind;  // "tank" or "coupled"
-  double t = 0.0;
-  long steps = 0, evaluations = 0, regrids = 0;
-  Eigen::VectorXd y;
-  std::vector<Eigen::VectorXd> history;  // newest first
-  std::vector<int> segments;             // free-surface node count per segment
-
-  static std::vector<double> vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
-  static Eigen::VectorXd eig(const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  }
-  void save(CheckpointFile& c) const;
-  /// Throws InputError (key "restart") for a damaged record.
-  static Stepping load(const CheckpointFile& c);
-};
+// --- a driver's stepping state as checkpoint records "sim.*" -----------------------
+/// Writes `s` as the records sim.kind, sim.t, sim.counts (steps, evaluations,
+/// regrids), sim.y, sim.history(.k), sim.segments, and sim.model when it is not empty.
+void saveSteppingState(CheckpointFile& c, const bem::SteppingState& s);
+/// Reads saveSteppingState()'s records. Throws InputError (key "restart") for a
+/// damaged record.
+bem::SteppingState loadSteppingState(const CheckpointFile& c);
 
 // One simulated system: the tank alone, or the tank with bodies through Simbody.
 class Runner {
  public:
   virtual ~Runner() = default;
-  virtual void step() = 0;
-  virtual long steps() const = 0;
-  virtual long evaluations() const = 0;
-  /// Free-surface regrids so far.
-  virtual long regrids() const = 0;
-  virtual Stepping stepping() const = 0;
-  /// Throws InputError when `s` is not of this system.
-  virtual void setStepping(const Stepping& s) = 0;
+  /// The stepping (bem::TankSimulation or coupling::CoupledSimulation).
+  virtual bem::Driver& driver() = 0;
   /// What the recorder reads.
   virtual RecordedSystem& view() = 0;
   /// Wall time [s] of the structure sub-steps so far (coupled runs).
@@ -70,21 +51,11 @@ class Runner {
 class TankRunner : public Runner, public RecordedSystem {
  public:
   explicit TankRunner(const bem::Tank& tank) : sim_(tank) {}
-  void step() override { sim_.step(); }
-  double time() const override { return sim_.time(); }
-  long steps() const override { return sim_.steps(); }
-  long evaluations() const override { return sim_.stepper().evaluations(); }
-  long regrids() const override { return sim_.regrids(); }
-  const bem::TankEvaluation& evaluation() override { return sim_.current(true); }
-  bem::FreeSurfaceState surface() const override { return sim_.state(); }
+  bem::Driver& driver() override { return sim_; }
   RecordedSystem& view() override { return *this; }
-  Stepping stepping() const override {
-    const bem::TankSteppingState s = sim_.getSteppingState();
-    return {"tank", s.t, s.steps, s.evaluations, s.regrids, s.y, s.history, s.segments};
-  }
-  void setStepping(const Stepping& s) override {
-    sim_.setSteppingState({s.t, s.steps, s.evaluations, s.regrids, s.y, s.segments, s.history});
-  }
+  double time() const override { return sim_.getTime(); }
+  const bem::TankEvaluation& evaluation() override { return sim_.current(true); }
+  bem::FreeSurfaceState surface() const override { return sim_.getSurface(); }
 
  private:
   bem::TankSimulation sim_;
@@ -93,18 +64,10 @@ class TankRunner : public Runner, public RecordedSystem {
 class CoupledRunner : public Runner {
  public:
   CoupledRunner(const bem::Tank& tank, const Scenario& sc, const bem::TankOptions& o);
-  void step() override { sim_->step(); }
-  long steps() const override { return sim_->getNumSteps(); }
-  long evaluations() const override { return sim_->getNumEvaluations(); }
-  long regrids() const override { return sim_->getNumRegrids(); }
+  bem::Driver& driver() override { return *sim_; }
+  RecordedSystem& view() override { return *view_; }
   double substepTime() const override { return sim_->getSubstepTime(); }
   const coupling::StaticsResult* statics() const override { return statics_ ? &*statics_ : nullptr; }
-  RecordedSystem& view() override { return *view_; }
-  Stepping stepping() const override {
-    const coupling::SteppingState s = sim_->getSteppingState();
-    return {"coupled", s.t, s.steps, s.evaluations, s.regrids, s.y, s.history, view_->surface().segments};
-  }
-  void setStepping(const Stepping& s) override;
 
  private:
   SimTK::MultibodySystem system_;

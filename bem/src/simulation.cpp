@@ -82,7 +82,7 @@ void TankSimulation::step() {
   ++steps_;
   const int every = tank_.options().mesh.smoothing_every;
   if (every > 0 && steps_ % every == 0) {
-    FreeSurfaceState s = state();
+    FreeSurfaceState s = getSurface();
     Tank::smooth(s);
     y_ = s.pack();
     stepper_.reset();
@@ -101,7 +101,7 @@ void TankSimulation::step() {
     }
   const MeshOptions& mesh = tank_.options().mesh;
   if (regridEnabled(mesh)) {
-    FreeSurfaceState s = state();
+    FreeSurfaceState s = getSurface();
     if (regridIfDue(steps_, s, mesh) > 0) {
       y_ = s.pack();
       stepper_.reset();  // the history is of the old nodes: start up again with RK4
@@ -111,8 +111,9 @@ void TankSimulation::step() {
   }
 }
 
-TankSteppingState TankSimulation::getSteppingState() const {
-  TankSteppingState s;
+SteppingState TankSimulation::getSteppingState() const {
+  SteppingState s;
+  s.kind = getKind();
   s.t = t_;
   s.steps = steps_;
   s.evaluations = stepper_.evaluations();
@@ -124,15 +125,16 @@ TankSteppingState TankSimulation::getSteppingState() const {
   return s;
 }
 
-void TankSimulation::setSteppingState(const TankSteppingState& s) {
+void TankSimulation::setSteppingState(const SteppingState& s) {
+  if (s.kind != getKind())
+    throw InputError("restart", "the checkpoint's state is of a `" + s.kind + "` run, this is a `tank` run");
+  if (s.model.size() != 0)
+    throw InputError("restart", "the checkpoint's state has a fluid-model memory of " +
+                                    std::to_string(s.model.size()) + " values; the tank alone has none");
   if (s.y.size() != y_.size() || s.segments != segments_) {
-    std::string seg;
-    for (int n : s.segments) seg += (seg.empty() ? "" : ", ") + std::to_string(n);
-    std::string mine;
-    for (int n : segments_) mine += (mine.empty() ? "" : ", ") + std::to_string(n);
     throw InputError("restart", "the checkpoint's free surface has " + std::to_string(s.y.size() / 3) +
-                                    " nodes in segments [" + seg + "], this tank has " +
-                                    std::to_string(y_.size() / 3) + " in [" + mine + "]");
+                                    " nodes in segments [" + detail::joined(s.segments) + "], this tank has " +
+                                    std::to_string(y_.size() / 3) + " in [" + detail::joined(segments_) + "]");
   }
   stepper_.restore(s.history, s.evaluations, y_.size());
   t_ = s.t;

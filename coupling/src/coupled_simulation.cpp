@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 
@@ -174,8 +175,13 @@ void CoupledSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd&
   }
 }
 
-SteppingState CoupledSimulation::getSteppingState() const {
-  SteppingState s;
+bem::SteppingState CoupledSimulation::getSteppingState() const {
+  bem::SteppingState s;
+  s.kind = getKind();
+  if (hydro_) {
+    s.segments = hydro_->getModel().getFluidSegments();
+    s.model = hydro_->getModel().getMemory();
+  }
   s.t = getTime();
   s.steps = steps_;
   s.evaluations = getNumEvaluations();
@@ -192,7 +198,16 @@ SteppingState CoupledSimulation::getSteppingState() const {
   return s;
 }
 
-void CoupledSimulation::setSteppingState(const SteppingState& s) {
+void CoupledSimulation::setSteppingState(const bem::SteppingState& s) {
+  if (s.kind != getKind())
+    throw InputError("restart", "the checkpoint's state is of a `" + s.kind + "` run, this is a `coupled` run");
+  const std::vector<int> segments = hydro_ ? hydro_->getModel().getFluidSegments() : std::vector<int>{};
+  if (s.segments != segments)
+    throw InputError("restart", bem::detail::cat("the checkpoint's free surface has segments of [",
+                                                 bem::detail::joined(s.segments), "] nodes, this tank [",
+                                                 bem::detail::joined(segments), "]"));
+  if (!hydro_ && s.model.size() != 0)
+    throw InputError("restart", "the checkpoint has a fluid-model memory; give the HydroForce to this simulation");
   if (s.y.size() != y_.size()) {
     throw InputError("restart", "the checkpoint's state has " + std::to_string(s.y.size()) +
                                     " entries, this system has " + std::to_string(y_.size()));
@@ -205,6 +220,7 @@ void CoupledSimulation::setSteppingState(const SteppingState& s) {
   for (const auto& h : s.history)
     if (h.size() != y_.size() + nl + nl * nl)
       throw InputError("restart", "the checkpoint's integrator history has the wrong size");
+  if (hydro_) hydro_->updModel().setMemory(s.model);  // checks it before anything changes
   y_ = s.y;
   steps_ = s.steps;
   regrids_ = s.regrids;

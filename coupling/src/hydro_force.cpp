@@ -342,6 +342,8 @@ long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
 int HydroForce::getNumBodies() const { return impl_->numBodies(); }
 
 bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z) { return impl_->model_.remapFluidState(step, z); }
+const HydroModel& HydroForce::getModel() const { return impl_->model_; }
+HydroModel& HydroForce::updModel() { return impl_->model_; }
 
 void HydroForce::setFrozenLoads(State& state, const bem::BodyLoads& loads) const {
   const int n3 = 3 * impl_->numBodies();

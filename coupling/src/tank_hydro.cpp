@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/regrid.h"
 
@@ -68,6 +69,67 @@ bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
   if (bem::regridIfDue(step, s, mesh) == 0) return false;
   z = s.pack();
   return true;
+}
+
+Eigen::VectorXd TankHydro::getMemory() const {
+  std::vector<double> m;
+  if (coupling_ == Coupling::Explicit && accelPrev_.size() > 0) {
+    m.push_back(1);
+    m.insert(m.end(), accelPrev_.data(), accelPrev_.data() + accelPrev_.size());
+  } else if (coupling_ == Coupling::SeedBackwardDifference && !history_.empty()) {
+    m.insert(m.end(), {2.0, double(history_.size())});
+    for (const bem::BodySurfacePhi& h : history_) {
+      m.insert(m.end(), {h.t, double(h.s_phi.size())});
+      for (const auto& body : h.s_phi) {
+        m.push_back(double(body.size()));
+        for (const auto& [sk, phi] : body) m.insert(m.end(), {sk, phi});
+      }
+    }
+  }
+  return Eigen::Map<const Eigen::VectorXd>(m.data(), Eigen::Index(m.size()));
+}
+
+void TankHydro::setMemory(const Eigen::VectorXd& memory) {
+  const Eigen::Index n = memory.size();
+  Eigen::Index i = 0;
+  auto bad = [&](const char* why) {
+    return InputError("restart", bem::detail::cat("the checkpoint's fluid-model memory (", n, " values) ", why));
+  };
+  auto next = [&] {  // the next value
+    if (i >= n) throw bad("ends early");
+    return memory[i++];
+  };
+  auto count = [&] {  // the next value as a count
+    const double c = next();
+    if (!(c >= 0 && c <= double(n) && c == std::floor(c))) throw bad("holds a bad count");
+    return static_cast<int>(c);
+  };
+  std::vector<bem::BodySurfacePhi> history;
+  Eigen::VectorXd accelPrev;
+  if (n > 0) {
+    const int tag = count();
+    if (tag == 1 && coupling_ == Coupling::Explicit && n == 1 + 3 * numBodies()) {
+      accelPrev = memory.tail(n - 1);
+      i = n;
+    } else if (tag == 2 && coupling_ == Coupling::SeedBackwardDifference) {
+      for (int r = count(); r > 0; --r) {
+        bem::BodySurfacePhi h;
+        h.t = next();
+        h.s_phi.resize(count());
+        for (auto& body : h.s_phi)
+          for (int k = count(); k > 0; --k) {
+            const double sk = next();
+            body.emplace_back(sk, next());
+          }
+        history.push_back(std::move(h));
+      }
+    } else {
+      throw bad("is of another coupling or number of bodies");
+    }
+    if (i != n) throw bad("has values left over");
+  }
+  accelPrev_ = std::move(accelPrev);
+  history_ = std::move(history);
 }
 
 const bem::TankEvaluation& TankHydro::lastEvaluation() {

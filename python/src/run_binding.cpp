@@ -64,7 +64,7 @@ void bindRun(py::module_& m) {
   m.def(
       "read_checkpoint",
       [](const std::string& file) {
-        app::Stepping s = app::Stepping::load(app::CheckpointFile::read(file));
+        bem::SteppingState s = app::loadSteppingState(app::CheckpointFile::read(file));
         py::dict d;
         d["kind"] = s.kind;
         d["t"] = s.t;

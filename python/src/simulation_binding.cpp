@@ -26,15 +26,15 @@ class Simulation {
   /// `n` time steps of time.dt, the GIL released.
   void step(long n) {
     const py::gil_scoped_release nogil;
-    for (long i = 0; i < n; ++i) runner_->step();
+    for (long i = 0; i < n; ++i) runner_->driver().step();
   }
   /// Steps until the step count reaches round(t / dt) (as `nwt run` to time.end = t).
   void advanceTo(double t) {
     const long target = std::lround(t / sc_.tank.time.dt);
-    if (target > runner_->steps()) step(target - runner_->steps());
+    if (target > steps()) step(target - steps());
   }
   double time() { return runner_->view().time(); }
-  long steps() const { return runner_->steps(); }
+  long steps() const { return runner_->driver().getNumSteps(); }
   double dt() const { return sc_.tank.time.dt; }
   const std::vector<std::string>& bodyNames() const { return bodies_; }
   const std::vector<std::string>& jointNames() const { return joints_; }
@@ -59,7 +59,7 @@ class Simulation {
     d["segments"] = s.segments;
     return d;
   }
-  py::array_t<double> state() const { return adopt(runner_->stepping().y); }
+  py::array_t<double> state() const { return adopt(runner_->driver().getSteppingState().y); }
 
  private:
   app::Scenario sc_;

@@ -46,8 +46,8 @@ inline Record runTank(const TankOptions& o, int every = 1) {
     if (i > 0) work += 0.5 * o.time.dt * (lastPower + m.wavemakerPower);
     lastPower = m.wavemakerPower;
     if (i % every) continue;
-    r.t.push_back(sim.time());
-    const FreeSurfaceState s = sim.state();
+    r.t.push_back(sim.getTime());
+    const FreeSurfaceState s = sim.getSurface();
     for (size_t g = 0; g < o.gauges.size(); ++g) r.eta[g].push_back(tank.elevation(s, o.gauges[g].x));
     r.volume.push_back(m.volume);
     r.energy.push_back(m.kinetic + m.potential);

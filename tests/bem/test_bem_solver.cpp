@@ -138,15 +138,15 @@ TEST(BemSolver, DphiDtProblemMatchesFiniteDifference) {
   const Tank tank(o);
   TankSimulation sim(tank);
   sim.runTo(1.2);  // waves and a moving flap
-  const FreeSurfaceState s = sim.state();
+  const FreeSurfaceState s = sim.getSurface();
   TankEvaluation ev;
-  tank.evaluate(sim.time(), s, ev);
+  tank.evaluate(sim.getTime(), s, ev);
   tank.calcPressure(ev);
   const int bottom = 0;  // fixed nodes from the flap's hinge (0, -h) to (L, -h)
   auto bottomPhi = [&](double sign) {
     const FreeSurfaceState s2 = FreeSurfaceState::unpack(s.pack() + sign * d_ * ev.dstate);
     TankEvaluation e2;
-    tank.evaluate(sim.time() + sign * d_, s2, e2);
+    tank.evaluate(sim.getTime() + sign * d_, s2, e2);
     Eigen::VectorXd phi(e2.mesh.pieceSize(bottom));
     for (int j = 0; j < phi.size(); ++j) {
       EXPECT_EQ(e2.mesh.position(e2.mesh.node(bottom, j)), ev.mesh.position(ev.mesh.node(bottom, j)));

@@ -50,7 +50,7 @@ Radiation forcedHeave(double Ka) {
   for (long i = 0; i <= n; ++i) {
     if (i > 0) sim.step();
     const TankMeasurements m = tank.measure(sim.current(true));
-    t.push_back(sim.time());
+    t.push_back(sim.getTime());
     f.push_back(m.bodyLoads[0](1));
   }
   // F = F_static - C y - a33 y'' - b33 y' with y = A sin(omega t):
@@ -117,7 +117,7 @@ TEST(ForcedHeaveBackwardDifference, ConvergesToTheExactLoadAtFirstOrder) {
       prev = now;
       const double hydrostatic = kRho * kG * M_PI * a * a / 2.0;
       dyn = std::max(dyn, std::abs(exact - hydrostatic));
-      if (sim.time() > 0.5 * T) diff[r] = std::max(diff[r], std::abs(bd - exact));
+      if (sim.getTime() > 0.5 * T) diff[r] = std::max(diff[r], std::abs(bd - exact));
     }
   }
   RecordProperty("bd_diff_rel_T40", std::to_string(diff[0] / dyn));

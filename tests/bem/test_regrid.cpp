@@ -201,14 +201,14 @@ TEST(Regrid, StillTankStaysStill) {
     b[0].p_WB = {2.0, 0.0};
     a.setZero(3);
   });
-  const FreeSurfaceState s0 = sim.state();
+  const FreeSurfaceState s0 = sim.getSurface();
   for (int i = 0; i < 5; ++i) sim.step();
-  const FreeSurfaceState s = sim.state();
-  EXPECT_EQ(sim.regrids(), 5);
+  const FreeSurfaceState s = sim.getSurface();
+  EXPECT_EQ(sim.getNumRegrids(), 5);
   EXPECT_LT((s.x - s0.x).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(s.y.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(s.phi.cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_EQ(sim.stepper().evaluations(), 5 * 5);
+  EXPECT_EQ(sim.getNumEvaluations(), 5 * 5);
 }
 
 // A surface that runs almost straight up at its end (a jet up a hull's side, as in the

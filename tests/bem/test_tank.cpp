@@ -7,6 +7,7 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/analytic/solitary_wave.h"
 #include "nwt/bem/analytic/standing_wave.h"
+#include "nwt/bem/error.h"
 #include "tank_test_util.h"
 
 using nwt::bem::testing::crest;
@@ -71,6 +72,43 @@ TEST(Tank, StillTankStaysStill) {
   const auto r = runTank(o, 10);
   for (double e : r.eta[0]) EXPECT_LT(std::abs(e), 1e-12);
   for (double E : r.energy) EXPECT_LT(std::abs(E), 1e-9);
+}
+
+// The tank's Driver: a stepping state saved mid-run and restored into a fresh
+// simulation continues bit for bit (ABM4 history included); a state of another kind,
+// or with a model memory the tank alone does not have, is rejected.
+TEST(Tank, DriverSteppingStateRestartsBitForBit) {
+  TankOptions o;
+  o.tank.length = 3.0;
+  o.wavemaker.frequency = 1.0;
+  o.wavemaker.amplitude = 0.02;
+  o.wavemaker.ramp = 0.5;
+  o.mesh.free_surface_spacing = 0.1;
+  o.time.dt = 0.02;
+  o.time.integrator = Integrator::ABM4;
+  const Tank tank(o);
+  TankSimulation a(tank), b(tank);
+  Driver& da = a;
+  Driver& db = b;
+  for (int i = 0; i < 8; ++i) da.step();
+  const SteppingState mid = da.getSteppingState();
+  EXPECT_EQ(mid.kind, "tank");
+  EXPECT_EQ(mid.history.size(), 4u);
+  db.setSteppingState(mid);
+  for (int i = 0; i < 8; ++i) {
+    da.step();
+    db.step();
+  }
+  EXPECT_EQ(db.getNumSteps(), 16);
+  EXPECT_EQ(db.getNumEvaluations(), da.getNumEvaluations());
+  EXPECT_EQ(db.getTime(), da.getTime());
+  EXPECT_EQ(b.getSurface().pack(), a.getSurface().pack());
+  SteppingState other = mid;
+  other.kind = "coupled";
+  EXPECT_THROW(db.setSteppingState(other), nwt::InputError);
+  other = mid;
+  other.model = Eigen::VectorXd::Ones(2);
+  EXPECT_THROW(db.setSteppingState(other), nwt::InputError);
 }
 
 // Invariant: fluid volume conserved to 1e-5 (relative) over 20 wave periods with
@@ -184,12 +222,12 @@ TEST(Tank, SolitaryWaveKeepsHeightAndSpeed) {
   const Tank tank(o);
   TankSimulation sim(tank);
   sim.runTo(0.4);
-  const auto [xa, ha] = crest(sim.state());
-  const double ta = sim.time();
+  const auto [xa, ha] = crest(sim.getSurface());
+  const double ta = sim.getTime();
   const double c = analytic::SolitaryWave(0.2, 1.0, kG).celerity();
   sim.runTo(ta + 10.0 / c);
-  const auto [xb, hb] = crest(sim.state());
-  const double speed = (xb - xa) / (sim.time() - ta);
+  const auto [xb, hb] = crest(sim.getSurface());
+  const double speed = (xb - xa) / (sim.getTime() - ta);
   RecordProperty("height_a", std::to_string(ha));
   RecordProperty("height_b", std::to_string(hb));
   RecordProperty("speed_rel_error", std::to_string(speed / c - 1.0));

@@ -282,3 +282,46 @@ TEST(Floating, HydroForceChecksWhereBodiesAreJoinedToHulls) {
             std::string::npos)
       << attempt({0.3, 0.2}, {0.8, -0.2, 0});
 }
+
+namespace {
+// Y of a heaving box (released 1 cm high) after `steps` steps of 0.01 s with
+// `coupling`, continued from `from` when given (restored into this fresh model).
+std::vector<double> pontoonY(coupling::TankHydro::Coupling coupling, int steps, bem::SteppingState* save = nullptr,
+                             const bem::SteppingState* from = nullptr) {
+  HullSpec s = box(0.2, 0.2, 2.0);  // its mass above its heave added mass: the lagging schemes run
+  s.p_WB = {2.0, 0.01};
+  FloatingModel M(stillTank(4.0, 1.0, 0.05, 0.01), {s});
+  M.hydro->setCoupling(coupling);
+  coupling::CoupledSimulation sim(M.system, M.state, 0.01, bem::Integrator::ABM4, *M.force, 1);
+  if (from) sim.setSteppingState(*from);
+  for (int i = 0; i < steps; ++i) sim.step();
+  if (save) *save = sim.getSteppingState();
+  const SimTK::Vector& Y = sim.getState().getY();
+  return {&Y[0], &Y[0] + Y.size()};
+}
+}  // namespace
+
+// The lagging comparison couplings keep a memory between evaluations (the previous
+// accelerations; the seed's hull Phi history). It is part of the stepping state: a
+// run restored from a checkpoint continues bit for bit, and without the memory it
+// does not.
+TEST(Floating, LaggingCouplingsRestartBitForBit) {
+  for (auto c : {coupling::TankHydro::Coupling::Explicit, coupling::TankHydro::Coupling::SeedBackwardDifference}) {
+    bem::SteppingState mid;
+    pontoonY(c, 6, &mid);
+    ASSERT_GT(mid.model.size(), 1);
+    EXPECT_EQ(mid.kind, "coupled");
+    EXPECT_EQ(mid.segments.size(), 2u);
+    const std::vector<double> whole = pontoonY(c, 12);
+    EXPECT_EQ(pontoonY(c, 6, nullptr, &mid), whole);
+    bem::SteppingState forgot = mid;
+    forgot.model.resize(0);
+    EXPECT_NE(pontoonY(c, 6, nullptr, &forgot), whole);
+    bem::SteppingState bad = mid;
+    bad.model.conservativeResize(bad.model.size() - 1);
+    EXPECT_THROW(pontoonY(c, 0, nullptr, &bad), InputError);
+  }
+  bem::SteppingState exact;
+  pontoonY(coupling::TankHydro::Coupling::Exact, 2, &exact);
+  EXPECT_EQ(exact.model.size(), 0);  // the exact coupling keeps none
+}

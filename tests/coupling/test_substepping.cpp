@@ -162,7 +162,7 @@ TEST(StructureSubsteps, SteppingStateRestartsBitForBit) {
   Catamaran c1(0.1), c2(0.1);
   CoupledSimulation a(c1.system, c1.s0, 0.01, nwt::bem::Integrator::ABM4, *c1.hydro, 4);
   a.runTo(0.5);
-  const nwt::coupling::SteppingState st = a.getSteppingState();
+  const nwt::bem::SteppingState st = a.getSteppingState();
   EXPECT_EQ(st.history.size(), 4u);
   CoupledSimulation b(c2.system, c2.s0, 0.01, nwt::bem::Integrator::ABM4, *c2.hydro, 4);
   b.setSteppingState(st);

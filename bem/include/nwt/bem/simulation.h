@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 
+#include "nwt/bem/driver.h"
 #include "nwt/bem/tank.h"
 #include "nwt/bem/time_stepper.h"
 
@@ -15,32 +16,24 @@ namespace nwt::bem {
 /// Simbody (coupling/).
 using PrescribedBodies = std::function<void(double t, std::vector<BodyState>& bodies, Eigen::VectorXd& accel)>;
 
-/// Everything that determines the rest of a TankSimulation's run, for checkpoints:
-/// restoring it with setSteppingState() on a simulation of the same tank and
-/// stepping on gives bit-for-bit the states of the uninterrupted run.
-struct TankSteppingState {
-  double t = 0.0;                        ///< time [s]
-  long steps = 0;                        ///< steps taken so far
-  long evaluations = 0;                  ///< tank evaluations so far
-  long regrids = 0;                      ///< free-surface regrids so far (bem/regrid.h)
-  Eigen::VectorXd y;                     ///< FreeSurfaceState::pack(): [x; y; phi] [m, m, m^2/s]
-  std::vector<int> segments;             ///< node count of each free-surface segment
-  std::vector<Eigen::VectorXd> history;  ///< integrator derivatives, newest first (empty when none is known)
-};
-
-class TankSimulation {
+/// The tank's Driver: its stepping state is of kind "tank", y the free surface
+/// FreeSurfaceState::pack() and the history the integrator's derivatives.
+class TankSimulation : public Driver {
  public:
   explicit TankSimulation(const Tank& tank);
   TankSimulation(const Tank& tank, FreeSurfaceState initial, double t0 = 0.0);
   /// A tank whose bodies move as prescribed.
   TankSimulation(const Tank& tank, PrescribedBodies motion, double t0 = 0.0);
 
-  double time() const { return t_; }
-  long steps() const { return steps_; }
+  const char* getKind() const override { return "tank"; }
+  double getTime() const override { return t_; }
+  double getStepSize() const override { return stepper_.dt(); }
+  long getNumSteps() const override { return steps_; }
+  long getNumEvaluations() const override { return stepper_.evaluations(); }
   /// Free-surface regrids so far (steps after which regridIfDue changed the surface).
-  long regrids() const { return regrids_; }
-  FreeSurfaceState state() const { return FreeSurfaceState::unpack(y_, segments_); }
-  const TimeStepper& stepper() const { return stepper_; }
+  long getNumRegrids() const override { return regrids_; }
+  FreeSurfaceState getSurface() const { return FreeSurfaceState::unpack(y_, segments_); }
+  const TimeStepper& getStepper() const { return stepper_; }
   TimeStepper& updStepper() { return stepper_; }
 
   /// The evaluation at the current (time, state), computed on demand; with
@@ -51,19 +44,19 @@ class TankSimulation {
   /// One step of dt, then the smoothing and the regrid (regridIfDue) that are due
   /// after it; either restarts the integrator's history (ABM4 starts up again with
   /// RK4 steps, as at t = 0). Throws RunError (state left at the last good step).
-  void step();
+  void step() override;
 
   /// Advances to time `t_end` [s] in whole steps.
   void runTo(double t_end);
 
   /// The stepping state (time, free surface, integrator history, counters).
-  TankSteppingState getSteppingState() const;
+  SteppingState getSteppingState() const override;
   /// Restores a state from getSteppingState() of a simulation of the same tank and
   /// options. The backward-difference pressure (time.dphidt) needs no more: the
   /// next step keeps the evaluation at its start, as the uninterrupted run does.
-  /// Throws InputError (key "restart") when the node count, the segments or the
-  /// history do not fit this tank.
-  void setSteppingState(const TankSteppingState& s);
+  /// Throws InputError (key "restart") when the kind is not "tank", or the node
+  /// count, the segments, the history or a model memory do not fit this tank.
+  void setSteppingState(const SteppingState& s) override;
 
  private:
   void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt);

@@ -27,24 +27,17 @@
 #include <functional>
 #include <vector>
 
+#include "nwt/bem/driver.h"
 #include "nwt/bem/time_stepper.h"
 #include "nwt/coupling/hydro_force.h"
 
 namespace nwt::coupling {
 
-/// Everything that determines the rest of a coupled run, for checkpoints: restoring
-/// it with setSteppingState() and stepping on gives bit-for-bit the same states as
-/// the uninterrupted run.
-struct SteppingState {
-  double t = 0.0;                        ///< time [s]
-  long steps = 0;                        ///< steps taken so far
-  long evaluations = 0;                  ///< model evaluations so far
-  long regrids = 0;                      ///< fluid remaps (free-surface regrids) so far
-  Eigen::VectorXd y;                     ///< Simbody's Y = [q; u; z] (z: the fluid)
-  std::vector<Eigen::VectorXd> history;  ///< integrator history, newest first (opaque; empty after RK4)
-};
-
-class CoupledSimulation {
+/// The coupled run's Driver: its stepping state is of kind "coupled", y Simbody's
+/// Y = [q; u; z] (z: the fluid), the history the integrator's (opaque; with
+/// sub-steps each entry is [ydot; F0; vec(Ma)] at a macro point), the segments and
+/// memory (bem::SteppingState::model) those of the HydroForce's model.
+class CoupledSimulation : public bem::Driver {
  public:
   /// Observer called after every step (and once at the start) with the state
   /// realised to Stage::Acceleration.
@@ -65,26 +58,30 @@ class CoupledSimulation {
 
   const SimTK::State& getState() const { return state_; }
   SimTK::State& updState() { return state_; }
-  double getTime() const { return state_.getTime(); }
-  long getNumSteps() const { return steps_; }
+  const char* getKind() const override { return "coupled"; }
+  double getTime() const override { return state_.getTime(); }
+  double getStepSize() const override { return stepper_.dt(); }
+  long getNumSteps() const override { return steps_; }
   /// Steps after which the model remapped its fluid state (HydroModel::remapFluidState).
-  long getNumRegrids() const { return regrids_; }
+  long getNumRegrids() const override { return regrids_; }
   /// BEM (model) evaluations so far; structure sub-steps do not count.
-  long getNumEvaluations() const { return m_ > 1 ? evals_ : stepper_.evaluations(); }
-  const bem::TimeStepper& stepper() const { return stepper_; }
+  long getNumEvaluations() const override { return m_ > 1 ? evals_ : stepper_.evaluations(); }
+  const bem::TimeStepper& getStepper() const { return stepper_; }
   bem::TimeStepper& updStepper() { return stepper_; }
 
-  /// The state of the stepping (time, Y, history) for a checkpoint.
-  SteppingState getSteppingState() const;
+  /// The state of the stepping (time, Y, history, and with the HydroForce given the
+  /// model's segments and memory) for a checkpoint.
+  bem::SteppingState getSteppingState() const override;
   /// Restores a state from getSteppingState() of a simulation of the same system and
-  /// options. Throws InputError when the sizes of Y or of the history do not match.
-  void setSteppingState(const SteppingState& s);
+  /// options. Throws InputError (key "restart") when the kind is not "coupled", or
+  /// the sizes of Y or of the history, the segments or the model memory do not fit.
+  void setSteppingState(const bem::SteppingState& s) override;
 
   /// One step of dt, then the model's fluid remap (HydroModel::remapFluidState: the
   /// free-surface regrid); after a remap the integrator history restarts (RK4
   /// start-up steps as at t = 0). Throws RunError from the tank (the state stays at
   /// the last good step).
-  void step();
+  void step() override;
   /// Steps until t_end [s] (whole steps), calling `observer` after each.
   void runTo(double t_end, const Observer& observer = {});
   /// Makes the state realised to Acceleration at the current time (for outputs).

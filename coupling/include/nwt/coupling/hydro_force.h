@@ -101,6 +101,9 @@ class HydroForce {
 
   /// HydroModel::remapFluidState of the model (CoupledSimulation, after a step).
   bool remapFluidState(long step, Eigen::VectorXd& z);
+  /// The fluid model (CoupledSimulation: its segments and memory for the stepping state).
+  const HydroModel& getModel() const;
+  HydroModel& updModel();
 
   /// The fluid state z in `state` (a copy).
   Eigen::VectorXd getFluidState(const SimTK::State& state) const;

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "nwt/bem/body.h"
+#include "nwt/bem/error.h"
 
 namespace nwt::coupling {
 
@@ -44,6 +46,23 @@ class HydroModel {
     (void)step;
     (void)z;
     return false;
+  }
+  /// The node count of each free-surface segment of z, for the stepping state
+  /// (checkpoints are checked against it); empty when z has no such layout. Default: empty.
+  virtual std::vector<int> getFluidSegments() const { return {}; }
+  /// The model's memory between evaluations, packed: what evaluate() keeps from one
+  /// call to the next besides caches that it recomputes (a lagging scheme's previous
+  /// accelerations, ...). It belongs to the stepping state (bem::SteppingState::model,
+  /// CoupledSimulation's checkpoints): setMemory(getMemory()) on a model in the same
+  /// configuration continues the run bit for bit. Default: none (empty).
+  virtual Eigen::VectorXd getMemory() const { return {}; }
+  /// Restores getMemory() (an empty `memory`: the state at the start of a run). Throws
+  /// InputError (key "restart") when `memory` does not fit the model. Default: accepts
+  /// only an empty memory.
+  virtual void setMemory(const Eigen::VectorXd& memory) {
+    if (memory.size() != 0)
+      throw InputError("restart", "the checkpoint has a fluid-model memory of " + std::to_string(memory.size()) +
+                                      " values; this model keeps none");
   }
 };
 

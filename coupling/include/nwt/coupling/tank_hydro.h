@@ -35,6 +35,14 @@ class TankHydro : public HydroModel {
   /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
   /// mesh.regrid_ratio of the tank's options).
   bool remapFluidState(long step, Eigen::VectorXd& z) override;
+  std::vector<int> getFluidSegments() const override { return initial_.segments; }
+  /// The lagging couplings' memory: Explicit, the previous evaluation's
+  /// accelerations (3 nb); SeedBackwardDifference, the hull Phi at the two latest
+  /// distinct times; Exact, none (empty). Packed as [1, a] or [2, records, then per
+  /// record t, bodies, per body n, (s, Phi) n times].
+  Eigen::VectorXd getMemory() const override;
+  /// Throws InputError (key "restart") for a memory of another coupling or size.
+  void setMemory(const Eigen::VectorXd& memory) override;
 
   const bem::Tank& tank() const { return tank_; }
   /// The free surface of a fluid state z.
@@ -50,8 +58,10 @@ class TankHydro : public HydroModel {
   const bem::Tank& tank_;
   bem::FreeSurfaceState initial_;
   bem::TankEvaluation ev_;
-  Eigen::VectorXd accel_, accelPrev_;
-  std::vector<bem::BodySurfacePhi> history_;  // hull Phi at the two latest distinct times
+  Eigen::VectorXd accel_;  // of the last evaluation, for its pressure (a cache)
+  // The memory of the lagging couplings (getMemory: part of the stepping state).
+  Eigen::VectorXd accelPrev_;                 // Explicit: a of the previous evaluation
+  std::vector<bem::BodySurfacePhi> history_;  // Seed: hull Phi at the two latest distinct times
   Coupling coupling_ = Coupling::Exact;
 };
 

@@ -3,6 +3,7 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace nwt::bem::detail {
 
@@ -13,6 +14,13 @@ std::string cat(const A&... a) {
   o.precision(6);
   (o << ... << a);
   return o.str();
+}
+
+/// "1, 2, 3"
+inline std::string joined(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s;
 }
 
 }  // namespace nwt::bem::detail

@@ -1,0 +1,60 @@
+// One stepping interface for every run: the tank alone (bem::TankSimulation) and
+// the tank with bodies through Simbody (coupling::CoupledSimulation), so that a
+// program (nwt run, the Python module) steps, counts and checkpoints either one the
+// same way, through one stepping state. Simbody-free: coupling implements it.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace nwt::bem {
+
+/// Everything that determines the rest of a run besides the model itself, for
+/// checkpoints (docs/restart.md): restoring it with Driver::setSteppingState() on a
+/// driver of the same system and options, and stepping on, gives bit for bit the
+/// states of the uninterrupted run.
+struct SteppingState {
+  std::string kind;                      ///< Driver::getKind() of the driver that wrote it
+  double t = 0.0;                        ///< time [s]
+  long steps = 0;                        ///< steps taken so far
+  long evaluations = 0;                  ///< fluid (BEM) evaluations so far
+  long regrids = 0;                      ///< free-surface regrids so far (bem/regrid.h)
+  /// The stepped vector: the tank's FreeSurfaceState::pack() = [x; y; phi] [m, m, m^2/s],
+  /// or, coupled, Simbody's Y = [q; u; z] with z the fluid.
+  Eigen::VectorXd y;
+  std::vector<int> segments;             ///< node count of each free-surface segment
+  std::vector<Eigen::VectorXd> history;  ///< integrator history, newest first (opaque; empty when none is known)
+  /// The fluid model's memory between evaluations (coupling::HydroModel::getMemory:
+  /// the lagging comparison couplings of TankHydro); empty for the tank alone and for
+  /// the exact coupling.
+  Eigen::VectorXd model;
+};
+
+/// Steps a run one time step at a time.
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  /// The kind of SteppingState it writes and reads: "tank" or "coupled".
+  virtual const char* getKind() const = 0;
+  /// Time [s].
+  virtual double getTime() const = 0;
+  /// The time step dt [s].
+  virtual double getStepSize() const = 0;
+  /// Steps taken so far.
+  virtual long getNumSteps() const = 0;
+  /// Fluid (BEM) evaluations so far.
+  virtual long getNumEvaluations() const = 0;
+  /// Steps after which the free surface was regridded, so far.
+  virtual long getNumRegrids() const = 0;
+  /// One step of dt. Throws RunError (the state stays at the last good step).
+  virtual void step() = 0;
+  /// The stepping state, for a checkpoint.
+  virtual SteppingState getSteppingState() const = 0;
+  /// Restores a state from getSteppingState() of a driver of the same system and
+  /// options. Throws InputError (key "restart") when it does not fit: another kind,
+  /// another size of y, other segments, a history or model memory of the wrong size.
+  virtual void setSteppingState(const SteppingState& s) = 0;
+};
+
+}  // namespace nwt::bem
