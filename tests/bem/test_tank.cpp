@@ -78,14 +78,9 @@ TEST(Tank, StillTankStaysStill) {
 // simulation continues bit for bit (ABM4 history included); a state of another kind,
 // or with a model memory the tank alone does not have, is rejected.
 TEST(Tank, DriverSteppingStateRestartsBitForBit) {
-  TankOptions o;
-  o.tank.length = 3.0;
-  o.wavemaker.frequency = 1.0;
-  o.wavemaker.amplitude = 0.02;
-  o.wavemaker.ramp = 0.5;
-  o.mesh.free_surface_spacing = 0.1;
-  o.time.dt = 0.02;
+  TankOptions o = linearTank(WavemakerType::Flap, 1.0, 0.5);
   o.time.integrator = Integrator::ABM4;
+  o.wavemaker.ramp = 0.2;  // waves from the first step
   const Tank tank(o);
   TankSimulation a(tank), b(tank);
   Driver& da = a;
