@@ -37,9 +37,9 @@ int main() {
   // the Simbody model, and the tank's force element goes in after all your own forces.
   coupling::HullSet hulls;
   hulls.add("box", hull, box);
-  const bem::Tank tank(o, hulls.sections());
+  const bem::Tank tank(o, hulls.getSections());
   coupling::TankHydro hydro(tank, hulls.calcPoses(system.realizeTopology()));
-  coupling::HydroForce force(system, hydro, hulls.bodies());
+  coupling::HydroForce force(system, hydro, hulls.getBodies());
   const SimTK::State s0 = system.realizeTopology();
 
   coupling::CoupledSimulation sim(system, s0, 0.02, bem::Integrator::ABM4);

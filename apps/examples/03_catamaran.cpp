@@ -72,24 +72,24 @@ int main(int argc, char** argv) {
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, o.fluid.gravity);
   coupling::HullSet hulls;
   hulls.add("hull1", hull1, section).add("hull2", hull2, section);
-  const bem::Tank tank(o, hulls.sections());
+  const bem::Tank tank(o, hulls.getSections());
   SimTK::State eq = system.realizeTopology();
   const coupling::StaticsResult statics =
-      coupling::solveStatics(system, eq, hulls.staticsHulls(eq), {o.fluid.density, o.fluid.gravity});
+      coupling::solveStatics(system, eq, hulls.calcStaticsHulls(eq), {o.fluid.density, o.fluid.gravity});
   std::printf("statics: %d iterations, residual %.1e, heels %+.4f %+.4f rad\n", statics.iterations, statics.residual,
               statics.bodies[0].heel, statics.bodies[1].heel);
   coupling::TankHydro hydro(tank, hulls.calcPoses(eq));
-  coupling::HydroForce force(system, hydro, hulls.bodies());
+  coupling::HydroForce force(system, hydro, hulls.getBodies());
   SimTK::State s0 = system.realizeTopology();
   s0.updQ() = eq.getQ();
 
   // --- outputs: those of nwt run, by the same recorder ---------------------------------
   coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
-  app::CoupledRecording view(system, sim, hydro, force, hulls.bodies(), {beam}, {beamOptions.link_length});
+  app::CoupledRecording view(system, sim, hydro, force, hulls.getBodies(), {beam}, {beamOptions.link_length});
   app::RecorderOptions ro;
   ro.scenario_name = "catamaran_app";
   ro.snapshot_every = 0.1;                                                  // [s]
-  ro.bodies = hulls.names();
+  ro.bodies = hulls.getNames();
   for (const auto& n : app::beamLinkNames("beam", beam.size())) ro.bodies.push_back(n);
   ro.joints = app::beamJointNames("beam", beam.size());
   app::RunRecorder recorder(tank, out, ro);
@@ -101,9 +101,9 @@ int main(int argc, char** argv) {
   sim.runTo(tEnd, [&](const SimTK::State& s) {
     recorder.record(sim.getNumSteps(), view);
     if (sim.getNumSteps() % 50 == 0) {
-      const std::vector<SimTK::Vec3> R = bodies::beamReactions(s, beam);  // Simbody's reactions
+      const std::vector<SimTK::Vec3> R = bodies::calcBeamReactions(s, beam);  // Simbody's reactions
       std::printf("t = %5.2f s  roll1 = %+.4f  roll7 = %+.4f rad  M_j3 = %+7.3f N m  R_root = (%+8.2f, %+8.2f) N\n",
-                  s.getTime(), roll(hull1, s), roll(hull2, s), bodies::jointMoment(s, beam, 3), R[0][0], R[0][1]);
+                  s.getTime(), roll(hull1, s), roll(hull2, s), bodies::calcJointMoment(s, beam, 3), R[0][0], R[0][1]);
     }
   });
   const nlohmann::json summary =

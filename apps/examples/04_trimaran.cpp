@@ -79,25 +79,25 @@ int main(int argc, char** argv) {
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, o.fluid.gravity);
   coupling::HullSet hulls;
   hulls.add("hull1", hull1, section).add("hull2", hull2, section).add("hull3", hull3, section);
-  const bem::Tank tank(o, hulls.sections());
+  const bem::Tank tank(o, hulls.getSections());
   SimTK::State eq = system.realizeTopology();
   const coupling::StaticsResult statics =
-      coupling::solveStatics(system, eq, hulls.staticsHulls(eq), {o.fluid.density, o.fluid.gravity});
+      coupling::solveStatics(system, eq, hulls.calcStaticsHulls(eq), {o.fluid.density, o.fluid.gravity});
   std::printf("statics: %d iterations, residual %.1e, heels %+.4f %+.4f %+.4f rad\n", statics.iterations,
               statics.residual, statics.bodies[0].heel, statics.bodies[1].heel, statics.bodies[2].heel);
   coupling::TankHydro hydro(tank, hulls.calcPoses(eq));
-  coupling::HydroForce force(system, hydro, hulls.bodies());
+  coupling::HydroForce force(system, hydro, hulls.getBodies());
   SimTK::State s0 = system.realizeTopology();
   s0.updQ() = eq.getQ();
 
   // --- outputs: those of nwt run, by the same recorder ---------------------------------
   coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
-  app::CoupledRecording view(system, sim, hydro, force, hulls.bodies(), {beam, beam23},
+  app::CoupledRecording view(system, sim, hydro, force, hulls.getBodies(), {beam, beam23},
                              {beamOptions.link_length, beamOptions.link_length});
   app::RecorderOptions ro;
   ro.scenario_name = "trimaran_app";
   ro.snapshot_every = 0.1;                                                  // [s]
-  ro.bodies = hulls.names();
+  ro.bodies = hulls.getNames();
   for (const char* b : {"beam12", "beam23"})
     for (const auto& n : app::beamLinkNames(b, beam.size())) ro.bodies.push_back(n);
   for (const char* b : {"beam12", "beam23"})
@@ -112,7 +112,8 @@ int main(int argc, char** argv) {
     recorder.record(sim.getNumSteps(), view);
     if (sim.getNumSteps() % 50 == 0)
       std::printf("t = %5.2f s  rolls = %+.4f %+.4f %+.4f rad  M_j3 = %+7.3f %+7.3f N m\n", s.getTime(), roll(hull1, s),
-                  roll(hull2, s), roll(hull3, s), bodies::jointMoment(s, beam, 3), bodies::jointMoment(s, beam23, 3));
+                  roll(hull2, s), roll(hull3, s), bodies::calcJointMoment(s, beam, 3),
+                  bodies::calcJointMoment(s, beam23, 3));
   });
   const nlohmann::json summary =
       recorder.finish("completed", 0, sim.getNumSteps(), sim.getNumEvaluations(), sim.getTime());

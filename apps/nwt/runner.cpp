@@ -58,7 +58,7 @@ CoupledRunner::CoupledRunner(const bem::Tank& tank, const Scenario& sc, const be
     SimTK::State s0 = system_.realizeTopology();
     statics_ = solveScenarioStatics(sc, system_, s0, structure);
     q = s0.getQ();
-    for (size_t k = 0; k < initial.size(); ++k) initial[k] = coupling::bodyPose(s0, structure.hulls[k]);
+    for (size_t k = 0; k < initial.size(); ++k) initial[k] = coupling::calcBodyPose(s0, structure.hulls[k]);
   }
   hydro_ = std::make_unique<coupling::TankHydro>(tank, initial);
   force_ = std::make_unique<coupling::HydroForce>(system_, *hydro_, structure.hulls);

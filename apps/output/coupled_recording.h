@@ -39,9 +39,9 @@ class CoupledRecording : public RecordedSystem {
   double time() const override { return sim_.getTime(); }
   const bem::TankEvaluation& evaluation() override {
     sim_.realizeCurrent();
-    return hydro_.lastEvaluation();
+    return hydro_.getLastEvaluation();
   }
-  bem::FreeSurfaceState surface() const override { return hydro_.surface(force_.getFluidState(sim_.getState())); }
+  bem::FreeSurfaceState surface() const override { return hydro_.calcSurface(force_.getFluidState(sim_.getState())); }
   /// Simbody's kinetic + potential energy (gravity, springs) minus that at the start [J/m].
   double bodyEnergy() override {
     sim_.realizeCurrent();
@@ -73,12 +73,12 @@ class CoupledRecording : public RecordedSystem {
     const SimTK::State& s = sim_.getState();
     std::vector<double> row;
     for (const auto& beam : beams_) {
-      const std::vector<SimTK::Vec3> R = bodies::beamReactions(s, beam);
+      const std::vector<SimTK::Vec3> R = bodies::calcBeamReactions(s, beam);
       for (size_t j = 0; j < R.size(); ++j) {
         const int i = static_cast<int>(j);
         const bool pin = i >= 1 && i < beam.size();
-        row.insert(row.end(), {pin ? bodies::jointAngle(s, beam, i) : 0.0,
-                               pin ? bodies::jointMoment(s, beam, i) : -R[j][2], R[j][0], R[j][1], R[j][2]});
+        row.insert(row.end(), {pin ? bodies::calcJointAngle(s, beam, i) : 0.0,
+                               pin ? bodies::calcJointMoment(s, beam, i) : -R[j][2], R[j][0], R[j][1], R[j][2]});
       }
     }
     return row;

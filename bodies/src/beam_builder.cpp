@@ -110,29 +110,29 @@ Beam addBeam(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem
   return beam;
 }
 
-double jointAngle(const SimTK::State& s, const Beam& beam, int i) {
+double calcJointAngle(const SimTK::State& s, const Beam& beam, int i) {
   checkJoint(beam, i, "jointAngle");
   const SimTK::Rotation R = ~beam.links[i - 1].getBodyRotation(s) * beam.links[i].getBodyRotation(s);
   const SimTK::Mat33& m = R.asMat33();
   return std::atan2(m(1, 0), m(0, 0));
 }
 
-double jointMoment(const SimTK::State& s, const Beam& beam, int i) {
+double calcJointMoment(const SimTK::State& s, const Beam& beam, int i) {
   checkJoint(beam, i, "jointMoment");
   if (beam.springs.empty()) return -reactionOn(s, beam.joints[i - 1])[0][2];  // weld
   const auto& spring = beam.springs[i - 1];
   const auto& damper = beam.dampers[i - 1];
   const double dphidot =
       beam.links[i].getBodyAngularVelocity(s)[2] - beam.links[i - 1].getBodyAngularVelocity(s)[2];
-  return spring.getStiffness(s) * (jointAngle(s, beam, i) - spring.getQZero(s)) + damper.getDamping(s) * dphidot;
+  return spring.getStiffness(s) * (calcJointAngle(s, beam, i) - spring.getQZero(s)) + damper.getDamping(s) * dphidot;
 }
 
-Vec3 jointReaction(const SimTK::State& s, const Beam& beam, int i) {
+Vec3 calcJointReaction(const SimTK::State& s, const Beam& beam, int i) {
   checkJoint(beam, i, "jointReaction");
   return planar(reactionOn(s, beam.joints[i - 1]));
 }
 
-std::vector<Vec3> beamReactions(const SimTK::State& s, const Beam& beam) {
+std::vector<Vec3> calcBeamReactions(const SimTK::State& s, const Beam& beam) {
   std::vector<Vec3> out;
   if (beam.links.empty()) return out;
   SimTK::Vector_<SimTK::SpatialVec> r;

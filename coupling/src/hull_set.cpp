@@ -21,19 +21,19 @@ HullSet& HullSet::add(const std::string& name, const SimTK::MobilizedBody& body,
   return *this;
 }
 
-std::vector<bem::HullSection> HullSet::sections() const {
+std::vector<bem::HullSection> HullSet::getSections() const {
   std::vector<bem::HullSection> out;
   for (const Hull& h : hulls_) out.push_back(h.section);
   return out;
 }
 
-std::vector<SimTK::MobilizedBody> HullSet::bodies() const {
+std::vector<SimTK::MobilizedBody> HullSet::getBodies() const {
   std::vector<SimTK::MobilizedBody> out;
   for (const Hull& h : hulls_) out.push_back(h.body);
   return out;
 }
 
-std::vector<std::string> HullSet::names() const {
+std::vector<std::string> HullSet::getNames() const {
   std::vector<std::string> out;
   for (const Hull& h : hulls_) out.push_back(h.name);
   return out;
@@ -45,7 +45,7 @@ std::vector<bem::BodyState> HullSet::calcPoses(const SimTK::State& state) const 
   const SimTK::System& system = hulls_[0].body.getMatterSubsystem().getSystem();
   if (state.getSystemStage() < SimTK::Stage::Velocity) system.realize(state, SimTK::Stage::Velocity);
   for (const Hull& h : hulls_) {
-    bem::BodyState b = bodyPose(state, h.body);
+    bem::BodyState b = calcBodyPose(state, h.body);
     const SimTK::SpatialVec V = h.body.getBodyVelocity(state);  // [omega; v of B's origin] in W
     b.v_WB = {V[1][0], V[1][1]};
     b.omega = V[0][2];
@@ -54,7 +54,7 @@ std::vector<bem::BodyState> HullSet::calcPoses(const SimTK::State& state) const 
   return out;
 }
 
-std::vector<StaticsHull> HullSet::staticsHulls(const SimTK::State& state) const {
+std::vector<StaticsHull> HullSet::calcStaticsHulls(const SimTK::State& state) const {
   const std::vector<bem::BodyState> poses = calcPoses(state);
   std::vector<StaticsHull> out;
   for (size_t k = 0; k < hulls_.size(); ++k) out.push_back({hulls_[k].body, hulls_[k].section, hulls_[k].name, poses[k]});

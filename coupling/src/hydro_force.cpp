@@ -81,11 +81,11 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
                          "after all other forces so that their totals are complete when it runs");
       }
     }
-    const int nz = model_.fluidStateSize();
-    const Eigen::VectorXd z0 = model_.initialFluidState();
+    const int nz = model_.getFluidStateSize();
+    const Eigen::VectorXd z0 = model_.getInitialFluidState();
     if (z0.size() != nz) {
-      throw InputError("fluid.state", "HydroModel::initialFluidState() has size " + std::to_string(z0.size()) +
-                                          ", fluidStateSize() is " + std::to_string(nz));
+      throw InputError("fluid.state", "HydroModel::getInitialFluidState() has size " + std::to_string(z0.size()) +
+                                          ", getFluidStateSize() is " + std::to_string(nz));
     }
     SimTK::Vector zinit(nz);
     for (int i = 0; i < nz; ++i) zinit[i] = z0[i];
@@ -124,7 +124,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
       b.v_WB = {V[1][0], V[1][1]};
       b.omega = V[0][2];
     }
-    const int nz = model_.fluidStateSize();
+    const int nz = model_.getFluidStateSize();
     Eigen::VectorXd& zdot = zdot_;  // persistent: no allocation per evaluation
     const FrozenLoads& fz = frozen(s);
     if (fz.active) {
@@ -267,7 +267,7 @@ void checkAttachments(const SimbodyMatterSubsystem& matter, const HydroModel& mo
                       const std::vector<MobilizedBody>& hulls) {
   const auto* tank = dynamic_cast<const TankHydro*>(&model);
   if (!tank) return;
-  const std::vector<bem::HullSection>& sections = tank->tank().hulls();
+  const std::vector<bem::HullSection>& sections = tank->getTank().hulls();
   std::map<int, int> hullOf;  // MobilizedBodyIndex -> hull k
   for (std::size_t k = 0; k < hulls.size(); ++k) hullOf[hulls[k].getMobilizedBodyIndex()] = static_cast<int>(k);
   for (MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
@@ -288,14 +288,15 @@ void checkAttachments(const SimbodyMatterSubsystem& matter, const HydroModel& mo
 
 HydroForceImpl* checkedImpl(MultibodySystem& system, HydroModel& model, std::vector<MobilizedBody>& bodies) {
   if (bodies.empty()) throw InputError("bodies", "HydroForce: no bodies given");
-  if (model.numBodies() != static_cast<int>(bodies.size())) {
-    throw InputError("bodies", "HydroForce: the HydroModel has " + std::to_string(model.numBodies()) +
+  if (model.getNumBodies() != static_cast<int>(bodies.size())) {
+    throw InputError("bodies", "HydroForce: the HydroModel has " + std::to_string(model.getNumBodies()) +
                                    " bodies, " + std::to_string(bodies.size()) + " MobilizedBodies given");
   }
-  if (model.fluidStateSize() < 0 || model.initialFluidState().size() != model.fluidStateSize()) {
-    throw InputError("fluid.state", "HydroForce: HydroModel::initialFluidState() size " +
-                                        std::to_string(model.initialFluidState().size()) +
-                                        " differs from fluidStateSize() " + std::to_string(model.fluidStateSize()));
+  if (model.getFluidStateSize() < 0 || model.getInitialFluidState().size() != model.getFluidStateSize()) {
+    throw InputError("fluid.state", "HydroForce: HydroModel::getInitialFluidState() size " +
+                                        std::to_string(model.getInitialFluidState().size()) +
+                                        " differs from getFluidStateSize() " +
+                                        std::to_string(model.getFluidStateSize()));
   }
   const SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
   std::set<int> seen;
@@ -367,18 +368,18 @@ int HydroForce::getFluidYIndex(const State& state) const {
   return state.getNQ() + state.getNU() + state.getZStart(forces_->getMySubsystemIndex()) + impl_->z0_index_;
 }
 
-int HydroForce::getFluidStateSize() const { return impl_->model_.fluidStateSize(); }
+int HydroForce::getFluidStateSize() const { return impl_->model_.getFluidStateSize(); }
 
 Eigen::VectorXd HydroForce::getFluidState(const State& state) const {
   const SimTK::Vector& z = forces_->getZ(state);
-  const int nz = impl_->model_.fluidStateSize();
+  const int nz = impl_->model_.getFluidStateSize();
   Eigen::VectorXd out(nz);
   for (int i = 0; i < nz; ++i) out[i] = z[impl_->z0_index_ + i];
   return out;
 }
 
 void HydroForce::setFluidState(State& state, const Eigen::VectorXd& z) const {
-  const int nz = impl_->model_.fluidStateSize();
+  const int nz = impl_->model_.getFluidStateSize();
   if (z.size() != nz) {
     throw InputError("fluid.state", "HydroForce::setFluidState: size " + std::to_string(z.size()) + ", expected " +
                                         std::to_string(nz));

@@ -15,7 +15,7 @@
 
 namespace nwt::coupling {
 
-bem::BodyState bodyPose(const SimTK::State& state, const SimTK::MobilizedBody& body) {
+bem::BodyState calcBodyPose(const SimTK::State& state, const SimTK::MobilizedBody& body) {
   const SimTK::Transform& X = body.getBodyTransform(state);
   const SimTK::Mat33& R = X.R().asMat33();
   bem::BodyState b;
@@ -95,7 +95,7 @@ class StaticsProblem {
     const SimTK::Vector mobility = system_.getMobilityForces(s_, SimTK::Stage::Dynamics);
     SimTK::Vector_<SimTK::SpatialVec> bodyForces = system_.getRigidBodyForces(s_, SimTK::Stage::Dynamics);
     for (size_t k = 0; k < hulls_.size(); ++k) {
-      const bem::BodyState p = bodyPose(s_, hulls_[k].body);
+      const bem::BodyState p = calcBodyPose(s_, hulls_[k].body);
       Eigen::Vector2d c_W;
       hulls_[k].section.calcSubmerged(p.p_WB, p.theta, o_.level, areas_[k], c_W);
       if (areas_[k] <= 0.0) continue;
@@ -133,14 +133,14 @@ class StaticsProblem {
   std::string dominantHull(const Eigen::VectorXd& x, const Eigen::VectorXd& v) {
     std::vector<bem::BodyState> at;
     residual(x);
-    for (const auto& h : hulls_) at.push_back(bodyPose(s_, h.body));
+    for (const auto& h : hulls_) at.push_back(calcBodyPose(s_, h.body));
     Eigen::VectorXd xv = x;
     for (int i = 0; i < size(); ++i) xv[i] += 1e-6 * v[i] * stepScale(i);
     residual(xv);
     size_t best = 0;
     double most = -1;
     for (size_t k = 0; k < hulls_.size(); ++k) {
-      const bem::BodyState b = bodyPose(s_, hulls_[k].body);
+      const bem::BodyState b = calcBodyPose(s_, hulls_[k].body);
       const double m = std::abs(b.theta - at[k].theta) + std::abs(b.p_WB.y() - at[k].p_WB.y()) / L_;
       if (m > most) most = m, best = k;
     }
@@ -251,7 +251,7 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
       }
     }
     for (size_t k = 0; k < hulls.size(); ++k)
-      if (std::abs(bodyPose(state, hulls[k].body).theta - hulls[k].given.theta) > kPi / 2)
+      if (std::abs(calcBodyPose(state, hulls[k].body).theta - hulls[k].given.theta) > kPi / 2)
         fail(p, hulls, f, out.iterations + 1, fmt::format("body `{}` capsizes (heels past 90 deg)", hulls[k].name));
   }
   if (n > 0) {
@@ -274,7 +274,7 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
   for (size_t k = 0; k < hulls.size(); ++k) {
     StaticsBodyResult b;
     b.name = hulls[k].name;
-    b.pose = bodyPose(state, hulls[k].body);
+    b.pose = calcBodyPose(state, hulls[k].body);
     b.heel = b.pose.theta;
     b.offset << b.pose.p_WB - hulls[k].given.p_WB, b.pose.theta - hulls[k].given.theta;
     b.area = p.areas()[k];

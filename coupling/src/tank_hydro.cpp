@@ -19,7 +19,7 @@ TankHydro::TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial)
 
 void TankHydro::evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
                          Eigen::VectorXd& zdot, bem::BodyLoads& loads) {
-  tank_.evaluate(t, surface(z), bodies, ev_);
+  tank_.evaluate(t, calcSurface(z), bodies, ev_);
   if (coupling_ == Coupling::SeedBackwardDifference) {
     // Difference against the latest evaluation at an earlier time (RK stages share times).
     const bem::BodySurfacePhi* prev = nullptr;
@@ -38,7 +38,7 @@ void TankHydro::evaluate(double t, const Eigen::VectorXd& z, const std::vector<b
     std::sort(history_.begin(), history_.end(), [](const auto& x, const auto& y) { return x.t > y.t; });
     if (history_.size() > 2) history_.resize(2);
     zdot = ev_.dstate;
-    accel_.setZero(3 * numBodies());
+    accel_.setZero(3 * getNumBodies());
     return;
   }
   loads = tank_.calcBodyLoads(ev_);
@@ -53,7 +53,7 @@ void TankHydro::evaluate(double t, const Eigen::VectorXd& z, const std::vector<b
     loads.F0 -= loads.Ma * accelPrev_;
     loads.Ma.setZero();
   }
-  accel_.setZero(3 * numBodies());
+  accel_.setZero(3 * getNumBodies());
 }
 
 void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
@@ -65,7 +65,7 @@ void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
 bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
   const bem::MeshOptions& mesh = tank_.options().mesh;
   if (!bem::regridEnabled(mesh)) return false;
-  bem::FreeSurfaceState s = surface(z);
+  bem::FreeSurfaceState s = calcSurface(z);
   if (bem::regridIfDue(step, s, mesh) == 0) return false;
   z = s.pack();
   return true;
@@ -108,7 +108,7 @@ void TankHydro::setMemory(const Eigen::VectorXd& memory) {
   Eigen::VectorXd accelPrev;
   if (n > 0) {
     const int tag = count();
-    if (tag == 1 && coupling_ == Coupling::Explicit && n == 1 + 3 * numBodies()) {
+    if (tag == 1 && coupling_ == Coupling::Explicit && n == 1 + 3 * getNumBodies()) {
       accelPrev = memory.tail(n - 1);
       i = n;
     } else if (tag == 2 && coupling_ == Coupling::SeedBackwardDifference) {
@@ -132,7 +132,7 @@ void TankHydro::setMemory(const Eigen::VectorXd& memory) {
   history_ = std::move(history);
 }
 
-const bem::TankEvaluation& TankHydro::lastEvaluation() {
+const bem::TankEvaluation& TankHydro::getLastEvaluation() {
   if (!ev_.hasPressure && ev_.hasBodyLoads) tank_.calcPressure(ev_, &accel_);
   return ev_;
 }

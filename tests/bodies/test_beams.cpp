@@ -135,13 +135,13 @@ TEST(BeamJoints, Eq16MomentEqualsSimbodyMobilityForces) {
   for (int i = 1; i <= 6; ++i) {
     const auto& pin = beam.joints[i - 1];
     const double q = pin.getOneQ(s, 0), u = pin.getOneU(s, 0);
-    EXPECT_NEAR(nb::jointAngle(s, beam, i), q, 1e-14);
-    const double Mi = nb::jointMoment(s, beam, i);
+    EXPECT_NEAR(nb::calcJointAngle(s, beam, i), q, 1e-14);
+    const double Mi = nb::calcJointMoment(s, beam, i);
     EXPECT_NEAR(Mi, 67.71 * q + 0.1 * u, 1e-12);
     // The spring and damper apply -M_i to link i+1 (the pin's mobility).
     EXPECT_NEAR(Mi, -fm[pin.getFirstUIndex(s)], 1e-12) << "joint " << i;
     // ... which is inside Simbody's reaction moment on link i+1.
-    EXPECT_NEAR(Mi, -nb::jointReaction(s, beam, i)[2], 1e-9 * (1 + std::abs(Mi))) << "joint " << i;
+    EXPECT_NEAR(Mi, -nb::calcJointReaction(s, beam, i)[2], 1e-9 * (1 + std::abs(Mi))) << "joint " << i;
   }
 }
 
@@ -162,9 +162,9 @@ TEST(BeamJoints, ReactionsBalanceNewtonEuler) {
   beam.links[1].setOneU(s, 0, -2.1);
   m.system.realize(s, SimTK::Stage::Acceleration);
 
-  const std::vector<Vec3> R = nb::beamReactions(s, beam);  // [0]: ground -> link 1, [1]: joint 1
+  const std::vector<Vec3> R = nb::calcBeamReactions(s, beam);  // [0]: ground -> link 1, [1]: joint 1
   ASSERT_EQ(R.size(), 2u);
-  const Vec3 R1 = nb::jointReaction(s, beam, 1);
+  const Vec3 R1 = nb::calcJointReaction(s, beam, 1);
   EXPECT_NEAR((R1 - R[1]).norm(), 0.0, 1e-14);
   const double mass = 0.9, l = 0.2, Izz = mass * l * l / 12, g = 9.81;
   const Vec3 com(l / 2, 0, 0);
@@ -187,7 +187,7 @@ TEST(BeamJoints, ReactionsBalanceNewtonEuler) {
   }
   // The root pin carries no moment; joint 1 carries Eq. 16.
   EXPECT_NEAR(R[0][2], 0.0, 1e-9);
-  EXPECT_NEAR(-R[1][2], nb::jointMoment(s, beam, 1), 1e-9);
+  EXPECT_NEAR(-R[1][2], nb::calcJointMoment(s, beam, 1), 1e-9);
 }
 
 // The end weld's reaction is at the joint (link n's end), not at B's origin: on B, the
@@ -208,7 +208,7 @@ TEST(BeamJoints, EndWeldReactionIsAtTheJoint) {
   beam.links[1].setOneQ(s, 0, -0.2);
   beam.links[2].setOneU(s, 0, 0.8);
   m.system.realize(s, SimTK::Stage::Acceleration);
-  const std::vector<Vec3> R = nb::beamReactions(s, beam);
+  const std::vector<Vec3> R = nb::calcBeamReactions(s, beam);
   ASSERT_EQ(R.size(), 4u);
   const SimTK::MobilizedBody& B = beam.endBody;
   const Vec3 pJ = beam.links[2].findStationLocationInGround(s, Vec3(o.link_length, 0, 0));
@@ -248,11 +248,11 @@ TEST(BeamRigid, WeldMomentIsCantileverBendingMoment) {
     // Weight of links i+1..7 at (k - i - 1/2) l outboard of joint i, tip down: M_i < 0 as Eq. 16.
     double Mi = 0;
     for (int k = i + 1; k <= 7; ++k) Mi -= mass * g * (k - i - 0.5) * l;
-    EXPECT_NEAR(nb::jointMoment(s, beam, i), Mi, 1e-9) << "joint " << i;
-    EXPECT_NEAR(nb::jointAngle(s, beam, i), 0.0, 1e-15);
+    EXPECT_NEAR(nb::calcJointMoment(s, beam, i), Mi, 1e-9) << "joint " << i;
+    EXPECT_NEAR(nb::calcJointAngle(s, beam, i), 0.0, 1e-15);
   }
-  EXPECT_THROW(nb::jointMoment(s, beam, 0), std::out_of_range);
-  EXPECT_THROW(nb::jointMoment(s, beam, 7), std::out_of_range);
+  EXPECT_THROW(nb::calcJointMoment(s, beam, 0), std::out_of_range);
+  EXPECT_THROW(nb::calcJointMoment(s, beam, 7), std::out_of_range);
 }
 
 // Gravity is left out of the dry modes; with it, a hanging 1-link pendulum has

@@ -34,9 +34,9 @@ TEST(HullSet, PosesComeFromTheModel) {
   nc::HullSet hulls;
   hulls.add("hull1", c.hull1, c.section).add("hull2", c.beam.endBody, c.section);
   EXPECT_EQ(hulls.size(), 2);
-  EXPECT_EQ(hulls.names(), (std::vector<std::string>{"hull1", "hull2"}));
-  EXPECT_EQ(hulls.sections().size(), 2u);
-  EXPECT_EQ(hulls.bodies()[1].getMobilizedBodyIndex(), c.beam.endBody.getMobilizedBodyIndex());
+  EXPECT_EQ(hulls.getNames(), (std::vector<std::string>{"hull1", "hull2"}));
+  EXPECT_EQ(hulls.getSections().size(), 2u);
+  EXPECT_EQ(hulls.getBodies()[1].getMobilizedBodyIndex(), c.beam.endBody.getMobilizedBodyIndex());
   const SimTK::State s = c.system.realizeTopology();
   const auto p = hulls.calcPoses(s);
   ASSERT_EQ(p.size(), 2u);
@@ -46,7 +46,7 @@ TEST(HullSet, PosesComeFromTheModel) {
   EXPECT_NEAR(p[1].p_WB.x(), 2.0 + 1.8 * std::cos(0.02), 1e-14);
   EXPECT_NEAR(p[1].p_WB.y(), -0.01 + 1.8 * std::sin(0.02), 1e-14);
   EXPECT_NEAR(p[1].theta, 0.02, 1e-14);
-  const auto st = hulls.staticsHulls(s);
+  const auto st = hulls.calcStaticsHulls(s);
   EXPECT_EQ(st[1].name, "hull2");
   EXPECT_EQ(st[1].given.p_WB, p[1].p_WB);
 }

@@ -26,9 +26,9 @@ class SyntheticModel : public HydroModel {
   explicit SyntheticModel(int nb)
       : nb_(nb), F0c(Eigen::VectorXd::Zero(3 * nb)), K(Eigen::VectorXd::Zero(3 * nb)),
         p0(Eigen::VectorXd::Zero(3 * nb)), Ma(Eigen::MatrixXd::Zero(3 * nb, 3 * nb)) {}
-  int numBodies() const override { return nb_; }
-  int fluidStateSize() const override { return 2; }
-  Eigen::VectorXd initialFluidState() const override { return Eigen::Vector2d(1.0, 0.0); }
+  int getNumBodies() const override { return nb_; }
+  int getFluidStateSize() const override { return 2; }
+  Eigen::VectorXd getInitialFluidState() const override { return Eigen::Vector2d(1.0, 0.0); }
   void evaluate(double, const Eigen::VectorXd& z, const std::vector<nwt::bem::BodyState>& b, Eigen::VectorXd& zdot,
                 nwt::bem::BodyLoads& loads) override {
     zdot = Eigen::Vector2d(z[1], -z[0]);

@@ -28,9 +28,9 @@ constexpr double kMass = 237.3, kInertia = 20.0, kG = 9.81;  // [kg/m], [kg m^2/
 class LinearFluid : public HydroModel {
  public:
   LinearFluid(Eigen::Vector3d p1, Eigen::Vector3d p2) : p0_{p1, p2} {}
-  int numBodies() const override { return 2; }
-  int fluidStateSize() const override { return 2; }
-  Eigen::VectorXd initialFluidState() const override { return Eigen::Vector2d(1.0, 0.0); }
+  int getNumBodies() const override { return 2; }
+  int getFluidStateSize() const override { return 2; }
+  Eigen::VectorXd getInitialFluidState() const override { return Eigen::Vector2d(1.0, 0.0); }
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<nwt::bem::BodyState>& b, Eigen::VectorXd& zdot,
                 nwt::bem::BodyLoads& loads) override {
     zdot = Eigen::Vector2d(z[1], -z[0]);
@@ -100,7 +100,7 @@ Record run(double damping, double dt, nwt::bem::Integrator method, int substeps,
       if (sim.getNumSteps() % every != 0) return;
       r.roll1.push_back(c.roll(s, c.hull1));
       r.roll2.push_back(c.roll(s, c.hull2));
-      r.j3.push_back(nwt::bodies::jointAngle(s, c.beam, 3));
+      r.j3.push_back(nwt::bodies::calcJointAngle(s, c.beam, 3));
       if (!std::isfinite(r.roll1.back()) || std::abs(r.roll1.back()) > 10.0) throw nwt::RunError(s.getTime(), "blew up");
     });
   } catch (const nwt::RunError&) {

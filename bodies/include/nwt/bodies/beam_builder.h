@@ -98,7 +98,7 @@ Beam addBeam(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem
 /// phi_{i+1} - phi_i [rad] at joint i (1 <= i <= n-1), from the links' rotations in Ground,
 /// wrapped to (-pi, pi]; equals the Pin's q (0 for a weld). Stage::Position.
 /// Throws std::out_of_range for a bad i.
-double jointAngle(const SimTK::State& s, const Beam& beam, int i);
+double calcJointAngle(const SimTK::State& s, const Beam& beam, int i);
 
 /// The bending moment [N m] at joint i, with Eq. 16's sign: the moment about z that joint i
 /// applies to link i (link i+1 gets minus it).
@@ -107,17 +107,17 @@ double jointAngle(const SimTK::State& s, const Beam& beam, int i);
 ///    mobility force they apply, and -rmz of jointReaction (which includes it).
 ///  - Weld: -rmz of jointReaction, the weld's reaction moment (Stage::Acceleration).
 /// Throws std::out_of_range for a bad i; Simbody throws if s is not realized far enough.
-double jointMoment(const SimTK::State& s, const Beam& beam, int i);
+double calcJointMoment(const SimTK::State& s, const Beam& beam, int i);
 
 /// Simbody's reaction at joint i (1 <= i <= n-1) from calcMobilizerReactionForces: the
 /// force and moment the joint applies to link i+1, at the joint point (its M frame origin),
 /// in Ground: (rx [N], ry [N], rmz [N m]). Includes the mobility (spring, damper) torque.
 /// Stage::Acceleration. Throws std::out_of_range for a bad i.
-SimTK::Vec3 jointReaction(const SimTK::State& s, const Beam& beam, int i);
+SimTK::Vec3 calcJointReaction(const SimTK::State& s, const Beam& beam, int i);
 
 /// The same for every mobilized body of the beam at once (one reaction solve): index 0 is
 /// the root mobilizer (A -> link 1), index i joint i, and index n the B weld if present; each
 /// at its joint point (the B weld: link n's end, not B's origin), on the outboard body, in Ground.
-std::vector<SimTK::Vec3> beamReactions(const SimTK::State& s, const Beam& beam);
+std::vector<SimTK::Vec3> calcBeamReactions(const SimTK::State& s, const Beam& beam);
 
 }  // namespace nwt::bodies

@@ -7,10 +7,10 @@
 //
 //   coupling::HullSet hulls;
 //   hulls.add("hull1", hull1, section).add("hull2", beam.endBody, section);
-//   const bem::Tank tank(options, hulls.sections());
+//   const bem::Tank tank(options, hulls.getSections());
 //   SimTK::State s = system.realizeTopology();               // the model's own poses
 //   coupling::TankHydro hydro(tank, hulls.calcPoses(s));
-//   coupling::HydroForce force(system, hydro, hulls.bodies());
+//   coupling::HydroForce force(system, hydro, hulls.getBodies());
 //
 // Files including this header need -UNDEBUG (linking nwt_coupling adds it).
 #pragma once
@@ -34,16 +34,16 @@ class HullSet {
 
   int size() const { return static_cast<int>(hulls_.size()); }
   /// The sections in B, in the order added (for bem::Tank).
-  std::vector<bem::HullSection> sections() const;
+  std::vector<bem::HullSection> getSections() const;
   /// The bodies, in the order added (for HydroForce, CoupledRecording).
-  std::vector<SimTK::MobilizedBody> bodies() const;
-  std::vector<std::string> names() const;
+  std::vector<SimTK::MobilizedBody> getBodies() const;
+  std::vector<std::string> getNames() const;
   /// The pose of every hull (p_WB [m], theta [rad], velocities [m/s, rad/s]) in `state`,
   /// realised here to Velocity if it is not yet: the Simbody model is the one source of
   /// the poses (a hull on a beam sits where its beam puts it).
   std::vector<bem::BodyState> calcPoses(const SimTK::State& state) const;
   /// The hulls for solveStatics, with the poses of `state` as the given ones.
-  std::vector<StaticsHull> staticsHulls(const SimTK::State& state) const;
+  std::vector<StaticsHull> calcStaticsHulls(const SimTK::State& state) const;
 
  private:
   struct Hull {

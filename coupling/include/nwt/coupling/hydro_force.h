@@ -57,8 +57,8 @@ class HydroForceImpl;
 class HydroForce {
  public:
   /// Throws InputError: no bodies, Ground in `bodies`, a body twice, a body of another
-  /// matter subsystem, model.numBodies() != bodies.size(), a model with
-  /// initialFluidState().size() != fluidStateSize(), or constraints present; and, for a
+  /// matter subsystem, model.getNumBodies() != bodies.size(), a model with
+  /// getInitialFluidState().size() != getFluidStateSize(), or constraints present; and, for a
   /// TankHydro model, a body joined to a hull by a mobilizer (a beam's link) at a point
   /// more than bem::HullSection::attachmentTolerance() outside the hull's section.
   HydroForce(SimTK::MultibodySystem& system, HydroModel& model, std::vector<SimTK::MobilizedBody> bodies);

@@ -22,11 +22,11 @@ class HydroModel {
  public:
   virtual ~HydroModel() = default;
   /// Number of bodies nb; loads are 3 nb long.
-  virtual int numBodies() const = 0;
+  virtual int getNumBodies() const = 0;
   /// Size of the fluid state z (>= 0).
-  virtual int fluidStateSize() const = 0;
-  /// z at the start of the run (size fluidStateSize()).
-  virtual Eigen::VectorXd initialFluidState() const = 0;
+  virtual int getFluidStateSize() const = 0;
+  /// z at the start of the run (size getFluidStateSize()).
+  virtual Eigen::VectorXd getInitialFluidState() const = 0;
   /// At time t [s] with fluid state z and body states (pose/velocity of each body
   /// frame B in the tank frame W, see bem/body.h), returns dz/dt (size of z) and the
   /// loads F0 (3 nb) and Ma (3 nb x 3 nb, symmetric): the load on body k, at B_k in W,

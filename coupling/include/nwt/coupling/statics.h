@@ -89,6 +89,6 @@ StaticsResult solveStatics(const SimTK::MultibodySystem& system, SimTK::State& s
 
 /// The pose of a body frame in Ground at `state` (Stage::Position), as a bem::BodyState
 /// with zero velocities.
-bem::BodyState bodyPose(const SimTK::State& state, const SimTK::MobilizedBody& body);
+bem::BodyState calcBodyPose(const SimTK::State& state, const SimTK::MobilizedBody& body);
 
 }  // namespace nwt::coupling

@@ -26,9 +26,9 @@ class TankHydro : public HydroModel {
   /// Starts from a given free surface (restarts, or a surface from another run).
   TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial);
 
-  int numBodies() const override { return tank_.numBodies(); }
-  int fluidStateSize() const override { return 3 * initial_.size(); }
-  Eigen::VectorXd initialFluidState() const override { return initial_.pack(); }
+  int getNumBodies() const override { return tank_.numBodies(); }
+  int getFluidStateSize() const override { return 3 * initial_.size(); }
+  Eigen::VectorXd getInitialFluidState() const override { return initial_.pack(); }
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
                 Eigen::VectorXd& zdot, bem::BodyLoads& loads) override;
   void setAccelerations(const Eigen::VectorXd& a) override;
@@ -44,14 +44,14 @@ class TankHydro : public HydroModel {
   /// Throws InputError (key "restart") for a memory of another coupling or size.
   void setMemory(const Eigen::VectorXd& memory) override;
 
-  const bem::Tank& tank() const { return tank_; }
+  const bem::Tank& getTank() const { return tank_; }
   /// The free surface of a fluid state z.
-  bem::FreeSurfaceState surface(const Eigen::VectorXd& z) const {
+  bem::FreeSurfaceState calcSurface(const Eigen::VectorXd& z) const {
     return bem::FreeSurfaceState::unpack(z, initial_.segments);
   }
   /// The last evaluation (after a step: at the step's end state), with the
   /// pressure for the accelerations Simbody produced.
-  const bem::TankEvaluation& lastEvaluation();
+  const bem::TankEvaluation& getLastEvaluation();
   void setCoupling(Coupling c) { coupling_ = c; }
 
  private:
