@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 
@@ -29,10 +30,10 @@ CoupledSimulation::CoupledSimulation(const SimTK::MultibodySystem& system, const
 }
 
 void CoupledSimulation::fullEval(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot, Eigen::VectorXd& loads) {
-  hydro_->setFrozenLoads(nullptr);
+  hydro_->clearFrozenLoads(state_);
   rhs(t, y, ydot);
   ++evals_;
-  const bem::BodyLoads& L = hydro_->getLastLoads();
+  const bem::BodyLoads& L = hydro_->getLoads(state_);
   const int n3 = static_cast<int>(L.F0.size());
   loads.resize(n3 + n3 * n3);
   loads.head(n3) = L.F0;
@@ -52,7 +53,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
                                  const double tau[4], int m) {
   bem::ScopedTimer timer(substepTime_);
   const double H = stepper_.dt(), h = H / m;
-  const int n3 = static_cast<int>(hydro_->getLastLoads().F0.size());
+  const int n3 = 3 * hydro_->getNumBodies();
   Eigen::VectorXd loads(L[0].size());
   auto f = [&](double ts, const Eigen::VectorXd& ys, Eigen::VectorXd& d) {
     double w[4];
@@ -61,7 +62,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
     frozen_.F0 = loads.head(n3);
     frozen_.Ma = Eigen::Map<const Eigen::MatrixXd>(loads.data() + n3, n3, n3);
     frozen_.Ma = 0.5 * (frozen_.Ma + frozen_.Ma.transpose()).eval();
-    hydro_->setFrozenLoads(&frozen_);
+    hydro_->setFrozenLoads(state_, frozen_);
     rhs(ts, ys, d, /*structureOnly=*/true);
   };
   for (int k = 0; k < m; ++k) {
@@ -75,7 +76,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
     f(ts + h, tmp_, k4_);
     y += h / 6.0 * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
   }
-  hydro_->setFrozenLoads(nullptr);
+  hydro_->clearFrozenLoads(state_);
   lastEvalTime_ = NAN;  // the state is no longer realised at a full evaluation
 }
 
@@ -166,8 +167,13 @@ void CoupledSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd&
   }
 }
 
-SteppingState CoupledSimulation::getSteppingState() const {
-  SteppingState s;
+bem::SteppingState CoupledSimulation::getSteppingState() const {
+  bem::SteppingState s;
+  s.kind = getKind();
+  if (hydro_) {
+    s.segments = hydro_->getModel().getFluidSegments();
+    s.model = hydro_->getModel().getMemory();
+  }
   s.t = getTime();
   s.steps = steps_;
   s.evaluations = getNumEvaluations();
@@ -184,7 +190,16 @@ SteppingState CoupledSimulation::getSteppingState() const {
   return s;
 }
 
-void CoupledSimulation::setSteppingState(const SteppingState& s) {
+void CoupledSimulation::setSteppingState(const bem::SteppingState& s) {
+  if (s.kind != getKind())
+    throw InputError("restart", "the checkpoint's state is of a `" + s.kind + "` run, this is a `coupled` run");
+  const std::vector<int> segments = hydro_ ? hydro_->getModel().getFluidSegments() : std::vector<int>{};
+  if (s.segments != segments)
+    throw InputError("restart", bem::detail::cat("the checkpoint's free surface has segments of [",
+                                                 bem::detail::joined(s.segments), "] nodes, this tank [",
+                                                 bem::detail::joined(segments), "]"));
+  if (!hydro_ && s.model.size() != 0)
+    throw InputError("restart", "the checkpoint has a fluid-model memory; give the HydroForce to this simulation");
   if (s.y.size() != y_.size()) {
     throw InputError("restart", "the checkpoint's state has " + std::to_string(s.y.size()) +
                                     " entries, this system has " + std::to_string(y_.size()));
@@ -193,10 +208,11 @@ void CoupledSimulation::setSteppingState(const SteppingState& s) {
     throw InputError("restart", "the checkpoint's integrator history has " + std::to_string(s.history.size()) +
                                     " entries (at most 4)");
   }
-  const int nl = m_ > 1 ? static_cast<int>(hydro_->getLastLoads().F0.size()) : 0;
+  const int nl = m_ > 1 ? 3 * hydro_->getNumBodies() : 0;
   for (const auto& h : s.history)
     if (h.size() != y_.size() + nl + nl * nl)
       throw InputError("restart", "the checkpoint's integrator history has the wrong size");
+  if (hydro_) hydro_->updModel().setMemory(s.model);  // checks it before anything changes
   y_ = s.y;
   steps_ = s.steps;
   regrids_ = s.regrids;
@@ -249,7 +265,7 @@ void CoupledSimulation::step() {
     } catch (const RunError&) {
       y_ = y0;
       nhist_ = nh0;
-      hydro_->setFrozenLoads(nullptr);
+      hydro_->clearFrozenLoads(state_);
       Eigen::VectorXd d;
       rhs(t0, y_, d);  // leave the state realised at the last good step
       throw;

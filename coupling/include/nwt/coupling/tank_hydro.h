@@ -26,32 +26,42 @@ class TankHydro : public HydroModel {
   /// Starts from a given free surface (restarts, or a surface from another run).
   TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial);
 
-  int numBodies() const override { return tank_.numBodies(); }
-  int fluidStateSize() const override { return 3 * initial_.size(); }
-  Eigen::VectorXd initialFluidState() const override { return initial_.pack(); }
+  int getNumBodies() const override { return tank_.numBodies(); }
+  int getFluidStateSize() const override { return 3 * initial_.size(); }
+  Eigen::VectorXd getInitialFluidState() const override { return initial_.pack(); }
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
                 Eigen::VectorXd& zdot, bem::BodyLoads& loads) override;
   void setAccelerations(const Eigen::VectorXd& a) override;
   /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
   /// mesh.regrid_ratio of the tank's options).
   bool remapFluidState(long step, Eigen::VectorXd& z) override;
+  std::vector<int> getFluidSegments() const override { return initial_.segments; }
+  /// The lagging couplings' memory: Explicit, the previous evaluation's
+  /// accelerations (3 nb); SeedBackwardDifference, the hull Phi at the two latest
+  /// distinct times; Exact, none (empty). Packed as [1, a] or [2, records, then per
+  /// record t, bodies, per body n, (s, Phi) n times].
+  Eigen::VectorXd getMemory() const override;
+  /// Throws InputError (key "restart") for a memory of another coupling or size.
+  void setMemory(const Eigen::VectorXd& memory) override;
 
-  const bem::Tank& tank() const { return tank_; }
+  const bem::Tank& getTank() const { return tank_; }
   /// The free surface of a fluid state z.
-  bem::FreeSurfaceState surface(const Eigen::VectorXd& z) const {
+  bem::FreeSurfaceState calcSurface(const Eigen::VectorXd& z) const {
     return bem::FreeSurfaceState::unpack(z, initial_.segments);
   }
   /// The last evaluation (after a step: at the step's end state), with the
   /// pressure for the accelerations Simbody produced.
-  const bem::TankEvaluation& lastEvaluation();
+  const bem::TankEvaluation& getLastEvaluation();
   void setCoupling(Coupling c) { coupling_ = c; }
 
  private:
   const bem::Tank& tank_;
   bem::FreeSurfaceState initial_;
   bem::TankEvaluation ev_;
-  Eigen::VectorXd accel_, accelPrev_;
-  std::vector<bem::BodySurfacePhi> history_;  // hull Phi at the two latest distinct times
+  Eigen::VectorXd accel_;  // of the last evaluation, for its pressure (a cache)
+  // The memory of the lagging couplings (getMemory: part of the stepping state).
+  Eigen::VectorXd accelPrev_;                 // Explicit: a of the previous evaluation
+  std::vector<bem::BodySurfacePhi> history_;  // Seed: hull Phi at the two latest distinct times
   Coupling coupling_ = Coupling::Exact;
 };
 

@@ -5,4 +5,5 @@
 
 namespace nwt::bem::detail {
 using nwt::detail::cat;
+using nwt::detail::joined;
 }  // namespace nwt::bem::detail
