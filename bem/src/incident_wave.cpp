@@ -34,6 +34,8 @@ std::vector<WaveComponent> paddleComponents(const TankOptions& o, const Wavemake
 IncidentWave::IncidentWave(const TankOptions& o, const Wavemaker& wm)
     : depth_(o.tank.depth), g_(o.fluid.gravity), ramp_(o.wavemaker.ramp), stop_(o.wavemaker.stop) {
   if (o.wavemaker.type == WavemakerType::None || o.wavemaker.signal == WaveSignal::File) return;
+  // An idle regular wavemaker (frequency 0) makes no wave; a bad frequency is Tank's to report.
+  if (o.wavemaker.signal == WaveSignal::Regular && !(o.wavemaker.frequency > 0.0)) return;
   c_ = paddleComponents(o, wm);
   for (const auto& c : c_) cg_.push_back(analytic::groupSpeed(c.omega, depth_, g_));
 }

@@ -51,12 +51,12 @@ int main(int argc, char** argv) try {
 
   // Gravity, the equilibrium in still water, then the tank as the last force element.
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, o.fluid.gravity);
-  const bem::Tank tank(o, hulls.sections());
+  const bem::Tank tank(o, hulls.getSections());
   SimTK::State eq = system.realizeTopology();
   const coupling::StaticsResult statics =
-      coupling::solveStatics(system, eq, hulls.staticsHulls(eq), {o.fluid.density, o.fluid.gravity});
+      coupling::solveStatics(system, eq, hulls.calcStaticsHulls(eq), {o.fluid.density, o.fluid.gravity});
   coupling::TankHydro hydro(tank, hulls.calcPoses(eq));
-  coupling::HydroForce force(system, hydro, hulls.bodies());
+  coupling::HydroForce force(system, hydro, hulls.getBodies());
   SimTK::State s0 = system.realizeTopology();
   s0.updQ() = eq.getQ();
 
@@ -71,7 +71,7 @@ int main(int argc, char** argv) try {
   ro.scenario_name = "quadrimaran";
   ro.scenario_file = sc.path;
   ro.snapshot_every = sc.output.snapshot_every;
-  ro.bodies = hulls.names();
+  ro.bodies = hulls.getNames();
   std::vector<std::string> beamNames;
   for (const app::BeamSpec& b : sc.beams) beamNames.push_back(b.name);
   beamNames.push_back(beamOptions.name);
@@ -79,7 +79,7 @@ int main(int argc, char** argv) try {
     for (const auto& n : app::beamLinkNames(beamNames[i], beams[i].size())) ro.bodies.push_back(n);
     for (const auto& n : app::beamJointNames(beamNames[i], beams[i].size())) ro.joints.push_back(n);
   }
-  app::CoupledRecording view(system, sim, hydro, force, hulls.bodies(), beams, linkLengths);
+  app::CoupledRecording view(system, sim, hydro, force, hulls.getBodies(), beams, linkLengths);
   app::RunRecorder recorder(tank, argv[2], ro);
   sim.runTo(o.time.end, [&](const SimTK::State&) { recorder.record(sim.getNumSteps(), view); });
   recorder.finish("completed", 0, sim.getNumSteps(), sim.getNumEvaluations(), sim.getTime());

@@ -24,8 +24,8 @@ class Wavemaker;
 class IncidentWave {
  public:
   IncidentWave() = default;
-  /// Empty (no components) for wavemaker type none or signal file: these have no linear
-  /// components. Keeps copies of what it needs from `wm`.
+  /// Empty (no components) for wavemaker type none, signal file, or a regular signal of
+  /// frequency <= 0: these have no linear components. Keeps copies of what it needs from `wm`.
   IncidentWave(const TankOptions& o, const Wavemaker& wm);
   bool empty() const { return c_.empty(); }
   /// eta_I [m] at x [m] and Phi_I [m^2/s] at (x, y) [m], time t [s]; 0 when empty.
