@@ -86,6 +86,10 @@ TEST(Waves, BadSignalKeysExitTwoWithTheLine) {
                 csv.string() + " --out " + (kWork / "abrupt").string()),
             2);
   EXPECT_NE(err().find(csv.string() + ":2: the paddle starts abruptly"), std::string::npos) << err();
+  // An incident gauge needs a wave to record (gauges.N.incident).
+  EXPECT_EQ(nwt("check " + kFlap + " --set wavemaker.type=none --set 'gauges=[{name: g1, x: 2.0, incident: true}]'"), 2);
+  EXPECT_NE(err().find("gauges.0.incident = true: an incident gauge records the paddle's linear wave"), std::string::npos)
+      << err();
 }
 
 // summary.json of a focused run reports where, when and how high the group focused: the
