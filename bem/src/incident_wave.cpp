@@ -5,17 +5,11 @@
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/wavemaker.h"
+#include "smoothstep.h"
 
 namespace nwt::bem {
 
 namespace {
-
-/// Quintic smoothstep S(s) on [0, 1], 0 before and 1 after.
-double smoothstep(double s) {
-  if (s <= 0.0) return 0.0;
-  if (s >= 1.0) return 1.0;
-  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-}
 
 /// The paddle's components: those of an irregular or focused signal, or the regular sine's.
 std::vector<WaveComponent> paddleComponents(const TankOptions& o, const Wavemaker& wm) {
@@ -42,7 +36,7 @@ IncidentWave::IncidentWave(const TankOptions& o, const Wavemaker& wm)
 
 double IncidentWave::ramp(double t) const {
   // Wavemaker::ramp's r(t) = S(t / T_r) (1 - S((t - t_stop) / T_r)); a step when T_r = 0.
-  auto half = [this](double tau) { return ramp_ > 0.0 ? smoothstep(tau / ramp_) : (tau > 0.0 ? 1.0 : 0.0); };
+  auto half = [this](double tau) { return ramp_ > 0.0 ? detail::smoothstep(tau / ramp_) : (tau > 0.0 ? 1.0 : 0.0); };
   return half(t) * (std::isfinite(stop_) ? 1.0 - half(t - stop_) : 1.0);
 }
 

@@ -6,19 +6,9 @@
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/wavemaker.h"
+#include "smoothstep.h"
 
 namespace nwt::bem {
-
-namespace {
-
-/// Quintic smoothstep S(s) on [0, 1], 0 before and 1 after.
-double smoothstep(double s) {
-  if (s <= 0.0) return 0.0;
-  if (s >= 1.0) return 1.0;
-  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-}
-
-}  // namespace
 
 WaveAbsorber::WaveAbsorber(const TankOptions& o, const Wavemaker& wm) {
   const AbsorberOptions& a = o.absorber;
@@ -55,7 +45,7 @@ WaveAbsorber::WaveAbsorber(const TankOptions& o, const Wavemaker& wm) {
 double WaveAbsorber::damping(double x, double t) const {
   if (!enabled_ || x <= x0_ || x >= x0_ + L_ || t <= on_) return 0.0;
   const double s = std::sin(M_PI * (x - x0_) / L_);
-  return nu_ * s * s * smoothstep((t - on_) * omega_ / (2.0 * M_PI));
+  return nu_ * s * s * detail::smoothstep((t - on_) * omega_ / (2.0 * M_PI));
 }
 
 void WaveAbsorber::target(double x, double y, double t, double& eta, double& phi) const {
