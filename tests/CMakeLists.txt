@@ -63,6 +63,9 @@ add_dependencies(test_analyze nwt)
 # nwt_analyze.py on synthetic run folders (Debian's python3-pytest, -numpy, -scipy, -matplotlib, -yaml).
 add_test(NAME nwt_analyze_py COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
          ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_analyze.py)
+# nwt_harmonics.py (the bar's harmonic fits and the incident/reflected split) on synthetic records.
+add_test(NAME nwt_harmonics_py COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_harmonics.py)
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
 nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_absorber SOURCES bem/test_wave_absorber.cpp LIBS nwt::bem)

@@ -13,6 +13,14 @@ columns pair with the run's gauge columns in order. Its window is its last
 `--periods` periods; the run's ends at `--window` [s] (default: its end). The
 frequency of the measured record is fitted (the one of most fitted variance at its
 first gauge, within 2% of --frequency); the run's is --frequency.
+
+With `--separate X1 X2 --depth H` the first harmonic at the first two gauges (at x = X1
+and X2 [m], both in water of depth H [m], the bottom flat between them) is also split
+into its incident and reflected waves (Goda & Suzuki 1976): the complex amplitudes
+Z_j = a_1 - i b_1 at x_j solve Z_j = a_I exp(-i k x_j) + a_R exp(i k x_j), with k from
+omega^2 = g k tanh kh. It prints |a_I|, |a_R| and R = |a_R| / |a_I| for both records, so
+that a run can be set to the measured incident wave rather than to one gauge's sum of
+incident and reflected waves. Singular where k (X2 - X1) is a multiple of pi.
 """
 import argparse
 import sys
@@ -28,6 +36,35 @@ def harmonics(t, eta, f, n):
         cols += [np.cos(k * w * t), np.sin(k * w * t)]
     c, *_ = np.linalg.lstsq(np.column_stack(cols), eta, rcond=None)
     return np.hypot(c[1::2], c[2::2])
+
+
+def complex_first(t, eta, f):
+    """Z = a_1 - i b_1 of the first harmonic (eta = Re(Z exp(i w t)) + ...) [unit of eta]."""
+    w = 2 * np.pi * f
+    cols = [np.ones_like(t)]
+    for k in range(1, 4):
+        cols += [np.cos(k * w * t), np.sin(k * w * t)]
+    c, *_ = np.linalg.lstsq(np.column_stack(cols), eta, rcond=None)
+    return c[1] - 1j * c[2]
+
+
+def wavenumber(f, h, g=9.81):
+    """k [1/m] of omega^2 = g k tanh(k h), by fixed-point iteration from the deep-water k."""
+    w = 2 * np.pi * f
+    k = w * w / g
+    for _ in range(200):
+        k = w * w / (g * np.tanh(k * h))
+    return k
+
+
+def separate(t, e1, e2, f, x1, x2, h):
+    """(|a_I|, |a_R|) of the first harmonic from two gauges at x1, x2 [m], depth h [m]."""
+    k = wavenumber(f, h)
+    if abs(np.sin(k * (x2 - x1))) < 0.1:
+        sys.exit(f"nwt_harmonics: k (X2 - X1) = {k * (x2 - x1):.3f} rad is too near a multiple of pi")
+    m = np.array([[np.exp(-1j * k * x1), np.exp(1j * k * x1)], [np.exp(-1j * k * x2), np.exp(1j * k * x2)]])
+    a_i, a_r = np.linalg.solve(m, [complex_first(t, e1, f), complex_first(t, e2, f)])
+    return abs(a_i), abs(a_r)
 
 
 def read(path):
@@ -62,7 +99,12 @@ def main():
     p.add_argument("--periods", type=int, default=4, help="whole periods in each window")
     p.add_argument("--window", type=float, default=None, help="end of the run's window [s]")
     p.add_argument("--harmonics", type=int, default=3)
+    p.add_argument("--separate", type=float, nargs=2, metavar=("X1", "X2"),
+                   help="x [m] of the first two gauges: split their first harmonic into incident and reflected")
+    p.add_argument("--depth", type=float, default=None, help="water depth [m] at the two gauges (with --separate)")
     a = p.parse_args()
+    if a.separate is not None and (a.depth is None or a.depth <= 0):
+        p.error("--separate needs --depth H > 0 [m]")
     if a.periods < 1 or a.harmonics < 1 or a.frequency <= 0:
         p.error("--periods, --harmonics and --frequency must be positive")
     tr, er, names = read(a.gauges)
@@ -83,6 +125,12 @@ def main():
         ar = 1e3 * harmonics(tr[rw], er[g][rw], a.frequency, a.harmonics)
         row = " ".join(f"{m:8.2f} {r:8.2f} {r / m:6.3f}" for m, r in zip(am, ar))
         print(f"{names[g]:>6} {row}")
+    if a.separate is not None and len(names) >= 2:
+        x1, x2 = a.separate
+        for label, t, e, w, f in (("measured", tm, em, mw, fm), ("run", tr, er, rw, a.frequency)):
+            a_i, a_r = separate(t[w], e[0][w], e[1][w], f, x1, x2, a.depth)
+            print(f"{label:>8}: first harmonic at x = {x1:g}, {x2:g} m: incident {1e3 * a_i:.2f} mm, "
+                  f"reflected {1e3 * a_r:.2f} mm, R = {a_r / a_i:.3f}")
 
 
 if __name__ == "__main__":
