@@ -68,7 +68,6 @@ TankOptions flapTank(int cells, Integrator integ) {
   o.mesh.wall_spacing = kSpacing;
   o.mesh.bottom_spacing = kSpacing;
   o.time.dt = 0.02;
-  o.time.end = 100.0;
   o.time.integrator = integ;
   return o;
 }

@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
   o.mesh.bottom_spacing = 0.3;
   o.time.dt = 0.01;
   o.time.integrator = bem::Integrator::ABM4;
-  o.time.structure_substeps = 3;  // RK4 sub-steps of the beam (its 40 Hz mode) per ABM4 step
-  o.gauges = {{"g2", 2.0}, {"g3", 3.0}};                                    // [m] from the flap
+  o.gauges = {{2.0}, {3.0}};                                                // [m] from the flap
+  const int structureSubsteps = 3;  // RK4 sub-steps of the beam (its 40 Hz mode) per ABM4 step
   auto section = bem::HullSection::polygon(
       {{0.0, -0.492}, {0.3, -0.432}, {0.225, -0.1}, {0.225, 0.2}, {-0.225, 0.2}, {-0.225, -0.1}, {-0.3, -0.432}}, 9);
   section.node_grading = 1.5;  // nodes graded toward the hull vertices (docs/validation.md, check 2)
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   s0.updQ() = eq.getQ();
 
   // --- outputs: those of nwt run, by the same recorder ---------------------------------
-  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
+  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, structureSubsteps);
   app::CoupledRecording view(system, sim, hydro, force, hulls.getBodies(), {beam, beam23},
                              {beamOptions.link_length, beamOptions.link_length});
   app::RecorderOptions ro;
@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
     for (const auto& n : app::beamLinkNames(b, beam.size())) ro.bodies.push_back(n);
   for (const char* b : {"beam12", "beam23"})
     for (const auto& n : app::beamJointNames(b, beam.size())) ro.joints.push_back(n);
+  ro.gauges = {"g2", "g3"};  // the gauges.csv columns of o.gauges
   app::RunRecorder recorder(tank, args.out, ro);
 
   auto roll = [](const SimTK::MobilizedBody& b, const SimTK::State& s) {

@@ -38,11 +38,11 @@ int main(int argc, char** argv) {
     const nwt::bem::Tank tank(sc.tank, sc.hullSections());
     nwt::bem::TankSimulation sim(tank);
     std::printf("t");
-    for (const auto& g : sc.tank.gauges) std::printf(",%s", g.name.c_str());
+    for (const auto& name : sc.run.gauge_names) std::printf(",%s", name.c_str());
     std::printf("\n");
     printRow(tank, sim, sc.tank.gauges);
     const double dt = sc.tank.time.dt;
-    while (sim.getTime() < sc.tank.time.end - 0.5 * dt) {  // whole steps of dt [s]
+    while (sim.getTime() < sc.run.end - 0.5 * dt) {  // whole steps of dt [s]
       sim.step();
       printRow(tank, sim, sc.tank.gauges);
     }

@@ -59,7 +59,6 @@ double processSeconds() {
 }  // namespace
 
 int runBench(Scenario sc, int threads) {
-  bem::BemSolver::setNumThreads(threads);
   sc.output.plots = false;
   std::string tmpl = (fs::temp_directory_path() / "nwt_bench_XXXXXX").string();
   if (!mkdtemp(tmpl.data())) throw std::runtime_error("nwt bench: cannot create a temporary folder");
@@ -67,7 +66,7 @@ int runBench(Scenario sc, int threads) {
   RunOptions ro;
   ro.out_dir = dir.string();
   ro.quiet = true;
-  bem::profile() = {};
+  ro.threads = threads;
   const int code = runScenario(sc, ro);
   // What the user waits for: the process from its start to the end of runScenario
   // (nwt run exits there; its plots are drawn in the background). The plots, drawn
@@ -91,11 +90,12 @@ int runBench(Scenario sc, int threads) {
              threads > 1 ? "s" : "");
   fmt::print("  wall time {:.2f} s for {:.2f} s simulated; status {}\n", wall, j["simulated_time_s"].get<double>(),
              j["status"].get<std::string>());
-  const bem::Profile& pr = bem::profile();
+  const nlohmann::json& pr = j["linear_solver"];  // the run's solver (summary.json)
+  const long gmresColumns = pr["gmres_columns"].get<long>();
   fmt::print("  {} LU factorisations for {} assemblies; {} refinement steps on an earlier LU; GMRES: {} right-hand "
              "sides, {:.2f} iterations each\n",
-             pr.factorisations, pr.assemblies, pr.refinements, pr.gmresColumns,
-             pr.gmresColumns ? double(pr.gmresIterations) / pr.gmresColumns : 0.0);
+             pr["factorisations"].get<long>(), t["assemblies"].get<long>(), pr["refinements"].get<long>(), gmresColumns,
+             gmresColumns ? double(pr["gmres_iterations"].get<long>()) / gmresColumns : 0.0);
   fmt::print("  dense LU of the same size (PartialPivLU, random {}x{}, min of 20): {:.3f} ms\n", unknowns, unknowns,
              1e3 * lu);
   fmt::print("\n| per step | ms | / LU |\n|---|---|---|\n");

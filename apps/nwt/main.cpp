@@ -16,7 +16,6 @@
 #include <iostream>
 
 #include "nwt/analyze.h"
-#include "nwt/bem/bem_solver.h"
 #include "nwt/bench.h"
 #include "nwt/bem/error.h"
 #include "nwt/run.h"
@@ -110,7 +109,7 @@ int main(int argc, char** argv) {
       std::cout << nwt::app::staticsReport(nwt::app::solveScenarioStatics(scenario));
       return 0;
     }
-    nwt::bem::BemSolver::setNumThreads(threads);
+    run_options.threads = threads;
     return nwt::app::runScenario(scenario, run_options);
   } catch (const nwt::InputError& e) {
     std::cerr << e.what() << "\n";

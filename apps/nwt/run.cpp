@@ -182,6 +182,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   const bem::TankOptions& o = sc.tank;
   if (!ro.restart.empty() && !ro.initial_state.empty())
     throw InputError("--initial-state", "--restart continues a run, --initial-state starts a new one: give one");
+  bem::checkNumThreads(ro.threads);
   if (!(ro.checkpoint_every >= 0.0) || !std::isfinite(ro.checkpoint_every))
     throw InputError("--checkpoint-every",
                      fmt::format("--checkpoint-every = {} s: must be >= 0 (0 = only at the end)", ro.checkpoint_every));
@@ -222,6 +223,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   const std::unique_ptr<Runner> runner = makeRunner(tank, sc);
   Runner& sim = *runner;
   bem::Driver& driver = sim.driver();
+  driver.setNumThreads(ro.threads);
   RecordedSystem& view = sim.view();
   if (resume) driver.setSteppingState(loadSteppingState(*resume));
   if (initial) {
@@ -273,17 +275,18 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   ropt.snapshot_every = sc.output.snapshot_every;
   ropt.bodies = recordedBodies(sc);
   ropt.joints = recordedJoints(sc);
+  ropt.gauges = sc.run.gauge_names;
   RunRecorder rec(tank, out, ropt, resume ? &*resume : nullptr);
   const fs::path ckptDir = out / "checkpoint";
   fs::create_directories(ckptDir);
 
   const double dt = o.time.dt;
-  const long nsteps = std::lround(o.time.end / dt);
+  const long nsteps = std::lround(sc.run.end / dt);
   const double ckEverySeconds = ro.checkpoint_every_set || !resume ? ro.checkpoint_every
                                                                    : resume->getDouble("run.checkpoint_every");
   const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
   const double wallBefore = resume ? resume->getDouble("run.wall_s") : 0.0;
-  Progress progress(ro.quiet, view.time(), o.time.end, ro.progress);
+  Progress progress(ro.quiet, view.time(), sc.run.end, ro.progress);
   double outputTime = 0.0;  // [s] in the recorder (rows, snapshots, their evaluations)
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] {
@@ -372,7 +375,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                     {"unknowns", ev ? nlohmann::json(ev->mesh.numLocations()) : nlohmann::json(nullptr)}};
   extra["wall_time_s"] = wall();
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
-    const bem::Profile& p = bem::profile();
+    const bem::Profile p = driver.getProfile();
     const double sub = sim.substepTime(), other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime;
     extra["timing_s"] = {{"assembly", p.assembly},   {"factorisation", p.factorisation},
                          {"solves", p.solves},       {"structure_substeps", sub},
@@ -400,7 +403,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     // The one-screen report.
     std::string r = fmt::format("nwt: run {} (exit code {})\n", status, code);
     r += fmt::format("  simulated  {:.3f} of {:.3f} s in {:.1f} s wall ({:.2f}x real time), {} steps, {} evaluations\n",
-                     view.time(), o.time.end, wall(), wall() > 0 ? view.time() / wall() : 0.0, driver.getNumSteps(),
+                     view.time(), sc.run.end, wall(), wall() > 0 ? view.time() / wall() : 0.0, driver.getNumSteps(),
                      driver.getNumEvaluations());
     {
       const nlohmann::json& tj = j["timing_s"];
@@ -415,9 +418,10 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     if (!j["energy_drift_after_stop_rel"].is_null())
       r += fmt::format(", drift after the wavemaker stopped {:.2e}", j["energy_drift_after_stop_rel"].get<double>());
     r += "\n";
-    for (const auto& g : o.gauges) {
-      const nlohmann::json& e = j["gauges"][g.name];
-      r += fmt::format("  gauge {:<6} x = {:g} m: ", g.name, g.x);
+    for (std::size_t i = 0; i < o.gauges.size(); ++i) {
+      const std::string& name = sc.run.gauge_names[i];
+      const nlohmann::json& e = j["gauges"][name];
+      r += fmt::format("  gauge {:<6} x = {:g} m: ", name, o.gauges[i].x);
       if (!e.contains("linear_height_m")) r += "no wavemaker motion\n";
       else if (e["height_m"].is_null())
         r += fmt::format("H = -- (record too short), linear {:.4g} m\n", e["linear_height_m"].get<double>());

@@ -21,6 +21,9 @@ struct RunOptions {
   /// Draw the plots (output.plots) before returning; false: in a detached background
   /// process that starts as the run ends (the report says where they will appear).
   bool wait_plots = false;
+  /// Threads of the BEM assembly of the run's solver (bem::BemSolver::setNumThreads;
+  /// `nwt run --threads`); InputError (key --threads) for < 1.
+  int threads = 1;
   /// Called after every step with the simulated time t [s] and time.end [s]
   /// instead of the progress line (the Python module's progress bar); empty = the line.
   std::function<void(double t, double end)> progress;

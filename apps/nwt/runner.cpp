@@ -65,7 +65,7 @@ CoupledRunner::CoupledRunner(const bem::Tank& tank, const Scenario& sc, const be
   SimTK::State s = system_.realizeTopology();
   if (sc.statics) s.updQ() = q;
   sim_ = std::make_unique<coupling::CoupledSimulation>(system_, s, o.time.dt, o.time.integrator, *force_,
-                                                       o.time.structure_substeps);
+                                                       sc.run.structure_substeps);
   view_ = std::make_unique<CoupledRecording>(system_, *sim_, *hydro_, *force_, structure.hulls, structure.beams,
                                              linkLength);
 }

@@ -57,8 +57,8 @@ std::pair<double, double> parabolaTop(double x0, double y0, double x1, double y1
 // A focused signal's measured focus: the largest recorded elevation over the gauges
 // and time, its time and height refined by the parabola through the neighbouring
 // rows, its place by the parabola through the gauges beside it along x.
-nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<double>& t,
-                             const std::vector<std::vector<double>>& eta) {
+nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<std::string>& names,
+                             const std::vector<double>& t, const std::vector<std::vector<double>>& eta) {
   const auto& w = o.wavemaker;
   if (w.signal != bem::WaveSignal::Focused || eta.empty() || t.size() < 3) return nullptr;
   size_t gi = 0, ti = 1;
@@ -75,7 +75,7 @@ nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<double
   }
   if (lo >= 0 && hi >= 0 && eta[gi][ti] >= eta[lo][ti] && eta[gi][ti] >= eta[hi][ti])
     xf = parabolaTop(o.gauges[lo].x, eta[lo][ti], xf, eta[gi][ti], o.gauges[hi].x, eta[hi][ti]).first;
-  return {{"x_m", xf}, {"t_s", tf}, {"crest_m", crest}, {"gauge", o.gauges[gi].name},
+  return {{"x_m", xf}, {"t_s", tf}, {"crest_m", crest}, {"gauge", names[gi]},
           {"asked_x_m", w.focus_x}, {"asked_t_s", w.focus_t}, {"linear_crest_m", w.crest}};
 }
 
@@ -185,11 +185,15 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   snapEvery_ = opt_.snapshot_every > 0 ? std::max(1L, std::lround(opt_.snapshot_every / dt)) : 0;
   const bool moving = bem::wavemakerMoves(o.wavemaker);
   tQuiet_ = moving ? o.wavemaker.stop + o.wavemaker.ramp : 0.0;
+  if (opt_.gauges.size() != o.gauges.size())
+    throw InputError("gauges", fmt::format("gauges: {} names (RecorderOptions::gauges) for the tank's {} gauges: "
+                                           "give one gauges.csv column name per gauge",
+                                           opt_.gauges.size(), o.gauges.size()));
   etaRec_.resize(o.gauges.size());
   fs::create_directories(out_ / "snapshots");
 
   std::vector<std::string> gcols{"t"};
-  for (const auto& g : o.gauges) gcols.push_back(g.name);
+  gcols.insert(gcols.end(), opt_.gauges.begin(), opt_.gauges.end());
   gauges_ = openCsv(out_ / "gauges.csv", gcols, resume, "gauges");
   tankCsv_ = openCsv(out_ / "tank.csv",
                      {"t", "volume", "volume_error", "kinetic", "potential", "energy", "wavemaker_work",
@@ -342,10 +346,10 @@ nlohmann::json RunRecorder::summary() const {
     nlohmann::json e = gaugeHeight(o, o.gauges[g].x, tRec_, etaRec_[g]);
     if (e.is_null()) e = nlohmann::json::object();
     e["x_m"] = o.gauges[g].x;
-    gj[o.gauges[g].name] = e;
+    gj[opt_.gauges[g]] = e;
   }
   j["gauges"] = gj;
-  if (const nlohmann::json f = measuredFocus(o, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
+  if (const nlohmann::json f = measuredFocus(o, opt_.gauges, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
   return j;
 }
 

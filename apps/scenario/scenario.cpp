@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "nwt/bem/analytic/linear_waves.h"
+#include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank.h"
 #include "nwt/bem/wavemaker.h"
 #include "scenario_reader.h"
@@ -117,15 +118,16 @@ void readNumerics(const Reader& r, const YAML::Node& root, bem::TankOptions& o) 
   v.max_iterations = int(r.integer(solver, "solver.max_iterations", v.max_iterations).v);
 }
 
-/// time.* (end and dt required), initial.* (but statics: readBodies) and gauges.
-void readTimeAndGauges(const Reader& r, const YAML::Node& root, bem::TankOptions& o) {
+/// time.* (end and dt required), initial.* (but statics: readBodies) and gauges: the
+/// tank's time and gauges, the run's end, sub-steps and gauge names.
+void readTimeAndGauges(const Reader& r, const YAML::Node& root, bem::TankOptions& o, bem::RunSettings& run) {
   const YAML::Node time = Reader::get(root, "time"), init = Reader::get(root, "initial");
   auto& t = o.time;
-  t.end = r.number(time, "time.end", std::nullopt).v;
+  run.end = r.number(time, "time.end", std::nullopt).v;
   t.dt = r.number(time, "time.dt", std::nullopt).v;
   t.integrator = r.choice(time, "time.integrator", kIntegrators, t.integrator);
   t.dphidt = r.choice(time, "time.dphidt", kDphiDt, t.dphidt);
-  t.structure_substeps = int(r.integer(time, "time.structure_substeps", t.structure_substeps).v);
+  run.structure_substeps = int(r.integer(time, "time.structure_substeps", run.structure_substeps).v);
   auto& ini = o.initial;
   ini.type = r.choice(init, "initial.type", kInitial, ini.type);
   ini.amplitude = r.number(init, "initial.amplitude", ini.amplitude).v;
@@ -141,8 +143,8 @@ void readTimeAndGauges(const Reader& r, const YAML::Node& root, bem::TankOptions
     if (!item.IsMap()) r.wrongType(path, item, "a map {name, x}");
     r.checkKeys(item, path);
     bem::GaugeOptions g;
-    g.name = r.string(item, path + ".name", std::nullopt);
-    r.unique(names, g.name, Reader::get(item, "name"), path + ".name");
+    run.gauge_names.push_back(r.string(item, path + ".name", std::nullopt));
+    r.unique(names, run.gauge_names.back(), Reader::get(item, "name"), path + ".name");
     g.x = r.number(item, path + ".x", std::nullopt).v;
     g.incident = r.boolean(item, path + ".incident", bem::GaugeOptions{}.incident);
     o.gauges.push_back(g);
@@ -223,9 +225,11 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   readTank(r, root, s.tank);
   readWaves(r, root, s);
   readNumerics(r, root, s.tank);
-  readTimeAndGauges(r, root, s.tank);
-  // The library's rules of every value read so far, located at the key they name;
-  // the Tank derives a regular wave's stroke from wave_height (Biesel).
+  readTimeAndGauges(r, root, s.tank, s.run);
+  // The library's rules of every value read so far, located at the key they name: the
+  // run's (time.end against time.dt first), then the tank's; the Tank derives a regular
+  // wave's stroke from wave_height (Biesel).
+  r.library([&] { bem::checkRunSettings(s.run, s.tank); });
   s.tank.wavemaker = r.library([&] { return bem::Tank(s.tank); }).options().wavemaker;
   readBodies(r, root, s);
   readBeams(r, root, s);

@@ -93,19 +93,20 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["solver"]["tolerance"] = scalar(o.solver.tolerance);
   r["solver"]["max_iterations"] = o.solver.max_iterations;
   r["time"]["dt"] = scalar(o.time.dt);
-  r["time"]["end"] = scalar(o.time.end);
+  r["time"]["end"] = scalar(s.run.end);
   r["time"]["integrator"] = nameOf(kIntegrators, o.time.integrator);
   r["time"]["dphidt"] = nameOf(kDphiDt, o.time.dphidt);
-  r["time"]["structure_substeps"] = o.time.structure_substeps;
+  r["time"]["structure_substeps"] = s.run.structure_substeps;
   r["initial"]["type"] = nameOf(kInitial, o.initial.type);
   r["initial"]["amplitude"] = scalar(o.initial.amplitude);
   r["initial"]["mode"] = o.initial.mode;
   r["initial"]["x0"] = scalar(o.initial.x0);
   r["initial"]["statics"] = s.statics;
   r["gauges"] = YAML::Node(YAML::NodeType::Sequence);
-  for (const auto& g : o.gauges) {
+  for (std::size_t i = 0; i < o.gauges.size(); ++i) {
+    const bem::GaugeOptions& g = o.gauges[i];
     YAML::Node item;
-    item["name"] = g.name;
+    item["name"] = s.run.gauge_names[i];
     item["x"] = scalar(g.x);
     if (g.incident) item["incident"] = true;
     r["gauges"].push_back(item);

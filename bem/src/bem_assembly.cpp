@@ -364,7 +364,7 @@ void BemSolver::Workspace::gatherFar(int nn, RowScratch& sc) const {
 void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options) {
   checkSolverOptions(options);
   options_ = options;
-  Profile& prof = profile();
+  Profile& prof = profile_;
   ++prof.assemblies;
   const auto t0 = std::chrono::steady_clock::now();
   mesh_ = &mesh;
@@ -377,7 +377,7 @@ void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options)
   // so that no large block is allocated per call.
   if (!work_) work_ = std::make_shared<Workspace>();
   Workspace& w = *work_;
-  const int threads = std::max(1, numThreads_);
+  const int threads = std::max(1, threads_);
   w.resize(ne, nn, threads);
   w.setElementRules(mesh);
   w.setFarWindows(mesh);

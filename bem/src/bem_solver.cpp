@@ -1,5 +1,5 @@
 // BemSolver: the solves (LU, block refinement and GMRES on a stale LU), the thread
-// count and the process's profile counters; the assembly is in bem_assembly.cpp.
+// count and the solver's profile counters; the assembly is in bem_assembly.cpp.
 #include "bem_solver_internal.h"
 
 #include <algorithm>
@@ -13,20 +13,17 @@
 
 namespace nwt::bem {
 
-int BemSolver::numThreads_ = 1;
-
-void BemSolver::setNumThreads(int n) {
+void checkNumThreads(int n) {
   if (n < 1) throw InputError("--threads", "threads = " + std::to_string(n) + " (expected an integer >= 1)");
-  numThreads_ = n;
 }
 
-Profile& profile() {
-  static Profile p;
-  return p;
+void BemSolver::setNumThreads(int n) {
+  checkNumThreads(n);
+  threads_ = n;
 }
 
 void BemSolver::factorise() {
-  Profile& prof = profile();
+  Profile& prof = profile_;
   ScopedTimer timer(prof.factorisation);
   ++prof.factorisations;
   lu_.compute(A_);
@@ -40,7 +37,7 @@ bool BemSolver::refine(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
   for (int k = 0;; ++k) {  // residual checks after 0 .. kRefinements corrections
     r = b;
     r.noalias() -= A_ * x;
-    ++profile().refinements;
+    ++profile_.refinements;
     double worst = 0.0;  // the largest relative residual
     for (int j = 0; j < b.cols(); ++j) worst = std::max(worst, bn(j) > 0.0 ? r.col(j).norm() / bn(j) : 0.0);
     if (worst <= options_.tolerance) return true;
@@ -72,7 +69,7 @@ bool BemSolver::gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) {
   Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1), cs(m), sn(m);
   g(0) = beta;
   V.col(0) = r0 / beta;
-  Profile& prof = profile();
+  Profile& prof = profile_;
   ++prof.gmresColumns;
   int k = 0;
   bool converged = false;
@@ -143,7 +140,7 @@ void BemSolver::solveMixed(Eigen::MatrixXd& b) {
 
 void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) {
   // The time of a refactorisation inside is the factorisation's, not the solve's.
-  Profile& prof = profile();
+  Profile& prof = profile_;
   const double f0 = prof.factorisation;
   const auto t0 = std::chrono::steady_clock::now();
   struct Done {

@@ -30,6 +30,17 @@ TankSimulation::TankSimulation(const Tank& tank, PrescribedBodies motion, double
   motion_ = std::move(motion);
 }
 
+Profile TankSimulation::getProfile() const {
+  Profile p = ev_[0]->solver.getProfile();
+  p += ev_[1]->solver.getProfile();  // prevEv_ holds a copy of one of them: not counted
+  return p;
+}
+
+void TankSimulation::setNumThreads(int n) {
+  ev_[0]->solver.setNumThreads(n);
+  ev_[1]->solver.setNumThreads(n);
+}
+
 void TankSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
   const int slot = last_ == 0 ? 1 : 0;
   std::vector<BodyState> bodies(tank_.numBodies());

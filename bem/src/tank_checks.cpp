@@ -7,7 +7,6 @@
 #include "nwt/bem/error.h"
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/bem_solver.h"
-#include "nwt/bem/time_stepper.h"
 
 namespace nwt::bem {
 
@@ -35,22 +34,16 @@ void requireSpacing(double spacing, const char* key, double max, const char* of,
                       " nodes along it)"));
 }
 
-/// fluid.*, tank.length, tank.depth, time.*, solver.*, initial.*: the rules of single
+/// fluid.*, tank.length, tank.depth, time.dt, solver.*, initial.*: the rules of single
 /// sections, checked before anything is built from them.
 const TankOptions& checkSections(const TankOptions& o) {
   requirePositive(o.tank.length, "tank.length", "m");
   requirePositive(o.tank.depth, "tank.depth", "m");
   requirePositive(o.fluid.density, "fluid.density", "kg/m^3");
   requirePositive(o.fluid.gravity, "fluid.gravity", "m/s^2");
-  const double L = o.tank.length, h = o.tank.depth, end = o.time.end;
-  requirePositive(end, "time.end", "s");
-  require(o.time.dt > 0.0 && o.time.dt <= end, "time.dt", o.time.dt, "s",
-          detail::cat("must be in (0, time.end = ", end, " s]"));
-  // At most 1e8 steps: a 1e-8 s step or a 1e6 s run is a typo (the step counter and the
-  // output rows stay in range).
-  require(end / o.time.dt <= 1e8, "time.dt", o.time.dt, "s",
-          detail::cat("must be >= time.end / 1e8 = ", end / 1e8, " s (it gives ", end / o.time.dt, " steps)"));
-  checkStructureSubsteps(o.time.structure_substeps, o.time.integrator);
+  const double L = o.tank.length, h = o.tank.depth;
+  // time.dt against time.end is the run's rule (checkRunSettings): the model needs a step.
+  requirePositive(o.time.dt, "time.dt", "s");
   checkSolverOptions(o.solver);
   const auto& ini = o.initial;
   if (ini.type == InitialSurface::SolitaryWave)

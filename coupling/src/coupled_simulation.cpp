@@ -167,6 +167,13 @@ void CoupledSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd&
   }
 }
 
+bem::Profile CoupledSimulation::getProfile() const { return hydro_ ? hydro_->getModel().getProfile() : bem::Profile{}; }
+
+void CoupledSimulation::setNumThreads(int n) {
+  if (hydro_) hydro_->updModel().setNumThreads(n);
+  else bem::checkNumThreads(n);
+}
+
 bem::SteppingState CoupledSimulation::getSteppingState() const {
   bem::SteppingState s;
   s.kind = getKind();

@@ -6,7 +6,6 @@
 #include <exception>
 
 #include "bindings.h"
-#include "nwt/bem/bem_solver.h"
 #include "nwt/run.h"
 #include "nwt/runner.h"
 #include "nwt/output/checkpoint_file.h"
@@ -33,7 +32,7 @@ int runScenario(const ScenarioHandle& h, app::RunOptions ro, int threads, const 
   int code = 0;
   {
     const py::gil_scoped_release nogil;
-    bem::BemSolver::setNumThreads(threads);
+    ro.threads = threads;
     code = app::runScenario(h.scenario, ro);
   }
   if (callbackError) std::rethrow_exception(callbackError);

@@ -107,7 +107,7 @@ void bindScenario(py::module_& m) {
       .def_property_readonly("sets", [](const ScenarioHandle& h) { return h.sets; })
       .def_property_readonly("warnings", [](const ScenarioHandle& h) { return h.scenario.warnings; })
       .def_property_readonly("dt", [](const ScenarioHandle& h) { return h.scenario.tank.time.dt; })
-      .def_property_readonly("end", [](const ScenarioHandle& h) { return h.scenario.tank.time.end; })
+      .def_property_readonly("end", [](const ScenarioHandle& h) { return h.scenario.run.end; })
       .def("yaml", [](const ScenarioHandle& h) { return app::resolvedYaml(h.scenario); })
       .def("resolved", [](const ScenarioHandle& h) { return toPython(h.scenario.resolved); })
       .def("get", [](const ScenarioHandle& h, const std::string& key) {

@@ -112,7 +112,8 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.mesh.regrid_every, y.mesh.regrid_every);
   EXPECT_EQ(x.mesh.regrid_ratio, y.mesh.regrid_ratio);
   EXPECT_EQ(x.time.dt, y.time.dt);
-  EXPECT_EQ(x.time.end, y.time.end);
+  EXPECT_EQ(a.run.end, b.run.end);
+  EXPECT_EQ(a.run.structure_substeps, b.run.structure_substeps);
   EXPECT_EQ(x.time.integrator, y.time.integrator);
   EXPECT_EQ(x.time.dphidt, y.time.dphidt);
   EXPECT_EQ(x.initial.type, y.initial.type);
@@ -121,7 +122,7 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.initial.x0, y.initial.x0);
   ASSERT_EQ(x.gauges.size(), y.gauges.size());
   for (std::size_t i = 0; i < x.gauges.size(); ++i) {
-    EXPECT_EQ(x.gauges[i].name, y.gauges[i].name);
+    EXPECT_EQ(a.run.gauge_names.at(i), b.run.gauge_names.at(i));
     EXPECT_EQ(x.gauges[i].x, y.gauges[i].x);
   }
   EXPECT_EQ(a.output.snapshot_every, b.output.snapshot_every);
@@ -188,7 +189,7 @@ TEST(Scenario, DefaultsAndValues) {
   const Scenario b = loadScenarioFromString(kBase, "t.yaml");
   EXPECT_EQ(b.name, "t");
   ASSERT_EQ(b.tank.gauges.size(), 2u);
-  EXPECT_EQ(b.tank.gauges[1].name, "g2");
+  EXPECT_EQ(b.run.gauge_names, (std::vector<std::string>{"g1", "g2"}));
   EXPECT_EQ(b.tank.gauges[1].x, 4.0);
   EXPECT_EQ(b.tank.wavemaker.amplitude, 0.02);
 }
@@ -304,7 +305,7 @@ TEST(Scenario, SetOverrides) {
                         "beach.length=2.5", "time.integrator=abm4", "bodies=[{name: hull, shape: circle, radius: 0.1, mass: 15.7, inertia: 0.08, position: [5.0, 0.0]}]"});
   EXPECT_EQ(s.tank.wavemaker.frequency, 0.9);
   EXPECT_EQ(s.tank.gauges[1].x, 4.5);
-  EXPECT_EQ(s.tank.gauges[0].name, "front");
+  EXPECT_EQ(s.run.gauge_names[0], "front");
   EXPECT_TRUE(s.tank.beach.enabled);
   EXPECT_EQ(s.tank.beach.length, 2.5);
   EXPECT_EQ(s.tank.time.integrator, nwt::bem::Integrator::ABM4);

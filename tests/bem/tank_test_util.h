@@ -30,14 +30,15 @@ struct Record {
   std::vector<double> volume, energy, work;
 };
 
-/// Runs `o` to time.end, recording every `every` steps the gauges of `o`, the
-/// volume, the fluid energy and the wavemaker work (trapezoid over every step).
-inline Record runTank(const TankOptions& o, int every = 1) {
+/// Runs `o` to `end` [s] (a run's RunSettings::end), recording every `every` steps the
+/// gauges of `o`, the volume, the fluid energy and the wavemaker work (trapezoid over
+/// every step).
+inline Record runTank(const TankOptions& o, double end, int every = 1) {
   const Tank tank(o);
   TankSimulation sim(tank);
   Record r;
   r.eta.resize(o.gauges.size());
-  const long n = std::lround(o.time.end / o.time.dt);
+  const long n = std::lround(end / o.time.dt);
   double work = 0.0, lastPower = 0.0;
   for (long i = 0; i <= n; ++i) {
     if (i > 0) sim.step();
@@ -70,7 +71,7 @@ inline std::pair<double, double> crest(const FreeSurfaceState& s) {
   return {xv, y0 + d1 * (xv - x0) + c * (xv - x0) * (xv - x1)};
 }
 
-inline TankOptions solitaryTank(double end) {
+inline TankOptions solitaryTank() {
   TankOptions o;
   o.tank.length = 40.0;
   o.tank.depth = 1.0;
@@ -80,7 +81,6 @@ inline TankOptions solitaryTank(double end) {
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.25;
   o.time.dt = 0.02;
-  o.time.end = end;
   o.time.integrator = Integrator::ABM4;
   return o;
 }

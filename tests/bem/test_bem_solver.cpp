@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "nwt/bem/bem_solver.h"
+#include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/simulation.h"
 
@@ -214,9 +215,9 @@ GmresRun runGmres(double liftBefore, int maxIt, int cols) {
   phiD = phi;
   phinD = phin;
   GmresRun r;
-  r.p0 = profile();
+  r.p0 = gm.getProfile();
   gm.solve(phi, phin);
-  r.p1 = profile();
+  r.p1 = gm.getProfile();
   direct.solve(phiD, phinD);
   const double scale = std::max(phiD.cwiseAbs().maxCoeff(), phinD.cwiseAbs().maxCoeff());
   r.diff = std::max((phi - phiD).cwiseAbs().maxCoeff(), (phin - phinD).cwiseAbs().maxCoeff()) / scale;
@@ -254,12 +255,12 @@ TEST(BemSolver, GmresFallsBackToARefactorisation) {
 TEST(BemSolver, AutoChoosesByUnknownsAndColumns) {
   SolverOptions au;  // Auto
   {
-    const Profile p0 = profile();
     BemSolver s;
     s.assemble(liftedTank(-0.005), au);
     s.assemble(liftedTank(0.0), au);
     EXPECT_LT(s.H().rows(), BemSolver::kAutoMinUnknowns);
-    EXPECT_EQ(profile().factorisations - p0.factorisations, 2);
+    EXPECT_EQ(s.getProfile().factorisations, 2);
+    EXPECT_EQ(s.getProfile().assemblies, 2);
   }
   auto longTank = [](double lift) {
     const double L = 4.0, h = 1.0;
@@ -278,9 +279,9 @@ TEST(BemSolver, AutoChoosesByUnknownsAndColumns) {
     ASSERT_GE(s.H().rows(), BemSolver::kAutoMinUnknowns);
     Eigen::MatrixXd phi, phin;
     harmonicData(now, cols, phi, phin);
-    const Profile p0 = profile();
+    const Profile p0 = s.getProfile();
     s.solve(phi, phin);
-    const Profile p1 = profile();
+    const Profile p1 = s.getProfile();
     if (cols == 1) {
       EXPECT_EQ(p1.factorisations, p0.factorisations);
       EXPECT_EQ(p1.gmresColumns - p0.gmresColumns, 1);
@@ -289,4 +290,38 @@ TEST(BemSolver, AutoChoosesByUnknownsAndColumns) {
       EXPECT_EQ(p1.gmresColumns, p0.gmresColumns);
     }
   }
+}
+
+// Invariant: the profile and the thread count belong to a solver, so two tanks in one
+// process count apart: stepping one leaves the other's profile at zero. Hand count:
+// every BEM evaluation assembles once, and below kAutoMinUnknowns (Auto) factorises
+// once. The assembly's rows are independent, so 2 threads give the 1-thread surface
+// bit for bit.
+TEST(Profile, TwoTanksCountApart) {
+  TankOptions o;
+  o.tank.length = 2.0;
+  o.wavemaker.amplitude = 0.01;
+  o.wavemaker.ramp = 0.5;
+  o.mesh.free_surface_spacing = o.mesh.wall_spacing = o.mesh.bottom_spacing = 0.1;
+  o.time.dt = 0.02;
+  const Tank a(o), b(o);
+  TankSimulation sa(a), sb(b);
+  sa.setNumThreads(2);
+  sa.step();
+  sa.step();
+  const Profile pa = sa.getProfile(), pb = sb.getProfile();
+  EXPECT_EQ(pa.assemblies, sa.getNumEvaluations());
+  EXPECT_EQ(pa.assemblies, 8);  // RK4: 4 evaluations a step
+  EXPECT_EQ(pa.factorisations, pa.assemblies);
+  EXPECT_GT(pa.assembly, 0.0);
+  EXPECT_EQ(pb.assemblies, 0);
+  EXPECT_EQ(pb.factorisations, 0);
+  EXPECT_EQ(pb.assembly, 0.0);
+  EXPECT_EQ(pb.solves, 0.0);
+  sb.step();
+  sb.step();
+  EXPECT_EQ(sb.getProfile().assemblies, 8);
+  EXPECT_EQ(sa.getProfile().assemblies, 8);  // unchanged by the other tank's steps
+  EXPECT_EQ((sa.getSurface().pack() - sb.getSurface().pack()).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_THROW(sa.setNumThreads(0), nwt::InputError);
 }

@@ -62,7 +62,7 @@ TEST(IncidentWave, IrregularIsTheSumOfItsComponents) {
 // incident gauge then, naming the key. With a wave, calcGauge records eta_I.
 TEST(IncidentWave, TankIncidentGauge) {
   nb::TankOptions o = flapTank();
-  o.gauges = {{"g", 3.0, false}, {"inc", 3.0, true}};
+  o.gauges = {{3.0, false}, {3.0, true}};
   const nb::Tank tank(o);
   const auto s = tank.initialState();
   for (double t : {0.0, 4.5, 9.0})

@@ -9,6 +9,7 @@
 
 #include "nwt/bem/bem_solver.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank.h"
 #include "nwt/bem/time_stepper.h"
 #include "nwt/bem/wave_spectrum.h"
@@ -76,14 +77,51 @@ TEST(OptionChecks, LeftBeachFitsWithTheRightOne) {
   expectRejected(still, "wavemaker.frequency", "wavemaker.frequency = 0 Hz: must be > 0 when beach.enabled");
 }
 
-// The rules that lived only in the loader: time, mesh, initial surface, wavemaker.
-TEST(OptionChecks, FormerLoaderOnlyRules) {
-  expectRejected(tankWith([](TankOptions& o) { o.time.dt = 20.0; }), "time.dt", "time.dt = 20 s: must be in (0, time.end = 10 s]");
-  expectRejected(tankWith([](TankOptions& o) { o.time.dt = 1e-8; }), "time.dt", "must be >= time.end / 1e8 = 1e-07 s");
-  expectRejected(tankWith([](TankOptions& o) { o.time.structure_substeps = 3; }), "time.structure_substeps",
-                 "needs time.integrator: abm4");
+// The run's rules (RunSettings, checked by checkRunSettings against the tank's options,
+// with the messages the Tank gave when time.end was a TankOptions field): time.end,
+// time.dt against it, the structure's sub-steps, one name per gauge.
+TEST(OptionChecks, RunSettings) {
+  auto expectRunRejected = [](const RunSettings& run, const TankOptions& o, const std::string& key,
+                              const std::string& part) {
+    try {
+      checkRunSettings(run, o);
+      ADD_FAILURE() << "no InputError for " << key;
+    } catch (const nwt::InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what() << "\n  lacks: " << part;
+    }
+  };
+  const RunSettings run;  // 10 s, no sub-steps, no gauges
+  EXPECT_NO_THROW(checkRunSettings(run, TankOptions{}));
+  expectRunRejected(run, tankWith([](TankOptions& o) { o.time.dt = 20.0; }), "time.dt",
+                    "time.dt = 20 s: must be in (0, time.end = 10 s]");
+  expectRunRejected(run, tankWith([](TankOptions& o) { o.time.dt = -0.01; }), "time.dt", "must be in (0, time.end = 10 s]");
+  expectRunRejected(run, tankWith([](TankOptions& o) { o.time.dt = 1e-8; }), "time.dt",
+                    "must be >= time.end / 1e8 = 1e-07 s (it gives 1e+09 steps)");
+  RunSettings never = run;
+  never.end = std::numeric_limits<double>::infinity();
+  expectRunRejected(never, TankOptions{}, "time.end", "time.end = inf s: must be > 0");
+  never.end = 0.0;
+  expectRunRejected(never, TankOptions{}, "time.end", "time.end = 0 s: must be > 0");
+  RunSettings sub = run;
+  sub.structure_substeps = 3;
+  expectRunRejected(sub, TankOptions{}, "time.structure_substeps", "needs time.integrator: abm4");
+  EXPECT_NO_THROW(checkRunSettings(sub, tankWith([](TankOptions& o) { o.time.integrator = Integrator::ABM4; })));
   EXPECT_NO_THROW(checkStructureSubsteps(3, Integrator::ABM4));
   EXPECT_THROW(checkStructureSubsteps(0, Integrator::ABM4), nwt::InputError);
+  const TankOptions gauged = tankWith([](TankOptions& o) { o.gauges = {{2.0}, {3.0}}; });
+  RunSettings named = run;
+  named.gauge_names = {"g2"};
+  expectRunRejected(named, gauged, "gauges", "1 names (RunSettings::gauge_names) for 2 gauges");
+  named.gauge_names.push_back("g3");
+  EXPECT_NO_THROW(checkRunSettings(named, gauged));
+  // The model alone runs to any end: a 20 s step is a valid tank.
+  EXPECT_NO_THROW(Tank(tankWith([](TankOptions& o) { o.time.dt = 20.0; })));
+}
+
+// The rules that lived only in the loader: time, mesh, initial surface, wavemaker.
+TEST(OptionChecks, FormerLoaderOnlyRules) {
+  expectRejected(tankWith([](TankOptions& o) { o.time.dt = 0.0; }), "time.dt", "time.dt = 0 s: must be > 0");
   expectRejected(tankWith([](TankOptions& o) { o.mesh.free_surface_spacing = 11.0; }), "mesh.free_surface_spacing",
                  "mesh.free_surface_spacing = 11 m: must be in (0, tank.length = 10 m]");
   expectRejected(tankWith([](TankOptions& o) { o.mesh.wall_spacing = 1.5; }), "mesh.wall_spacing",

@@ -43,7 +43,7 @@ TankOptions bichromaticTank(int order, WavemakerType type = WavemakerType::Pisto
   w.order = order;
   w.frequency = kF1;  // the beach's damping scale
   w.ramp = 4.0;
-  for (int g = 0; g <= 24; ++g) o.gauges.push_back({"g" + std::to_string(g), 3.0 + 0.25 * g});
+  for (int g = 0; g <= 24; ++g) o.gauges.push_back({3.0 + 0.25 * g});
   o.beach = {true, 7.0, 1.0};
   o.tank.length = 9.5 + o.beach.length;
   o.mesh.free_surface_spacing = 0.05;  // 18 nodes per free sum wavelength (0.92 m)
@@ -51,7 +51,6 @@ TankOptions bichromaticTank(int order, WavemakerType type = WavemakerType::Pisto
   o.mesh.bottom_spacing = 0.25;
   o.time.dt = 1.0 / (1.3 * 32.0);  // 32 steps per sum-frequency period
   o.time.integrator = Integrator::ABM4;
-  o.time.end = 44.0;
   return o;
 }
 
@@ -93,7 +92,7 @@ struct FreeWaves {
 
 FreeWaves measure(int order, WavemakerType type = WavemakerType::Piston) {
   const TankOptions o = bichromaticTank(order, type);
-  const auto r = runTank(o);
+  const auto r = runTank(o, 44.0);
   const double w1 = 2 * M_PI * kF1, w2 = 2 * M_PI * kF2;
   const std::vector<double> w = {w1, w2, 2 * w1, 2 * w2, w1 + w2, w2 - w1};
   const double t0 = 24.0;  // the free sum wave (cg = 0.6 m/s) has passed x = 9 m after the 4 s ramp
@@ -148,8 +147,7 @@ TankOptions irregularTank(int order) {
   w.spectrum.hs = 0.05, w.spectrum.tp = 1.1;
   w.components = 4, w.f_min = 0.55, w.f_max = 1.35, w.seed = 7;
   w.frequency = 0.65;
-  o.time.dt = 0.02;  // 20 steps per period of the highest sum (2.5 Hz)
-  o.time.end = 54.0;
+  o.time.dt = 0.02;  // 20 steps per period of the highest sum (2.5 Hz); runs 54 s
   return o;
 }
 
@@ -173,7 +171,7 @@ LongWaves measureLongWaves(int order) {
   std::map<int, std::vector<double>> boundK;  // difference frequency index -> the pairs' k_j - k_i
   for (size_t i = 0; i < c.size(); ++i)
     for (size_t j = i + 1; j < c.size(); ++j) boundK[add(c[j].omega - c[i].omega)].push_back(c[j].k - c[i].k);
-  const auto r = runTank(o);
+  const auto r = runTank(o, 54.0);
   std::vector<double> x;
   std::vector<std::vector<Cplx>> z;
   for (size_t g = 0; g < o.gauges.size(); ++g) x.push_back(o.gauges[g].x), z.push_back(harmonics(r.t, r.eta[g], w, 24.0));

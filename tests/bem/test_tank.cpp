@@ -36,23 +36,22 @@ TankOptions linearTank(WavemakerType type, double kh, double hingeFraction) {
   o.wavemaker.amplitude = H / hs / 2.0;
   o.wavemaker.ramp = 2.0 * T;
   const double xg = 2.5 * h + 0.5 * lambda;
-  o.gauges = {{"g", xg}};
+  o.gauges = {{xg}};
   o.beach = {true, 2.0 * lambda, 1.0};
   o.tank.length = xg + 2.0 * lambda + o.beach.length;
   o.mesh.free_surface_spacing = lambda / 24.0;
   o.mesh.wall_spacing = std::min(h / 8.0, lambda / 24.0);
   o.mesh.bottom_spacing = std::max(h / 4.0, lambda / 16.0);
   o.time.dt = T / 40.0;
-  const double cg = analytic::groupSpeed(omega, h, kG);
-  o.time.end = o.wavemaker.ramp + xg / cg + 6.0 * T;
   return o;
 }
 
 double measuredHeightRatio(const TankOptions& o) {
-  const auto r = runTank(o);
   const double omega = 2.0 * M_PI * o.wavemaker.frequency, T = 1.0 / o.wavemaker.frequency;
   const double cg = analytic::groupSpeed(omega, o.tank.depth, kG);
-  const double t0 = o.wavemaker.ramp + o.gauges[0].x / cg + T, t1 = o.time.end;
+  // Six periods of the steady wave at the gauge.
+  const double t0 = o.wavemaker.ramp + o.gauges[0].x / cg + T, t1 = o.wavemaker.ramp + o.gauges[0].x / cg + 6.0 * T;
+  const auto r = runTank(o, t1);
   const auto fit = analytic::fitFirstHarmonic(r.t, r.eta[0], omega, t0, t1);
   const double k = analytic::waveNumber(omega, o.tank.depth, kG);
   return 2.0 * fit.amplitude / (0.01 / k);  // measured H over the linear target H
@@ -67,9 +66,8 @@ TEST(Tank, StillTankStaysStill) {
   o.wavemaker.amplitude = 0.0;
   o.mesh.free_surface_spacing = 0.1;
   o.time.dt = 0.02;
-  o.time.end = 2.0;
-  o.gauges = {{"mid", 1.5}};
-  const auto r = runTank(o, 10);
+  o.gauges = {{1.5}};
+  const auto r = runTank(o, 2.0, 10);
   for (double e : r.eta[0]) EXPECT_LT(std::abs(e), 1e-12);
   for (double E : r.energy) EXPECT_LT(std::abs(E), 1e-9);
 }
@@ -119,9 +117,8 @@ TEST(Tank, VolumeConservedOver20Periods) {
   o.mesh.wall_spacing = 0.05;
   o.mesh.bottom_spacing = 0.1;
   o.time.dt = 1.0 / 1.2 / 40.0;
-  o.time.end = 20.0 / 1.2;
   o.time.integrator = Integrator::ABM4;
-  const auto r = runTank(o, 10);
+  const auto r = runTank(o, 20.0 / 1.2, 10);
   double maxErr = 0.0;
   for (double v : r.volume) maxErr = std::max(maxErr, std::abs(v - r.volume[0]) / r.volume[0]);
   EXPECT_LT(maxErr, 1e-5);
@@ -142,8 +139,7 @@ TEST(Tank, EnergyConservedAfterTheFlapStops) {
   o.mesh.wall_spacing = 0.04;
   o.mesh.bottom_spacing = 0.1;
   o.time.dt = 1.0 / 1.2 / 40.0;
-  o.time.end = 12.0;
-  const auto r = runTank(o, 5);
+  const auto r = runTank(o, 12.0, 5);
   double Estop = NAN, drift = 0.0, balance = 0.0, Emax = 0.0;
   for (size_t i = 0; i < r.t.size(); ++i) {
     Emax = std::max(Emax, r.energy[i]);
@@ -189,9 +185,8 @@ TEST(Tank, StandingWavePeriodMatchesTadjbakhshKeller) {
   o.mesh.wall_spacing = h / 16.0;
   o.mesh.bottom_spacing = L / 20.0;
   o.time.dt = tk.period() / 100.0;
-  o.time.end = 3.2 * tk.period();
-  o.gauges = {{"wall", 0.0}};
-  const auto r = runTank(o);
+  o.gauges = {{0.0}};
+  const auto r = runTank(o, 3.2 * tk.period());
   // Maxima of eta at the wall, located by a parabola through three samples.
   std::vector<double> tmax;
   const auto& e = r.eta[0];
@@ -213,7 +208,7 @@ TEST(Tank, StandingWavePeriodMatchesTadjbakhshKeller) {
 // depths of travel (wave-tank issue, validation 5). Speed reference: the
 // third-order celerity c^2/(gh) = 1 + e - e^2/20 - 3e^3/70 (Fenton 1972).
 TEST(Tank, SolitaryWaveKeepsHeightAndSpeed) {
-  const TankOptions o = solitaryTank(4.0);  // runTo() sets the span
+  const TankOptions o = solitaryTank();
   const Tank tank(o);
   TankSimulation sim(tank);
   sim.runTo(0.4);

@@ -27,7 +27,6 @@ TankOptions barTank() {
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.15;
   o.time.dt = 0.05;
-  o.time.end = 1.0;
   return o;
 }
 
@@ -167,7 +166,7 @@ TEST(TankBottom, BadProfilesThrowWithTheirKey) {
   EXPECT_EQ(errorKey(standing), "tank.bottom");
   TankOptions shallowGauge = barTank();
   shallowGauge.tank.bottom = {{0, 1.0}, {3, 0.05}, {6, 1.0}};
-  shallowGauge.gauges = {{"ok", 1.0}, {"crest", 3.0}};  // 0.05 m < 0.15 m elements
+  shallowGauge.gauges = {{1.0}, {3.0}};  // 0.05 m < 0.15 m elements
   EXPECT_EQ(errorKey(shallowGauge), "gauges.1.x");
   EXPECT_EQ(errorKey(barTank()), "");
 }

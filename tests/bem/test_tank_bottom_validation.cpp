@@ -63,11 +63,11 @@ TEST(TankBottomValidation, LinearShoalingFollowsTheEnergyFlux) {
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.15;
   o.time.dt = T / 90;  // Courant number c dt / dx = 0.93
-  o.time.end = 43.0;
   o.time.integrator = Integrator::ABM4;
-  o.gauges = {{"d0", 3.0}, {"d1", 4.2}, {"d2", 5.5}, {"s0", 29.0}, {"s1", 29.8}, {"s2", 30.9}};
-  const auto r = runTank(o, 2);
-  const double t0 = o.time.end - 5 * T, t1 = o.time.end;
+  o.gauges = {{3.0}, {4.2}, {5.5}, {29.0}, {29.8}, {30.9}};  // 3 on the deep flat, 3 on the shallow one
+  const double end = 43.0;
+  const auto r = runTank(o, end, 2);
+  const double t0 = end - 5 * T, t1 = end;
   const auto deep = separate(r, o, 0, 3, h0, t0, t1), shallow = separate(r, o, 3, 3, h1, t0, t1);
   const double ratio = std::abs(shallow.incident) / std::abs(deep.incident);
   const double Ks = analytic::shoalingCoefficient(omega, h0, h1, kG);
@@ -91,8 +91,8 @@ TEST(TankBottomValidation, SlopingBeachReflection) {
   flat.tank.bottom.clear();
   const double T = 1.0 / slope.wavemaker.frequency, h = slope.tank.depth;
   for (const TankOptions* o : {&slope, static_cast<const TankOptions*>(&flat)}) {
-    const auto r = runTank(*o, 1);
-    const auto sep = separate(r, *o, 0, 3, h, o->time.end - 5 * T, o->time.end);
+    const auto r = runTank(*o, s.run.end, 1);
+    const auto sep = separate(r, *o, 0, 3, h, s.run.end - 5 * T, s.run.end);
     std::printf("%s: incident %.3f mm, reflected %.3f mm, Kr = %.4f\n", o == &flat ? "flat bottom" : "sloping beach",
                 1e3 * std::abs(sep.incident), 1e3 * std::abs(sep.reflected), sep.reflection);
     EXPECT_LT(sep.reflection, 0.05);

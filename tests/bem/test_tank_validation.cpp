@@ -19,9 +19,9 @@ constexpr double kG = 9.81;
 // Validation (long): run-up of the same solitary wave on the far wall against
 // the third-order result R/h = 2e + e^2/2 + 3e^3/4 (Su & Mirie 1980), within 1%.
 TEST(TankValidation, SolitaryRunUpOnWall) {
-  TankOptions o = solitaryTank(9.0);
-  o.gauges = {{"wall", 40.0}};
-  const auto r = runTank(o);
+  TankOptions o = solitaryTank();
+  o.gauges = {{40.0}};
+  const auto r = runTank(o, 9.0);
   const double R = *std::max_element(r.eta[0].begin(), r.eta[0].end());
   const double e = 0.2, Rth = 2 * e + e * e / 2 + 0.75 * e * e * e;
   RecordProperty("runup_over_h", std::to_string(R));
@@ -43,7 +43,7 @@ TEST_P(SeedTank, WavelengthAndHeight) {
   o.wavemaker.amplitude = 0.05 / analytic::bieselFlap(k, h, 0.0) / 2.0;
   o.wavemaker.ramp = 2.0 * T;
   const double x1 = 3.0, x2 = x1 + 1.5 * lambda;
-  o.gauges = {{"g1", x1}, {"g2", x2}};
+  o.gauges = {{x1}, {x2}};
   o.beach = {true, 2.0 * lambda, 1.0};
   o.tank.length = x2 + lambda + o.beach.length;
   o.mesh.free_surface_spacing = lambda / 24.0;
@@ -52,11 +52,11 @@ TEST_P(SeedTank, WavelengthAndHeight) {
   o.time.dt = T / 40.0;
   o.time.integrator = Integrator::ABM4;
   const double cg = analytic::groupSpeed(omega, h, kG);
-  o.time.end = o.wavemaker.ramp + x2 / cg + 6.0 * T;
-  const auto r = runTank(o);
+  const double end = o.wavemaker.ramp + x2 / cg + 6.0 * T;
+  const auto r = runTank(o, end);
   const double t0 = o.wavemaker.ramp + x2 / cg + T;
-  const auto f1 = analytic::fitFirstHarmonic(r.t, r.eta[0], omega, t0, o.time.end);
-  const auto f2 = analytic::fitFirstHarmonic(r.t, r.eta[1], omega, t0, o.time.end);
+  const auto f1 = analytic::fitFirstHarmonic(r.t, r.eta[0], omega, t0, end);
+  const auto f2 = analytic::fitFirstHarmonic(r.t, r.eta[1], omega, t0, end);
   // eta ~ cos(omega t - phase): phase grows with k x. Unwrap near the linear lag.
   double dphi = f2.phase - f1.phase;
   const double lin = k * (x2 - x1);

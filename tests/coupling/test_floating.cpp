@@ -332,3 +332,25 @@ TEST(Floating, LaggingCouplingsRestartBitForBit) {
   pontoonY(coupling::TankHydro::Coupling::Exact, 2, &exact);
   EXPECT_EQ(exact.model.size(), 0);  // the exact coupling keeps none
 }
+
+// The profile and the thread count are the model's solver's, not the process's: a
+// coupled run counts one BEM assembly per model evaluation of its HydroForce (hand
+// count: each evaluation lays and assembles the boundary once), and a second model
+// in the same process keeps its own counts.
+TEST(Floating, ProfileIsTheModelsSolver) {
+  HullSpec s = box(0.2, 0.2, 2.0);
+  s.p_WB = {2.0, 0.01};
+  FloatingModel M(stillTank(4.0, 1.0, 0.05, 0.01), {s}), other(stillTank(4.0, 1.0, 0.05, 0.01), {s});
+  const long before = other.hydro->getProfile().assemblies;
+  coupling::CoupledSimulation sim(M.system, M.state, 0.01, bem::Integrator::ABM4, *M.force, 1);
+  sim.setNumThreads(2);
+  sim.step();
+  sim.step();
+  EXPECT_GT(sim.getProfile().assemblies, 0);
+  EXPECT_EQ(sim.getProfile().assemblies, M.force->getNumEvaluations());
+  EXPECT_EQ(sim.getProfile().assemblies, M.hydro->getProfile().assemblies);
+  EXPECT_EQ(other.hydro->getProfile().assemblies, before);
+  EXPECT_THROW(sim.setNumThreads(0), InputError);
+  coupling::CoupledSimulation plain(other.system, other.state, 0.01, bem::Integrator::ABM4);  // no HydroForce given
+  EXPECT_EQ(plain.getProfile().assemblies, 0);
+}

@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const nwt::app::Scenario again = nwt::app::loadScenarioFromString(resolved, "resolved.yaml");
     const auto &a = sc.tank, &b = again.tank;
     const bool same = a.tank.length == b.tank.length && a.tank.depth == b.tank.depth &&
-                      a.time.dt == b.time.dt && a.time.end == b.time.end &&
+                      a.time.dt == b.time.dt && sc.run.end == again.run.end &&
                       a.wavemaker.amplitude == b.wavemaker.amplitude &&
                       a.gauges.size() == b.gauges.size() && sc.bodies.size() == again.bodies.size() &&
                       sc.beams.size() == again.beams.size();

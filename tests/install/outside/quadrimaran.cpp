@@ -61,7 +61,7 @@ int main(int argc, char** argv) try {
   s0.updQ() = eq.getQ();
 
   // The outputs of nwt run: every beam's links in bodies.csv, its joints in joints.csv.
-  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, o.time.structure_substeps);
+  coupling::CoupledSimulation sim(system, s0, o.time.dt, o.time.integrator, force, sc.run.structure_substeps);
   std::vector<bodies::Beam> beams = structure.beams;
   std::vector<double> linkLengths;
   for (const app::BeamSpec& b : sc.beams) linkLengths.push_back(b.link_length);
@@ -71,6 +71,7 @@ int main(int argc, char** argv) try {
   ro.scenario_name = "quadrimaran";
   ro.scenario_file = sc.path;
   ro.snapshot_every = sc.output.snapshot_every;
+  ro.gauges = sc.run.gauge_names;
   ro.bodies = hulls.getNames();
   std::vector<std::string> beamNames;
   for (const app::BeamSpec& b : sc.beams) beamNames.push_back(b.name);
@@ -81,7 +82,7 @@ int main(int argc, char** argv) try {
   }
   app::CoupledRecording view(system, sim, hydro, force, hulls.getBodies(), beams, linkLengths);
   app::RunRecorder recorder(tank, argv[2], ro);
-  sim.runTo(o.time.end, [&](const SimTK::State&) { recorder.record(sim.getNumSteps(), view); });
+  sim.runTo(sc.run.end, [&](const SimTK::State&) { recorder.record(sim.getNumSteps(), view); });
   recorder.finish("completed", 0, sim.getNumSteps(), sim.getNumEvaluations(), sim.getTime());
   std::printf("quadrimaran: %d hulls, statics in %d iterations, %ld steps to t = %.2f s\n", hulls.size(),
               statics.iterations, sim.getNumSteps(), sim.getTime());

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "nwt/bem/boundary.h"
+#include "nwt/bem/profile.h"
 #include "nwt/bem/tank_options.h"
 
 namespace nwt::bem {
@@ -32,6 +33,9 @@ constexpr int kMaxGmresIterations = 200;
 /// Throws InputError for solver.tolerance outside (0, 1e-3] or solver.max_iterations
 /// outside [1, kMaxGmresIterations].
 void checkSolverOptions(const SolverOptions& options);
+
+/// Throws InputError (key --threads) for a thread count n < 1 (BemSolver::setNumThreads).
+void checkNumThreads(int n);
 
 class BemSolver {
  public:
@@ -67,11 +71,16 @@ class BemSolver {
 
   const Matrix& G() const { return G_; }     ///< numLocations x numNodes
   const Matrix& H() const { return Hloc_; }  ///< numLocations x numLocations, c on the diagonal
-  /// Threads of the assembly's row loop (OpenMP), process-wide; default 1 (the
-  /// benchmarks' one-core figures). Throws InputError for n < 1. Without OpenMP at
-  /// build time the loop runs on one thread whatever n is.
-  static void setNumThreads(int n);
-  static int numThreads() { return numThreads_; }
+  /// Threads of this solver's assembly row loop (OpenMP); default 1 (the
+  /// benchmarks' one-core figures). Throws InputError (key --threads) for n < 1.
+  /// Without OpenMP at build time the loop runs on one thread whatever n is.
+  void setNumThreads(int n);
+  int getNumThreads() const { return threads_; }
+
+  /// The times and counts of this solver's assemblies, factorisations and solves.
+  const Profile& getProfile() const { return profile_; }
+  /// Sets the counters back to zero.
+  void resetProfile() { profile_ = {}; }
 
   /// c(x) at each location (the rigid-mode diagonal), for tests.
   const Eigen::VectorXd& c() const { return c_; }
@@ -92,7 +101,8 @@ class BemSolver {
   // GMRES on one column; false when max_iterations were not enough.
   bool gmres(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x);
   void factorise();
-  static int numThreads_;
+  int threads_ = 1;
+  Profile profile_;
   SolverOptions options_;
   bool fresh_ = false;       // lu_ is the factorisation of this assembly's A_
   double lastIterations_ = 3;  // GMRES iterations per column in the last iterative solve

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "nwt/bem/profile.h"
+
 namespace nwt::bem {
 
 /// Everything that determines the rest of a run besides the model itself, for
@@ -47,6 +49,11 @@ class Driver {
   virtual long getNumEvaluations() const = 0;
   /// Steps after which the free surface was regridded, so far.
   virtual long getNumRegrids() const = 0;
+  /// The BEM times and counts of this driver's solvers so far (profile.h).
+  virtual Profile getProfile() const = 0;
+  /// Threads of the BEM assembly of this driver's solvers (BemSolver::setNumThreads);
+  /// throws InputError (key --threads) for n < 1.
+  virtual void setNumThreads(int n) = 0;
   /// One step of dt. Throws RunError (the state stays at the last good step).
   virtual void step() = 0;
   /// The stepping state, for a checkpoint.

@@ -1,7 +1,8 @@
-// Where the time goes: process-wide cumulative wall-clock counters [s] of the BEM
-// phases, read by `nwt run` (summary.json "timing_s", the end report) and the
-// benchmarks. Single-threaded by design (the tank runs on one thread); reset with
-// profile() = {}.
+// Where the time goes: cumulative wall-clock counters [s] and counts of the BEM
+// phases of one BemSolver (BemSolver::getProfile), summed over a simulation's solvers
+// by TankSimulation::getProfile and coupling::CoupledSimulation::getProfile; read by
+// `nwt run` (summary.json "timing_s", "linear_solver", the end report) and the
+// benchmarks. Two tanks in one process count apart.
 #pragma once
 
 #include <chrono>
@@ -17,10 +18,20 @@ struct Profile {
   long gmresColumns = 0;       ///< right-hand sides solved by GMRES
   long gmresIterations = 0;    ///< their GMRES iterations (matrix-vector products)
   long refinements = 0;        ///< block refinement steps on a stale LU (residuals computed)
-};
 
-/// The process's counters.
-Profile& profile();
+  /// Adds the times and counts of `other` (the solvers of one simulation).
+  Profile& operator+=(const Profile& other) {
+    assembly += other.assembly;
+    factorisation += other.factorisation;
+    solves += other.solves;
+    assemblies += other.assemblies;
+    factorisations += other.factorisations;
+    gmresColumns += other.gmresColumns;
+    gmresIterations += other.gmresIterations;
+    refinements += other.refinements;
+    return *this;
+  }
+};
 
 /// Adds the wall time of its scope to `slot` [s].
 class ScopedTimer {

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "nwt/bem/driver.h"
+#include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank.h"
 #include "nwt/bem/time_stepper.h"
 
@@ -32,6 +33,11 @@ class TankSimulation : public Driver {
   long getNumEvaluations() const override { return stepper_.evaluations(); }
   /// Free-surface regrids so far (steps after which regridIfDue changed the surface).
   long getNumRegrids() const override { return regrids_; }
+  /// The sum of the profiles of the two evaluation slots' solvers (the BEM work of
+  /// this simulation's steps and of current()).
+  Profile getProfile() const override;
+  /// Threads of the assembly of both slots' solvers (BemSolver::setNumThreads).
+  void setNumThreads(int n) override;
   FreeSurfaceState getSurface() const { return FreeSurfaceState::unpack(y_, segments_); }
   const TimeStepper& getStepper() const { return stepper_; }
   TimeStepper& updStepper() { return stepper_; }
@@ -46,7 +52,7 @@ class TankSimulation : public Driver {
   /// RK4 steps, as at t = 0). Throws RunError (state left at the last good step).
   void step() override;
 
-  /// Advances to time `t_end` [s] in whole steps.
+  /// Advances to time `t_end` [s] in whole steps (a run: RunSettings::end).
   void runTo(double t_end);
 
   /// The stepping state (time, free surface, integrator history, counters).

@@ -195,14 +195,12 @@ struct SolverOptions {
   int max_iterations = 12;
 };
 
+/// The time discretisation of the model. How long a run goes and the structure's
+/// sub-steps are the run's (RunSettings, run_settings.h).
 struct TimeOptions {
-  double dt = 0.01;   ///< [s] time step, in (0, end], end / dt <= 1e8
-  double end = 10.0;  ///< [s] simulated end time
+  double dt = 0.01;   ///< [s] time step, > 0 (and in (0, RunSettings::end])
   Integrator integrator = Integrator::RK4;
   DphiDtMethod dphidt = DphiDtMethod::BoundaryValueProblem;
-  /// [-] RK4 sub-steps of the structure per ABM4 step (coupled runs; 1 = none).
-  /// Used by coupling::CoupledSimulation (multirate ABM4), not by the tank itself.
-  int structure_substeps = 1;
 };
 
 /// Initial free surface. Standing wave: eta = a cos(k x) (+ the Tadjbakhsh &
@@ -215,8 +213,8 @@ struct InitialOptions {
   double x0 = 0.0;         ///< [m] solitary-wave crest position at t = 0
 };
 
+/// A wave gauge; its name (the gauges.csv column) is the run's (RunSettings::gauge_names).
 struct GaugeOptions {
-  std::string name;  ///< column name in gauges.csv
   double x = 0.0;    ///< [m] position along the tank
   /// Record the paddle's linear incident wave eta_I(x, t) (incident_wave.h) instead of
   /// the free surface: the reference of a body's RAO that the body's own reflection and

@@ -64,6 +64,12 @@ class CoupledSimulation : public bem::Driver {
   long getNumSteps() const override { return steps_; }
   /// Steps after which the model remapped its fluid state (HydroModel::remapFluidState).
   long getNumRegrids() const override { return regrids_; }
+  /// The profile of the BEM solver of the HydroForce's model given to the constructor
+  /// (HydroModel::getProfile); zero when constructed without a HydroForce.
+  bem::Profile getProfile() const override;
+  /// Threads of the model's BEM assembly (HydroModel::setNumThreads; InputError for
+  /// n < 1); without a HydroForce given to the constructor, n is only checked.
+  void setNumThreads(int n) override;
   /// BEM (model) evaluations so far; structure sub-steps do not count.
   long getNumEvaluations() const override { return m_ > 1 ? evals_ : stepper_.evaluations(); }
   const bem::TimeStepper& getStepper() const { return stepper_; }

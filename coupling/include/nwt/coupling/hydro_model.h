@@ -8,6 +8,8 @@
 
 #include "nwt/bem/body.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/bem_solver.h"
+#include "nwt/bem/profile.h"
 
 namespace nwt::coupling {
 
@@ -64,6 +66,12 @@ class HydroModel {
       throw InputError("restart", "the checkpoint has a fluid-model memory of " + std::to_string(memory.size()) +
                                       " values; this model keeps none");
   }
+  /// The times and counts of the model's BEM solver(s) so far (bem/profile.h).
+  /// Default: none (zero).
+  virtual bem::Profile getProfile() const { return {}; }
+  /// Threads of the model's BEM assembly (bem::BemSolver::setNumThreads: InputError
+  /// for n < 1). Default: no solver, nothing to split (n is only checked).
+  virtual void setNumThreads(int n) { bem::checkNumThreads(n); }
 };
 
 }  // namespace nwt::coupling

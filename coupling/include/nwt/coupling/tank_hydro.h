@@ -44,6 +44,10 @@ class TankHydro : public HydroModel {
   /// Throws InputError (key "restart") for a memory of another coupling or size.
   void setMemory(const Eigen::VectorXd& memory) override;
 
+  /// The profile of the solver of its evaluation (every evaluate() and getLastEvaluation()).
+  bem::Profile getProfile() const override { return ev_.solver.getProfile(); }
+  void setNumThreads(int n) override { ev_.solver.setNumThreads(n); }
+
   const bem::Tank& getTank() const { return tank_; }
   /// The free surface of a fluid state z.
   bem::FreeSurfaceState calcSurface(const Eigen::VectorXd& z) const {

@@ -60,6 +60,9 @@ struct RecorderOptions {
   std::vector<std::string> bodies;
   /// joints.csv column groups (beamJointNames); empty: no joints.csv.
   std::vector<std::string> joints;
+  /// gauges.csv columns after t: the name of each of the tank's gauges, in the order
+  /// of bem::TankOptions::gauges (bem::RunSettings::gauge_names); also summary.json's keys.
+  std::vector<std::string> gauges;
 };
 
 /// "beam.link1" .. "beam.linkN": the bodies.csv groups of a beam's links.
@@ -74,7 +77,8 @@ class RunRecorder {
   /// had at the checkpoint, appends to it, and restores the bookkeeping and the
   /// .pvd index. `tank` must outlive the recorder. Throws std::runtime_error on I/O
   /// failure, InputError (key "restart") when a file of the checkpoint is missing
-  /// or shorter than recorded.
+  /// or shorter than recorded, InputError (key "gauges") when options.gauges does not
+  /// name every gauge of the tank.
   RunRecorder(const bem::Tank& tank, const std::filesystem::path& out, RecorderOptions options,
               const CheckpointFile* resume = nullptr);
 

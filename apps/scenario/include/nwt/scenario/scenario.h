@@ -1,5 +1,6 @@
 // Scenario files: a YAML description of a wave-tank run (docs/scenario.md),
-// loaded into validated bem::TankOptions plus the output options of the app.
+// loaded into validated bem::TankOptions, the run's bem::RunSettings and the output
+// options of the app.
 // Installed as the CMake target nwt::scenario (docs/api.md): given a file,
 //   const auto sc = nwt::app::loadScenario("tank.yaml");
 //   const nwt::bem::Tank tank(sc.tank, sc.hullSections());
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "nwt/bem/body.h"
+#include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank_options.h"
 
 namespace nwt::app {
@@ -86,6 +88,9 @@ struct Scenario {
   std::string name;  ///< key `name`; default: the file stem. Names the output folder.
   std::string path;  ///< the file it was read from (or the origin of a string)
   bem::TankOptions tank;  ///< validated; wavemaker.amplitude already derived from wave_height
+  /// time.end, time.structure_substeps and the gauges' names (gauges.#.name),
+  /// validated against `tank` (bem::checkRunSettings).
+  bem::RunSettings run;
   OutputOptions output;
   std::vector<BodyOptions> bodies;
   std::vector<BeamSpec> beams;
