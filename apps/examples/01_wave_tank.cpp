@@ -29,7 +29,7 @@ int main() {
   while (sim.getTime() < 12.0 - 1e-9) {
     sim.step();
     t.push_back(sim.getTime());
-    eta.push_back(tank.elevation(sim.getSurface(), xg));
+    eta.push_back(tank.calcElevation(sim.getSurface(), xg));
   }
   const double omega = 2.0 * M_PI * o.wavemaker.frequency;
   const double k = analytic::waveNumber(omega, o.tank.depth, o.fluid.gravity);

@@ -16,7 +16,7 @@ namespace {
 void printRow(const nwt::bem::Tank& tank, const nwt::bem::TankSimulation& sim,
               const std::vector<nwt::bem::GaugeOptions>& gauges) {
   std::printf("%.10g", sim.getTime());
-  for (const auto& g : gauges) std::printf(",%.10g", tank.elevation(sim.getSurface(), g.x));  // [m]
+  for (const auto& g : gauges) std::printf(",%.10g", tank.calcElevation(sim.getSurface(), g.x));  // [m]
   std::printf("\n");
 }
 

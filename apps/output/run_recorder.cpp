@@ -103,8 +103,8 @@ Snapshot makeSnapshot(const bem::Tank& tank, const bem::TankEvaluation& ev,
     s.lines.push_back(std::move(line));
   }
   std::vector<SnapshotPolyline> lines;
-  for (int k = 0; k < tank.numBodies() && k < static_cast<int>(ev.bodies.size()); ++k) {
-    const bem::HullSection& h = tank.hulls()[k];
+  for (int k = 0; k < tank.getNumBodies() && k < static_cast<int>(ev.bodies.size()); ++k) {
+    const bem::HullSection& h = tank.getHulls()[k];
     SnapshotPolyline pl{{}, kHullOutline, k};
     std::vector<Eigen::Vector2d> pts_B = h.vertices_B;
     if (h.shape == bem::HullSection::Shape::Circle) {
@@ -179,7 +179,7 @@ std::vector<std::string> beamJointNames(const std::string& beam, int links) {
 RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOptions options,
                          const CheckpointFile* resume)
     : tank_(tank), out_(out), opt_(std::move(options)) {
-  const bem::TankOptions& o = tank.options();
+  const bem::TankOptions& o = tank.getOptions();
   const double dt = o.time.dt;
   outEvery_ = std::max(1L, std::lround(opt_.output_every / dt));
   snapEvery_ = opt_.snapshot_every > 0 ? std::max(1L, std::lround(opt_.snapshot_every / dt)) : 0;
@@ -256,10 +256,10 @@ void RunRecorder::save(CheckpointFile& c) const {
 }
 
 void RunRecorder::record(long step, RecordedSystem& sys) {
-  const bem::TankOptions& o = tank_.options();
+  const bem::TankOptions& o = tank_.getOptions();
   const double dt = o.time.dt;
   const bem::TankEvaluation& ev = sys.evaluation();
-  const bem::TankMeasurements m = tank_.measure(ev);
+  const bem::TankMeasurements m = tank_.calcMeasurements(ev);
   const bem::FreeSurfaceState s = sys.surface();
   const double t = sys.time();
   if (step == 0) V0_ = m.volume;
@@ -295,9 +295,9 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
   }
   if (paddleCsv_) {  // every step, whatever output_every: a replayable signal/file
     double X, Xd, Xdd, th, thd, thdd;
-    tank_.wavemaker().displacement(t, X, Xd, Xdd);
+    tank_.getWavemaker().displacement(t, X, Xd, Xdd);
     if (o.wavemaker.type == bem::WavemakerType::Flap) {
-      tank_.wavemaker().angle(t, th, thd, thdd);
+      tank_.getWavemaker().angle(t, th, thd, thdd);
       paddleCsv_->writeRow({t, X, th});
     } else {
       paddleCsv_->writeRow({t, X});
@@ -331,7 +331,7 @@ std::vector<std::string> RunRecorder::files() const {
 }
 
 nlohmann::json RunRecorder::summary() const {
-  const bem::TankOptions& o = tank_.options();
+  const bem::TankOptions& o = tank_.getOptions();
   nlohmann::json j;
   j["scenario"] = opt_.scenario_name;
   j["scenario_file"] = opt_.scenario_file;

@@ -230,7 +230,7 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   // run's (time.end against time.dt first), then the tank's; the Tank derives a regular
   // wave's stroke from wave_height (Biesel).
   r.library([&] { bem::checkRunSettings(s.run, s.tank); });
-  s.tank.wavemaker = r.library([&] { return bem::Tank(s.tank); }).options().wavemaker;
+  s.tank.wavemaker = r.library([&] { return bem::Tank(s.tank); }).getOptions().wavemaker;
   readBodies(r, root, s);
   readBeams(r, root, s);
   readOutput(r, root, s.output);

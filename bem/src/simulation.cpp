@@ -12,7 +12,7 @@ namespace nwt::bem {
 TankSimulation::TankSimulation(const Tank& tank) : TankSimulation(tank, tank.initialState(), 0.0) {}
 
 TankSimulation::TankSimulation(const Tank& tank, FreeSurfaceState initial, double t0)
-    : tank_(tank), stepper_(tank.options().time.integrator, tank.options().time.dt), t_(t0) {
+    : tank_(tank), stepper_(tank.getOptions().time.integrator, tank.getOptions().time.dt), t_(t0) {
   y_ = initial.pack();
   segments_ = initial.segments;
   ev_[0] = std::make_unique<TankEvaluation>();
@@ -22,7 +22,7 @@ TankSimulation::TankSimulation(const Tank& tank, FreeSurfaceState initial, doubl
 
 TankSimulation::TankSimulation(const Tank& tank, PrescribedBodies motion, double t0)
     : TankSimulation(tank, [&] {
-        std::vector<BodyState> b(tank.numBodies());
+        std::vector<BodyState> b(tank.getNumBodies());
         Eigen::VectorXd a;
         motion(t0, b, a);
         return tank.initialState(b);
@@ -43,7 +43,7 @@ void TankSimulation::setNumThreads(int n) {
 
 void TankSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
   const int slot = last_ == 0 ? 1 : 0;
-  std::vector<BodyState> bodies(tank_.numBodies());
+  std::vector<BodyState> bodies(tank_.getNumBodies());
   Eigen::VectorXd accel;
   if (motion_) motion_(t, bodies, accel);
   tank_.evaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[slot]);
@@ -59,13 +59,13 @@ const TankEvaluation& TankSimulation::current(bool pressure) {
   }
   TankEvaluation& ev = *ev_[last_];
   if (pressure && !ev.hasPressure) {
-    if (tank_.numBodies() > 0) {
-      std::vector<BodyState> bodies(tank_.numBodies());
-      Eigen::VectorXd accel = Eigen::VectorXd::Zero(3 * tank_.numBodies());
+    if (tank_.getNumBodies() > 0) {
+      std::vector<BodyState> bodies(tank_.getNumBodies());
+      Eigen::VectorXd accel = Eigen::VectorXd::Zero(3 * tank_.getNumBodies());
       if (motion_) motion_(ev.t, bodies, accel);
       tank_.calcBodyLoads(ev);
       tank_.calcPressure(ev, &accel);
-    } else if (tank_.options().time.dphidt == DphiDtMethod::BackwardDifference && prevValid_)
+    } else if (tank_.getOptions().time.dphidt == DphiDtMethod::BackwardDifference && prevValid_)
       tank_.calcPressureBackwardDifference(ev, *prevEv_);
     else
       tank_.calcPressure(ev);
@@ -74,7 +74,7 @@ const TankEvaluation& TankSimulation::current(bool pressure) {
 }
 
 void TankSimulation::step() {
-  const bool bd = tank_.options().time.dphidt == DphiDtMethod::BackwardDifference;
+  const bool bd = tank_.getOptions().time.dphidt == DphiDtMethod::BackwardDifference;
   if (bd) {  // keep the evaluation at the step's start for the next backward difference
     *prevEv_ = current(false);
     prevValid_ = true;
@@ -91,7 +91,7 @@ void TankSimulation::step() {
     throw;
   }
   ++steps_;
-  const int every = tank_.options().mesh.smoothing_every;
+  const int every = tank_.getOptions().mesh.smoothing_every;
   if (every > 0 && steps_ % every == 0) {
     FreeSurfaceState s = getSurface();
     Tank::smooth(s);
@@ -108,9 +108,9 @@ void TankSimulation::step() {
       const double x = y0(i % n);  // where the node was at the last good step
       y_ = y0;
       t_ = t0;
-      throw RunError(t0 + tank_.options().time.dt, x, msg + " (x = " + detail::cat(x) + " m at the last good step)");
+      throw RunError(t0 + tank_.getOptions().time.dt, x, msg + " (x = " + detail::cat(x) + " m at the last good step)");
     }
-  const MeshOptions& mesh = tank_.options().mesh;
+  const MeshOptions& mesh = tank_.getOptions().mesh;
   if (regridEnabled(mesh)) {
     FreeSurfaceState s = getSurface();
     if (regridIfDue(steps_, s, mesh) > 0) {
@@ -127,12 +127,12 @@ SteppingState TankSimulation::getSteppingState() const {
   s.kind = getKind();
   s.t = t_;
   s.steps = steps_;
-  s.evaluations = stepper_.evaluations();
+  s.evaluations = stepper_.getNumEvaluations();
   s.regrids = regrids_;
   s.y = y_;
   s.segments = segments_;
   if (stepper_.hasCurrent())
-    for (int k = 0; k < stepper_.historySize(); ++k) s.history.push_back(stepper_.history(k));
+    for (int k = 0; k < stepper_.getHistorySize(); ++k) s.history.push_back(stepper_.getHistory(k));
   return s;
 }
 
@@ -157,7 +157,7 @@ void TankSimulation::setSteppingState(const SteppingState& s) {
 }
 
 void TankSimulation::runTo(double t_end) {
-  const double dt = tank_.options().time.dt;
+  const double dt = tank_.getOptions().time.dt;
   const long n = std::lround((t_end - t_) / dt);
   for (long i = 0; i < n; ++i) step();
 }

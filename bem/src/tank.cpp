@@ -40,7 +40,7 @@ void Tank::checkClearsBottom(int k, const BodyState& b) const {
   const HullSection& H = hulls_[k];
   auto fail = [&](const Eigen::Vector2d& at) {
     throw InputError(detail::cat("bodies.", k), detail::cat(H.label(k), " reaches the bottom (near x = ", at.x(),
-                                                            " m, where the bottom is at y = ", -depthAt(at.x()), " m)"));
+                                                            " m, where the bottom is at y = ", -calcDepth(at.x()), " m)"));
   };
   // distance from c to the segment [p, q] and its closest point
   auto closest = [](const Eigen::Vector2d& c, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
@@ -49,7 +49,7 @@ void Tank::checkClearsBottom(int k, const BodyState& b) const {
   };
   if (H.shape == HullSection::Shape::Circle) {
     const Eigen::Vector2d c = b.toWorld(H.center_B);
-    if (c.y() <= -depthAt(c.x())) fail(c);
+    if (c.y() <= -calcDepth(c.x())) fail(c);
     for (size_t i = 0; i + 1 < bed_.size(); ++i) {
       const Eigen::Vector2d q = closest(c, bed_[i], bed_[i + 1]);
       if ((q - c).norm() <= H.radius) fail(q);
@@ -60,7 +60,7 @@ void Tank::checkClearsBottom(int k, const BodyState& b) const {
   auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
   for (int j = 0; j < n; ++j) {
     const Eigen::Vector2d p = b.toWorld(H.vertices_B[j]), q = b.toWorld(H.vertices_B[(j + 1) % n]);
-    if (p.y() <= -depthAt(p.x())) fail(p);
+    if (p.y() <= -calcDepth(p.x())) fail(p);
     for (size_t i = 0; i + 1 < bed_.size(); ++i) {  // the edge [p, q] against the bed piece [a, c]
       const Eigen::Vector2d &a = bed_[i], &c = bed_[i + 1];
       const double s1 = cross(c - a, p - a), s2 = cross(c - a, q - a), s3 = cross(q - p, a - p), s4 = cross(q - p, c - p);
@@ -70,18 +70,18 @@ void Tank::checkClearsBottom(int k, const BodyState& b) const {
 }
 
 std::vector<double> Tank::surfaceNodes(double a, double b, bool bodyAtA, bool bodyAtB) const {
-  return gradedNodes(a, b, bodyAtA, bodyAtB, o_.mesh, numBodies() > 0 ? 5 : 8);
+  return gradedNodes(a, b, bodyAtA, bodyAtB, o_.mesh, getNumBodies() > 0 ? 5 : 8);
 }
 
 FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const {
   const double L = o_.tank.length, h = o_.tank.depth, g = o_.fluid.gravity;
-  NWT_ASSERT(static_cast<int>(bodies.size()) == numBodies(), "one BodyState per hull");
+  NWT_ASSERT(static_cast<int>(bodies.size()) == getNumBodies(), "one BodyState per hull");
   const auto& ini = o_.initial;
-  if (numBodies() > 0 && ini.type != InitialSurface::Still)
+  if (getNumBodies() > 0 && ini.type != InitialSurface::Still)
     throw InputError("initial.type", "initial.type: floating bodies need a still initial surface");
   // Waterline points of every body on y = 0, left to right.
   std::vector<double> cuts{0.0};
-  for (int k = 0; k < numBodies(); ++k) {
+  for (int k = 0; k < getNumBodies(); ++k) {
     std::vector<double> xs;
     const HullSection& H = hulls_[k];
     if (H.shape == HullSection::Shape::Circle) {
@@ -112,7 +112,7 @@ FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const 
     checkClearsBottom(k, bodies[k]);  // a body must also clear the bottom
   }
   if (!(cuts.back() < L - 1e-9))
-    throw InputError(detail::cat("bodies.", numBodies() - 1),
+    throw InputError(detail::cat("bodies.", getNumBodies() - 1),
                      detail::cat("the last body reaches the far wall (x = ", cuts.back(), " m >= ", L, " m)"));
   cuts.push_back(L);
   FreeSurfaceState s;

@@ -56,7 +56,7 @@ BodySurfacePhi Tank::recordBodyPhi(const TankEvaluation& ev) const {
   const BoundaryMesh& m = ev.mesh;
   BodySurfacePhi r;
   r.t = ev.t;
-  r.s_phi.resize(numBodies());
+  r.s_phi.resize(getNumBodies());
   for (int i = 0; i < m.numNodes(); ++i) {
     const Piece& P = m.piece(m.pieceOf(i));
     if (P.kind != PieceKind::Body) continue;
@@ -97,12 +97,12 @@ BodyLoads Tank::calcBodyLoadsBackwardDifference(TankEvaluation& ev, const BodySu
     ev.pressure(i) = rho * (-g * m.position(i).y() - 0.5 * u.squaredNorm() - DphiDt + V.dot(u));  // Eq. 15
   }
   ev.hasPressure = true;
-  ev.hasBodyLoads = false;  // ev.pressure is this pressure now: measure() integrates it
-  const TankMeasurements meas = measure(ev);
+  ev.hasBodyLoads = false;  // ev.pressure is this pressure now: calcMeasurements() integrates it
+  const TankMeasurements meas = calcMeasurements(ev);
   BodyLoads L;
-  L.F0.setZero(3 * numBodies());
-  L.Ma.setZero(3 * numBodies(), 3 * numBodies());
-  for (int k = 0; k < numBodies(); ++k) L.F0.segment<3>(3 * k) = meas.bodyLoads[k];
+  L.F0.setZero(3 * getNumBodies());
+  L.Ma.setZero(3 * getNumBodies(), 3 * getNumBodies());
+  for (int k = 0; k < getNumBodies(); ++k) L.F0.segment<3>(3 * k) = meas.bodyLoads[k];
   return L;
 }
 

@@ -28,7 +28,7 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
   // faces of a convex corner Phi_s and psi_s come from `cs` (the corner's r^lambda
   // mode; psi_s Phi_s ~ r^(2 lambda - 2) is then integrated by the tau^3 rule).
   const BoundaryMesh& m = ev.mesh;
-  const int N = m.numNodes(), nm = 3 * numBodies();
+  const int N = m.numNodes(), nm = 3 * getNumBodies();
   const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
   Eigen::VectorXd qreg = phitn.col(0);  // Neumann data; on straight hull pieces without V_n Phi_ss
   Eigen::VectorXd Vn = Eigen::VectorXd::Zero(N);
@@ -123,7 +123,7 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
 
 const BodyLoads& Tank::calcBodyLoads(TankEvaluation& ev) const {
   const BoundaryMesh& m = ev.mesh;
-  const int N = m.numNodes(), nb = numBodies(), nm = 3 * nb;
+  const int N = m.numNodes(), nb = getNumBodies(), nm = 3 * nb;
   const double g = o_.fluid.gravity, rho = o_.fluid.density;
   NWT_ASSERT(ev.phis.size() == N && ev.phiss.size() == N, "calcBodyLoads before evaluate");
   const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;

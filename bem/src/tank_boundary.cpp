@@ -23,7 +23,7 @@ std::vector<Eigen::Vector2d> lineNodes(const Eigen::Vector2d& a, const Eigen::Ve
 
 }  // namespace
 
-double Tank::depthAt(double x) const {
+double Tank::calcDepth(double x) const {
   size_t i = 1;
   while (i + 1 < bed_.size() && bed_[i].x() < x) ++i;
   const Eigen::Vector2d &a = bed_[i - 1], &b = bed_[i];
@@ -110,7 +110,7 @@ void Tank::appendBodyPieces(int k, const BodyState& b, const Eigen::Vector2d& ri
 std::vector<Piece> Tank::buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const {
   const double L = o_.tank.length, h = o_.tank.depth;  // h: the depth at the wavemaker
   const int n = s.size(), ng = s.numSegments();
-  NWT_ASSERT(ng == numBodies() + 1, "one free-surface segment more than bodies");
+  NWT_ASSERT(ng == getNumBodies() + 1, "one free-surface segment more than bodies");
   ev.wavemaker = wm_.motion(t);
   const RigidMotion& wm = ev.wavemaker;
   const auto type = o_.wavemaker.type;
@@ -133,12 +133,12 @@ std::vector<Piece> Tank::buildPieces(double t, const FreeSurfaceState& s, TankEv
     throw RunError(t, left.y() > wmLow.y() ? L : left.x(),
                    detail::cat("free surface reached the bottom at a wall (y = ", left.y(), " m, ", right.y(), " m)"));
   for (int j = 0; j < n; ++j)
-    if (!(s.y(j) > -depthAt(s.x(j))))
+    if (!(s.y(j) > -calcDepth(s.x(j))))
       throw RunError(t, s.x(j), detail::cat("free surface reached the bottom at x = ", s.x(j), " m (y = ", s.y(j),
-                                            " m, the bottom at ", -depthAt(s.x(j)), " m)"));
-  for (int k = 0; k < numBodies(); ++k) {
+                                            " m, the bottom at ", -calcDepth(s.x(j)), " m)"));
+  for (int k = 0; k < getNumBodies(); ++k) {
     const Eigen::Vector2d c = ev.bodies[k].p_WB;
-    if (!(c.x() > left.x() && c.x() < L && c.y() > -depthAt(c.x())))
+    if (!(c.x() > left.x() && c.x() < L && c.y() > -calcDepth(c.x())))
       throw RunError(t, c.x(), detail::cat(hulls_[k].label(k), " left the tank (origin at x = ", c.x(), " m, y = ", c.y(), " m)"));
   }
   std::vector<Piece> P;

@@ -202,8 +202,8 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
       throw InputError(detail::cat("gauges.", i, ".incident"),
                        detail::cat("gauges.", i, ".incident = true: an incident gauge records the paddle's linear wave, ",
                                    "and this wavemaker has none (type none, or signal file)"));
-    require(depthAt(x) >= minDepth, key, x, "m",
-            detail::cat("the depth there, ", depthAt(x), " m, is below the mesh's element length max(mesh.free_surface_spacing, "
+    require(calcDepth(x) >= minDepth, key, x, "m",
+            detail::cat("the depth there, ", calcDepth(x), " m, is below the mesh's element length max(mesh.free_surface_spacing, "
                         "mesh.bottom_spacing) = ", minDepth, " m: the mesh cannot resolve it"));
   }
   for (size_t i = 0; i + 1 < bed_.size(); ++i) {

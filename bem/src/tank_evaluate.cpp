@@ -9,7 +9,7 @@
 
 namespace nwt::bem {
 
-double Tank::beachDamping(double x) const {
+double Tank::calcBeachDamping(double x) const {
   if (!o_.beach.enabled) return 0.0;
   const double x0 = o_.tank.length - o_.beach.length, x1 = o_.beach.left_length;
   double q = 0.0;
@@ -19,13 +19,13 @@ double Tank::beachDamping(double x) const {
 }
 
 void Tank::evaluate(double t, const FreeSurfaceState& s, TankEvaluation& ev) const {
-  NWT_ASSERT(numBodies() == 0, "a tank with bodies needs their states");
+  NWT_ASSERT(getNumBodies() == 0, "a tank with bodies needs their states");
   evaluate(t, s, {}, ev);
 }
 
 void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies,
                     TankEvaluation& ev) const {
-  NWT_ASSERT(static_cast<int>(bodies.size()) == numBodies(), "one BodyState per hull");
+  NWT_ASSERT(static_cast<int>(bodies.size()) == getNumBodies(), "one BodyState per hull");
   const int n = s.size();
   // Where segment g lies, for the messages: "between body 0 and body 1".
   auto between = [&](int g) {
@@ -50,7 +50,7 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
                        detail::cat("free-surface nodes ", j - 1, " and ", j, " crossed (x = ", s.x(j - 1), " m, ",
                                    s.x(j), " m, y = ", s.y(j - 1), " m, ", s.y(j), " m) ", between(g),
                                    ": the surface overturned (a breaking wave) or the mesh tangled"));
-  for (int k = 0; k < numBodies(); ++k)
+  for (int k = 0; k < getNumBodies(); ++k)
     if (!bodies[k].p_WB.allFinite() || !std::isfinite(bodies[k].theta) || !bodies[k].v_WB.allFinite() ||
         !std::isfinite(bodies[k].omega))
       throw RunError(t, detail::cat("non-finite state of body ", k));
@@ -105,7 +105,7 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
       const int js = o + cnt - 1 - j;  // state index
       ev.u_fs.row(js) = u.transpose();
       const Eigen::Vector2d& p = m.position(i);
-      const double nu = beachDamping(p.x());
+      const double nu = calcBeachDamping(p.x());
       ev.dstate(js) = u.x();
       ev.dstate(n + js) = u.y() - nu * p.y();
       ev.dstate(2 * n + js) = -g * p.y() + 0.5 * u.squaredNorm() - nu * s.phi(js);

@@ -9,7 +9,7 @@
 
 namespace nwt::bem {
 
-TankMeasurements Tank::measure(const TankEvaluation& ev) const {
+TankMeasurements Tank::calcMeasurements(const TankEvaluation& ev) const {
   const BoundaryMesh& m = ev.mesh;
   const double rho = o_.fluid.density, g = o_.fluid.gravity;
   TankMeasurements out;
@@ -38,14 +38,14 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
       }
     }
   }
-  if (ev.hasPressure && numBodies() > 0 && ev.hasBodyLoads &&
+  if (ev.hasPressure && getNumBodies() > 0 && ev.hasBodyLoads &&
       o_.solver.body_loads == BodyLoadsMethod::GreenIdentity) {
-    out.bodyLoads.assign(numBodies(), Eigen::Vector3d::Zero());
+    out.bodyLoads.assign(getNumBodies(), Eigen::Vector3d::Zero());
     Eigen::VectorXd F = ev.loads.F0;
     if (ev.bodyAccel.size() == F.size()) F -= ev.loads.Ma * ev.bodyAccel;
-    for (int k = 0; k < numBodies(); ++k) out.bodyLoads[k] = F.segment<3>(3 * k);
-  } else if (ev.hasPressure && numBodies() > 0) {
-    out.bodyLoads.assign(numBodies(), Eigen::Vector3d::Zero());
+    for (int k = 0; k < getNumBodies(); ++k) out.bodyLoads[k] = F.segment<3>(3 * k);
+  } else if (ev.hasPressure && getNumBodies() > 0) {
+    out.bodyLoads.assign(getNumBodies(), Eigen::Vector3d::Zero());
     const QuadratureRule& q = gaussLegendre(6);
     for (int e = 0; e < m.numElements(); ++e) {
       const auto& E = m.element(e);
@@ -69,10 +69,10 @@ TankMeasurements Tank::measure(const TankEvaluation& ev) const {
 
 double Tank::calcGauge(const FreeSurfaceState& s, int g, double t) const {
   const GaugeOptions& gauge = o_.gauges.at(g);
-  return gauge.incident ? incident_.calcElevation(gauge.x, t) : elevation(s, gauge.x);
+  return gauge.incident ? incident_.calcElevation(gauge.x, t) : calcElevation(s, gauge.x);
 }
 
-double Tank::elevation(const FreeSurfaceState& s, double x) const {
+double Tank::calcElevation(const FreeSurfaceState& s, double x) const {
   for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++]) {
     const int n = s.segments[g];
     if (x < s.x(o) || x > s.x(o + n - 1)) continue;

@@ -14,7 +14,7 @@ Eigen::VectorXd Tank::calcSurfacePhit(const TankEvaluation& ev, const Eigen::Vec
     if (!m.dirichlet(i)) continue;
     const Eigen::Vector2d& p = m.position(i);
     const Eigen::Vector2d u = phis(i) * m.tangent(i) + ev.phin(i) * m.normal(i);
-    phit(i) = -g * p.y() - 0.5 * u.squaredNorm() - beachDamping(p.x()) * ev.phi(i);
+    phit(i) = -g * p.y() - 0.5 * u.squaredNorm() - calcBeachDamping(p.x()) * ev.phi(i);
     if (const double mu = absorber_.damping(p.x(), ev.t); mu > 0.0) {  // wave_absorber.h
       double eta, phiI;
       absorber_.target(p.x(), p.y(), ev.t, eta, phiI);
@@ -71,7 +71,7 @@ void Tank::calcPressure(TankEvaluation& ev, const Eigen::VectorXd* bodyAccel) co
   const BoundaryMesh& m = ev.mesh;
   NWT_ASSERT(ev.phis.size() == m.numNodes() && ev.phiss.size() == m.numNodes(), "calcPressure before evaluate");
   const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
-  if (numBodies() > 0) {
+  if (getNumBodies() > 0) {
     if (!ev.hasBodyLoads) calcBodyLoads(ev);
     ev.phit = ev.phit0;
     if (bodyAccel) ev.phit += ev.psi * (*bodyAccel);

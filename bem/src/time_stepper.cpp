@@ -39,7 +39,7 @@ void TimeStepper::restore(const std::vector<Eigen::VectorXd>& h, long evaluation
                                       std::to_string(f.size()) + " values, the state " + std::to_string(size));
   reset();
   if (!h.empty()) setHistory(h);
-  setEvaluations(evaluations);
+  setNumEvaluations(evaluations);
 }
 
 void TimeStepper::prepare(double t, const Eigen::VectorXd& y, const Rhs& f) {

@@ -52,7 +52,7 @@ static void lagrange(const double tn[4], double tau, double w[4]) {
 void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<Eigen::VectorXd, 4>& L,
                                  const double tau[4], int m) {
   bem::ScopedTimer timer(substepTime_);
-  const double H = stepper_.dt(), h = H / m;
+  const double H = stepper_.getStepSize(), h = H / m;
   const int n3 = 3 * hydro_->getNumBodies();
   Eigen::VectorXd loads(L[0].size());
   auto f = [&](double ts, const Eigen::VectorXd& ys, Eigen::VectorXd& d) {
@@ -81,7 +81,7 @@ void CoupledSimulation::subSteps(double t, Eigen::VectorXd& y, const std::array<
 }
 
 void CoupledSimulation::stepMultirate() {
-  const double H = stepper_.dt(), t = getTime();
+  const double H = stepper_.getStepSize(), t = getTime();
   if (nhist_ == 0) {
     fullEval(t, y_, fh_[0], lh_[0]);
     nhist_ = 1;
@@ -193,7 +193,7 @@ bem::SteppingState CoupledSimulation::getSteppingState() const {
       s.history.push_back(h);
     }
   } else if (stepper_.hasCurrent())
-    for (int k = 0; k < stepper_.historySize(); ++k) s.history.push_back(stepper_.history(k));
+    for (int k = 0; k < stepper_.getHistorySize(); ++k) s.history.push_back(stepper_.getHistory(k));
   return s;
 }
 
@@ -237,7 +237,7 @@ void CoupledSimulation::setSteppingState(const bem::SteppingState& s) {
     evals_ = s.evaluations;
   } else {
     if (!s.history.empty()) stepper_.setHistory(s.history);
-    stepper_.setEvaluations(s.evaluations);
+    stepper_.setNumEvaluations(s.evaluations);
   }
   system_.realize(state_, SimTK::Stage::Position);
 }
@@ -323,7 +323,7 @@ bool CoupledSimulation::remapFluid() {
 void CoupledSimulation::runTo(double t_end, const Observer& observer) {
   realizeCurrent();
   if (observer && steps_ == 0) observer(state_);
-  const long n = std::lround((t_end - getTime()) / stepper_.dt());
+  const long n = std::lround((t_end - getTime()) / stepper_.getStepSize());
   for (long i = 0; i < n; ++i) {
     step();
     if (observer) observer(state_);

@@ -51,7 +51,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     }
   }
 
-  int numBodies() const { return static_cast<int>(bodies_.size()); }
+  int getNumBodies() const { return static_cast<int>(bodies_.size()); }
   const HydroResults& results(const State& s) const {
     return SimTK::Value<HydroResults>::downcast(subsystem().getCacheEntry(s, resultsIndex_));
   }
@@ -90,7 +90,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     SimTK::Vector zinit(nz);
     for (int i = 0; i < nz; ++i) zinit[i] = z0[i];
     z0_index_ = subsystem().allocateZ(s, zinit);
-    const int nb = numBodies();
+    const int nb = getNumBodies();
     HydroResults empty;
     empty.bodies.resize(nb);
     empty.loads.F0 = empty.applied = empty.accel = Eigen::VectorXd::Zero(3 * nb);
@@ -277,7 +277,7 @@ void checkAttachments(const SimbodyMatterSubsystem& matter, const HydroModel& mo
                       const std::vector<MobilizedBody>& hulls) {
   const auto* tank = dynamic_cast<const TankHydro*>(&model);
   if (!tank) return;
-  const std::vector<bem::HullSection>& sections = tank->getTank().hulls();
+  const std::vector<bem::HullSection>& sections = tank->getTank().getHulls();
   std::map<int, int> hullOf;  // MobilizedBodyIndex -> hull k
   for (std::size_t k = 0; k < hulls.size(); ++k) hullOf[hulls[k].getMobilizedBodyIndex()] = static_cast<int>(k);
   for (MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
@@ -351,14 +351,14 @@ const std::vector<bem::BodyState>& HydroForce::getBodyStates(const State& state)
   return impl_->results(state).bodies;
 }
 long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
-int HydroForce::getNumBodies() const { return impl_->numBodies(); }
+int HydroForce::getNumBodies() const { return impl_->getNumBodies(); }
 
 bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z) { return impl_->model_.remapFluidState(step, z); }
 const HydroModel& HydroForce::getModel() const { return impl_->model_; }
 HydroModel& HydroForce::updModel() { return impl_->model_; }
 
 void HydroForce::setFrozenLoads(State& state, const bem::BodyLoads& loads) const {
-  const int n3 = 3 * impl_->numBodies();
+  const int n3 = 3 * impl_->getNumBodies();
   if (loads.F0.size() != n3 || loads.Ma.rows() != n3 || loads.Ma.cols() != n3) {
     throw InputError("loads", bem::detail::cat("HydroForce::setFrozenLoads: F0 of size ", loads.F0.size(), " and Ma of ",
                                                loads.Ma.rows(), "x", loads.Ma.cols(), " (expected ", n3, ")"));

@@ -14,7 +14,7 @@ TankHydro::TankHydro(const bem::Tank& tank, const std::vector<bem::BodyState>& i
 
 TankHydro::TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial)
     : tank_(tank), initial_(std::move(initial)) {
-  NWT_ASSERT(initial_.numSegments() == tank.numBodies() + 1, "one free-surface segment more than bodies");
+  NWT_ASSERT(initial_.numSegments() == tank.getNumBodies() + 1, "one free-surface segment more than bodies");
 }
 
 void TankHydro::evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
@@ -63,7 +63,7 @@ void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
 }
 
 bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
-  const bem::MeshOptions& mesh = tank_.options().mesh;
+  const bem::MeshOptions& mesh = tank_.getOptions().mesh;
   if (!bem::regridEnabled(mesh)) return false;
   bem::FreeSurfaceState s = calcSurface(z);
   if (bem::regridIfDue(step, s, mesh) == 0) return false;

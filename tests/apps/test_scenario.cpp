@@ -501,7 +501,7 @@ TEST(Scenario, BottomProfile) {
   // tank.depth omitted: the first point's depth
   const Scenario t = loadScenarioFromString(with("depth: 1", "bottom: [[0, 0.9], [10, 0.5]]"), "t.yaml");
   EXPECT_EQ(t.tank.tank.depth, 0.9);
-  EXPECT_EQ(nwt::bem::Tank(t.tank).stillVolume(), 7.0);
+  EXPECT_EQ(nwt::bem::Tank(t.tank).getStillVolume(), 7.0);
   // no bottom: the resolved YAML has no tank.bottom (outputs unchanged)
   EXPECT_EQ(nwt::app::resolvedYaml(loadScenarioFromString(kBase, "t.yaml")).find("bottom:"), std::string::npos);
 

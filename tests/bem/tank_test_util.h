@@ -43,13 +43,13 @@ inline Record runTank(const TankOptions& o, double end, int every = 1) {
   for (long i = 0; i <= n; ++i) {
     if (i > 0) sim.step();
     const TankEvaluation& ev = sim.current(true);
-    const TankMeasurements m = tank.measure(ev);
+    const TankMeasurements m = tank.calcMeasurements(ev);
     if (i > 0) work += 0.5 * o.time.dt * (lastPower + m.wavemakerPower);
     lastPower = m.wavemakerPower;
     if (i % every) continue;
     r.t.push_back(sim.getTime());
     const FreeSurfaceState s = sim.getSurface();
-    for (size_t g = 0; g < o.gauges.size(); ++g) r.eta[g].push_back(tank.elevation(s, o.gauges[g].x));
+    for (size_t g = 0; g < o.gauges.size(); ++g) r.eta[g].push_back(tank.calcElevation(s, o.gauges[g].x));
     r.volume.push_back(m.volume);
     r.energy.push_back(m.kinetic + m.potential);
     r.work.push_back(work);

@@ -75,7 +75,7 @@ TEST(Bodies, HalfCircleInfiniteFrequencyHeaveAddedMass) {
 // pressure of one dPhi/dt solve with the body's acceleration put into Phi_tn.
 TEST(Bodies, ModeDecompositionMatchesDirectSolve) {
   TankOptions o = stillTank(3.0, 0.8, 0.05);
-  o.solver.body_loads = BodyLoadsMethod::PressureIntegral;  // measure() integrates the pressure
+  o.solver.body_loads = BodyLoadsMethod::PressureIntegral;  // calcMeasurements() integrates the pressure
   const Tank tank(o, {box(0.4, 0.1, 7), HullSection::circle(0.1, 17)});
   std::vector<BodyState> b(2);
   b[0].p_WB = {1.0, 0.0};
@@ -125,7 +125,7 @@ TEST(Bodies, ModeDecompositionMatchesDirectSolve) {
   }
   EXPECT_LT(maxErr, 1e-9 * scale);
   // and the loads: F0 - Ma a equals the integrated pressure
-  const TankMeasurements meas = tank.measure(ev);
+  const TankMeasurements meas = tank.calcMeasurements(ev);
   const Eigen::VectorXd F = ev.loads.F0 - ev.loads.Ma * acc;
   for (int k = 0; k < 2; ++k)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(meas.bodyLoads[k](c), F(3 * k + c), 1e-9 * scale);
@@ -228,7 +228,7 @@ double forcedBoxEnergyError(int nodes, BodyLoadsMethod method, double dt = 0.01)
   for (int i = 0; i <= steps; ++i) {
     if (i > 0) sim.step();
     const TankEvaluation& ev = sim.current(true);
-    const TankMeasurements m = tank.measure(ev);
+    const TankMeasurements m = tank.calcMeasurements(ev);
     const BodyState& b = ev.bodies[0];
     const double P = -(m.bodyLoads[0](0) * b.v_WB.x() + m.bodyLoads[0](1) * b.v_WB.y() + m.bodyLoads[0](2) * b.omega);
     const double E = m.kinetic + m.potential;

@@ -67,7 +67,7 @@ TEST(IncidentWave, TankIncidentGauge) {
   const auto s = tank.initialState();
   for (double t : {0.0, 4.5, 9.0})
     EXPECT_EQ(tank.calcGauge(s, 1, t), tank.getIncidentWave().calcElevation(3.0, t));
-  EXPECT_EQ(tank.calcGauge(s, 0, 4.5), tank.elevation(s, 3.0));
+  EXPECT_EQ(tank.calcGauge(s, 0, 4.5), tank.calcElevation(s, 3.0));
   o.wavemaker.type = nb::WavemakerType::None;
   EXPECT_TRUE(nb::IncidentWave(o, nb::Wavemaker(o.wavemaker, 1.0, o.fluid.gravity)).empty());
   try {

@@ -188,7 +188,7 @@ TEST(OptionChecks, WaveHeightGivesTheStrokeInTheTank) {
     o.wavemaker.type = WavemakerType::Piston;
     o.wavemaker.frequency = 0.5, o.wavemaker.wave_height = 0.05;
   });
-  EXPECT_NEAR(Tank(o).options().wavemaker.amplitude, 0.0215030, 1e-6);  // test_scenario: Biesel by hand
+  EXPECT_NEAR(Tank(o).getOptions().wavemaker.amplitude, 0.0215030, 1e-6);  // test_scenario: Biesel by hand
   o.tank.bottom = {{0.0, 1.0}, {0.11, 1.0}, {10.0, 0.5}};  // kink at 0.11 m < 0.0215 + 0.1 m
   expectRejected(o, "tank.bottom", "beyond the piston's reach");
 }

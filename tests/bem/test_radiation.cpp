@@ -49,7 +49,7 @@ Radiation forcedHeave(double Ka) {
   const long n = std::lround(8.0 * T / o.time.dt);
   for (long i = 0; i <= n; ++i) {
     if (i > 0) sim.step();
-    const TankMeasurements m = tank.measure(sim.current(true));
+    const TankMeasurements m = tank.calcMeasurements(sim.current(true));
     t.push_back(sim.getTime());
     f.push_back(m.bodyLoads[0](1));
   }
@@ -111,7 +111,7 @@ TEST(ForcedHeaveBackwardDifference, ConvergesToTheExactLoadAtFirstOrder) {
     for (long i = 1; i <= n; ++i) {
       sim.step();
       TankEvaluation ev = sim.current(true);  // exact pressure for the prescribed acceleration
-      const double exact = tank.measure(ev).bodyLoads[0](1);
+      const double exact = tank.calcMeasurements(ev).bodyLoads[0](1);
       const BodySurfacePhi now = tank.recordBodyPhi(ev);
       const double bd = tank.calcBodyLoadsBackwardDifference(ev, prev).F0(1);
       prev = now;

@@ -248,7 +248,7 @@ std::vector<double> flapForce(DphiDtMethod method, double dt) {
   const long n = std::lround(2.5 / dt), every = std::lround(0.05 / dt);
   for (long i = 0; i <= n; ++i) {
     if (i > 0) sim.step();
-    if (i % every == 0) f.push_back(tank.measure(sim.current(true)).wavemakerForce.x());
+    if (i % every == 0) f.push_back(tank.calcMeasurements(sim.current(true)).wavemakerForce.x());
   }
   return f;
 }

@@ -45,16 +45,16 @@ std::string errorKey(const TankOptions& o, std::vector<HullSection> hulls = {}, 
 // Hand-computable: int d dx = 2 + 0.75 + 0.5 + 1.5 = 4.75 m^2 and
 // int d^2 dx = 2 + 1.75/3 + 0.25 + 2 * 1.75/3 = 4 m^3, so the still potential is
 // -rho g 4 / 2 [J/m]. The mesh's own area and first moment of the still tank agree
-// to round-off (the bottom pieces are straight), so measure() reads 0 potential.
+// to round-off (the bottom pieces are straight), so calcMeasurements() reads 0 potential.
 TEST(TankBottom, StillVolumeAndPotentialOfATrapezoidBar) {
   const Tank tank(barTank());
-  EXPECT_NEAR(tank.stillVolume(), 4.75, 1e-14);
-  EXPECT_NEAR(tank.stillPotential(), -kRho * kG * 2.0, 1e-9);
-  EXPECT_DOUBLE_EQ(tank.depthAt(2.5), 0.75);
-  EXPECT_DOUBLE_EQ(tank.depthAt(5.0), 0.75);
+  EXPECT_NEAR(tank.getStillVolume(), 4.75, 1e-14);
+  EXPECT_NEAR(tank.getStillPotential(), -kRho * kG * 2.0, 1e-9);
+  EXPECT_DOUBLE_EQ(tank.calcDepth(2.5), 0.75);
+  EXPECT_DOUBLE_EQ(tank.calcDepth(5.0), 0.75);
   TankEvaluation ev;
   tank.evaluate(0.0, tank.initialState(), ev);
-  const TankMeasurements m = tank.measure(ev);
+  const TankMeasurements m = tank.calcMeasurements(ev);
   EXPECT_NEAR(m.volume, 4.75, 1e-12);
   EXPECT_NEAR(m.potential, 0.0, 1e-9);
 }
@@ -64,7 +64,7 @@ TEST(TankBottom, StillVolumeAndPotentialOfATrapezoidBar) {
 TEST(TankBottom, OnePiecePerLinearPieceWithSpacingUnderTheLimit) {
   const TankOptions o = barTank();
   const Tank tank(o);
-  ASSERT_EQ(tank.bottomCorners().size(), 5u);
+  ASSERT_EQ(tank.getBottomCorners().size(), 5u);
   TankEvaluation ev;
   tank.evaluate(0.0, tank.initialState(), ev);
   const BoundaryMesh& m = ev.mesh;
@@ -72,8 +72,8 @@ TEST(TankBottom, OnePiecePerLinearPieceWithSpacingUnderTheLimit) {
   for (int k = 0; k < m.numPieces(); ++k) {
     if (m.piece(k).kind != PieceKind::Bottom) continue;
     const auto& p = m.piece(k).p;
-    EXPECT_EQ(p.front(), tank.bottomCorners()[bottoms]);
-    EXPECT_EQ(p.back(), tank.bottomCorners()[bottoms + 1]);
+    EXPECT_EQ(p.front(), tank.getBottomCorners()[bottoms]);
+    EXPECT_EQ(p.back(), tank.getBottomCorners()[bottoms + 1]);
     for (size_t j = 1; j < p.size(); ++j) EXPECT_LE((p[j] - p[j - 1]).norm(), o.mesh.bottom_spacing + 1e-12);
     ++bottoms;
   }
@@ -90,7 +90,7 @@ TEST(TankBottom, CollinearPointsAreTheFlatTank) {
   TankOptions three = flat;
   three.tank.bottom = {{0, 1.0}, {2.5, 1.0}, {6, 1.0}};
   const Tank a(flat), b(three);
-  EXPECT_EQ(b.bottomCorners().size(), 2u);
+  EXPECT_EQ(b.getBottomCorners().size(), 2u);
   FreeSurfaceState s = a.initialState();
   for (int j = 0; j < s.size(); ++j) {
     s.y(j) = 0.02 * std::cos(M_PI * s.x(j) / 6.0);
@@ -102,7 +102,7 @@ TEST(TankBottom, CollinearPointsAreTheFlatTank) {
   ASSERT_EQ(ea.mesh.numNodes(), eb.mesh.numNodes());
   EXPECT_EQ((ea.phin - eb.phin).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ((ea.dstate - eb.dstate).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ(a.stillPotential(), b.stillPotential());
+  EXPECT_EQ(a.getStillPotential(), b.getStillPotential());
 }
 
 // Invariant: still water over the bar stays still (velocities at round-off), the
@@ -116,7 +116,7 @@ TEST(TankBottom, StillTankWithABarStaysStill) {
     sim.step();
     const TankEvaluation& ev = sim.current();
     maxU = std::max(maxU, ev.u_fs.cwiseAbs().maxCoeff());
-    maxVolErr = std::max(maxVolErr, std::abs(tank.measure(ev).volume - 4.75));
+    maxVolErr = std::max(maxVolErr, std::abs(tank.calcMeasurements(ev).volume - 4.75));
   }
   EXPECT_LT(maxU, 1e-12);
   EXPECT_LT(maxVolErr, 1e-12);

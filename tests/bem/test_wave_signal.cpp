@@ -295,7 +295,7 @@ TEST(Wavemaker, WaveHeightGivesTheBieselAmplitude) {
   EXPECT_DOUBLE_EQ(X, a * std::sin(2 * M_PI * 0.9 * 10.0));
   TankOptions o;
   o.wavemaker = w;
-  EXPECT_DOUBLE_EQ(Tank(o).options().wavemaker.amplitude, a);
+  EXPECT_DOUBLE_EQ(Tank(o).getOptions().wavemaker.amplitude, a);
   w.amplitude = 2 * a;  // both, disagreeing
   EXPECT_THROW(Wavemaker(w, 1.0, 9.81), nwt::InputError);
   w.amplitude = a;  // both, agreeing (what the scenario loader hands over)

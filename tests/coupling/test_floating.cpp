@@ -227,7 +227,7 @@ TEST(Floating, ClosedTankConservesTotalEnergy) {
   coupling::CoupledSimulation sim(M.system, M.state, 0.01, bem::Integrator::ABM4);
   std::vector<double> E;
   sim.runTo(20.0, [&](const SimTK::State& st) {
-    const bem::TankMeasurements m = M.tank->measure(M.hydro->getLastEvaluation());
+    const bem::TankMeasurements m = M.tank->calcMeasurements(M.hydro->getLastEvaluation());
     E.push_back(m.kinetic + m.potential + M.system.calcEnergy(st));
   });
   // The excess energy over the body at rest at equilibrium in still water.
@@ -235,7 +235,7 @@ TEST(Floating, ClosedTankConservesTotalEnergy) {
   s0.p_WB = {1.0, 0.0};
   FloatingModel rest(stillTank(2.0, 0.6, 0.02, 0.01), {s0});
   rest.system.realize(rest.state, SimTK::Stage::Acceleration);
-  const bem::TankMeasurements mr = rest.tank->measure(rest.hydro->getLastEvaluation());
+  const bem::TankMeasurements mr = rest.tank->calcMeasurements(rest.hydro->getLastEvaluation());
   const double E0 = E.front() - (mr.kinetic + mr.potential + rest.system.calcEnergy(rest.state));
   double drift = 0.0;
   for (double e : E) drift = std::max(drift, std::abs(e - E.front()));

@@ -28,9 +28,9 @@ class TankSimulation : public Driver {
 
   const char* getKind() const override { return "tank"; }
   double getTime() const override { return t_; }
-  double getStepSize() const override { return stepper_.dt(); }
+  double getStepSize() const override { return stepper_.getStepSize(); }
   long getNumSteps() const override { return steps_; }
-  long getNumEvaluations() const override { return stepper_.evaluations(); }
+  long getNumEvaluations() const override { return stepper_.getNumEvaluations(); }
   /// Free-surface regrids so far (steps after which regridIfDue changed the surface).
   long getNumRegrids() const override { return regrids_; }
   /// The sum of the profiles of the two evaluation slots' solvers (the BEM work of

@@ -94,11 +94,11 @@ class Tank {
   /// sections of the bodies floating in the tank (in the order of BodyState lists).
   explicit Tank(const TankOptions& options, std::vector<HullSection> hulls = {});
 
-  const TankOptions& options() const { return o_; }
-  const Wavemaker& wavemaker() const { return wm_; }
+  const TankOptions& getOptions() const { return o_; }
+  const Wavemaker& getWavemaker() const { return wm_; }
 
-  int numBodies() const { return static_cast<int>(hulls_.size()); }
-  const std::vector<HullSection>& hulls() const { return hulls_; }
+  int getNumBodies() const { return static_cast<int>(hulls_.size()); }
+  const std::vector<HullSection>& getHulls() const { return hulls_; }
 
   /// Initial free surface (still water, standing wave or solitary wave), cut by
   /// the bodies at their initial poses. Throws InputError when a body does not
@@ -136,11 +136,11 @@ class Tank {
   /// returned Ma is zero and F0 is the whole load (it lags the accelerations).
   BodyLoads calcBodyLoadsBackwardDifference(TankEvaluation& ev, const BodySurfacePhi& prev) const;
 
-  TankMeasurements measure(const TankEvaluation& ev) const;
+  TankMeasurements calcMeasurements(const TankEvaluation& ev) const;
 
   /// Surface elevation [m] at x [m] from the free-surface spline.
-  double elevation(const FreeSurfaceState& s, double x) const;
-  /// What gauge g records at time t [s]: elevation(s, x_g), or for an incident gauge
+  double calcElevation(const FreeSurfaceState& s, double x) const;
+  /// What gauge g records at time t [s]: calcElevation(s, x_g), or for an incident gauge
   /// (GaugeOptions::incident) the paddle's linear wave eta_I(x_g, t) (incident_wave.h) [m].
   double calcGauge(const FreeSurfaceState& s, int g, double t) const;
   /// The paddle's linear incident wave (empty without a wavemaker or with signal file).
@@ -150,21 +150,21 @@ class Tank {
   static void smooth(FreeSurfaceState& s);
 
   /// nu(x) of the absorbing beach [1/s].
-  double beachDamping(double x) const;
+  double calcBeachDamping(double x) const;
 
   /// Potential energy of the still tank, rho g int y dA at rest [J/m]:
   /// -rho g int_0^L d(x)^2 / 2 dx, exact on each linear piece of the bottom
   /// (dx (d0^2 + d0 d1 + d1^2) / 6 per piece).
-  double stillPotential() const { return stillPotential_; }
+  double getStillPotential() const { return stillPotential_; }
   /// Fluid area of the still tank [m^2]: int_0^L d(x) dx (trapezoids, exact).
-  double stillVolume() const { return stillVolume_; }
+  double getStillVolume() const { return stillVolume_; }
 
   /// Depth d(x) [m] of the bottom profile below y = 0 at x [m] (linear between the
   /// points; the first and last piece extended beyond [0, L]).
-  double depthAt(double x) const;
+  double calcDepth(double x) const;
   /// The bottom's corners in W [m]: (x, -d) at x = 0, at every kink and at x = L
   /// (points where the profile does not kink are dropped). Flat tank: 2 points.
-  const std::vector<Eigen::Vector2d>& bottomCorners() const { return bed_; }
+  const std::vector<Eigen::Vector2d>& getBottomCorners() const { return bed_; }
 
  private:
   std::vector<Piece> buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const;
@@ -196,7 +196,7 @@ class Tank {
   WaveAbsorber absorber_;  ///< the zone in front of the paddle (absorber.*), after wm_
   IncidentWave incident_;  ///< the paddle's linear wave (incident gauges), after wm_
   double stillPotential_ = 0, stillVolume_ = 0;
-  std::vector<Eigen::Vector2d> bed_;  ///< bottomCorners()
+  std::vector<Eigen::Vector2d> bed_;  ///< getBottomCorners()
 };
 
 }  // namespace nwt::bem

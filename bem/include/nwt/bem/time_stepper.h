@@ -14,7 +14,7 @@
 
 namespace nwt::bem {
 
-/// The structure's RK4 sub-steps per fluid step of a coupled run (TimeOptions::
+/// The structure's RK4 sub-steps per fluid step of a coupled run (RunSettings::
 /// structure_substeps, coupling::CoupledSimulation): an integer >= 1, and > 1 only
 /// with ABM4 (RK4 steps the structure with the fluid). Throws InputError
 /// (time.structure_substeps) otherwise.
@@ -43,15 +43,15 @@ class TimeStepper {
   }
   /// Forgets the history (after a change of state outside the integrator).
   void reset() { have_ = false; nhist_ = 0; }
-  long evaluations() const { return evals_; }
+  long getNumEvaluations() const { return evals_; }
   /// Restores the evaluation count (restarts).
-  void setEvaluations(long n) { evals_ = n; }
-  Integrator method() const { return method_; }
-  double dt() const { return dt_; }
+  void setNumEvaluations(long n) { evals_ = n; }
+  Integrator getMethod() const { return method_; }
+  double getStepSize() const { return dt_; }
 
   /// History, for checkpoints: the derivatives f_n, f_{n-1}, f_{n-2}, f_{n-3}.
-  int historySize() const { return nhist_; }
-  const Eigen::VectorXd& history(int k) const { return hist_[k]; }
+  int getHistorySize() const { return nhist_; }
+  const Eigen::VectorXd& getHistory(int k) const { return hist_[k]; }
   void setHistory(const std::vector<Eigen::VectorXd>& h);
   /// Restores a checkpoint: forgets the history, then sets `h` (newest first) and
   /// the evaluation count. Throws InputError (key "restart") for more than 4

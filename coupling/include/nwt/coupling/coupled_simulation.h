@@ -60,7 +60,7 @@ class CoupledSimulation : public bem::Driver {
   SimTK::State& updState() { return state_; }
   const char* getKind() const override { return "coupled"; }
   double getTime() const override { return state_.getTime(); }
-  double getStepSize() const override { return stepper_.dt(); }
+  double getStepSize() const override { return stepper_.getStepSize(); }
   long getNumSteps() const override { return steps_; }
   /// Steps after which the model remapped its fluid state (HydroModel::remapFluidState).
   long getNumRegrids() const override { return regrids_; }
@@ -71,7 +71,7 @@ class CoupledSimulation : public bem::Driver {
   /// n < 1); without a HydroForce given to the constructor, n is only checked.
   void setNumThreads(int n) override;
   /// BEM (model) evaluations so far; structure sub-steps do not count.
-  long getNumEvaluations() const override { return m_ > 1 ? evals_ : stepper_.evaluations(); }
+  long getNumEvaluations() const override { return m_ > 1 ? evals_ : stepper_.getNumEvaluations(); }
   const bem::TimeStepper& getStepper() const { return stepper_; }
   bem::TimeStepper& updStepper() { return stepper_; }
 

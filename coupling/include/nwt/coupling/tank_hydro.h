@@ -26,7 +26,7 @@ class TankHydro : public HydroModel {
   /// Starts from a given free surface (restarts, or a surface from another run).
   TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial);
 
-  int getNumBodies() const override { return tank_.numBodies(); }
+  int getNumBodies() const override { return tank_.getNumBodies(); }
   int getFluidStateSize() const override { return 3 * initial_.size(); }
   Eigen::VectorXd getInitialFluidState() const override { return initial_.pack(); }
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
