@@ -57,8 +57,8 @@ std::pair<double, double> parabolaTop(double x0, double y0, double x1, double y1
 // A focused signal's measured focus: the largest recorded elevation over the gauges
 // and time, its time and height refined by the parabola through the neighbouring
 // rows, its place by the parabola through the gauges beside it along x.
-nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<double>& t,
-                             const std::vector<std::vector<double>>& eta) {
+nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<std::string>& names,
+                             const std::vector<double>& t, const std::vector<std::vector<double>>& eta) {
   const auto& w = o.wavemaker;
   if (w.signal != bem::WaveSignal::Focused || eta.empty() || t.size() < 3) return nullptr;
   size_t gi = 0, ti = 1;
@@ -75,7 +75,7 @@ nlohmann::json measuredFocus(const bem::TankOptions& o, const std::vector<double
   }
   if (lo >= 0 && hi >= 0 && eta[gi][ti] >= eta[lo][ti] && eta[gi][ti] >= eta[hi][ti])
     xf = parabolaTop(o.gauges[lo].x, eta[lo][ti], xf, eta[gi][ti], o.gauges[hi].x, eta[hi][ti]).first;
-  return {{"x_m", xf}, {"t_s", tf}, {"crest_m", crest}, {"gauge", o.gauges[gi].name},
+  return {{"x_m", xf}, {"t_s", tf}, {"crest_m", crest}, {"gauge", names[gi]},
           {"asked_x_m", w.focus_x}, {"asked_t_s", w.focus_t}, {"linear_crest_m", w.crest}};
 }
 
@@ -103,8 +103,8 @@ Snapshot makeSnapshot(const bem::Tank& tank, const bem::TankEvaluation& ev,
     s.lines.push_back(std::move(line));
   }
   std::vector<SnapshotPolyline> lines;
-  for (int k = 0; k < tank.numBodies() && k < static_cast<int>(ev.bodies.size()); ++k) {
-    const bem::HullSection& h = tank.hulls()[k];
+  for (int k = 0; k < tank.getNumBodies() && k < static_cast<int>(ev.bodies.size()); ++k) {
+    const bem::HullSection& h = tank.getHulls()[k];
     SnapshotPolyline pl{{}, kHullOutline, k};
     std::vector<Eigen::Vector2d> pts_B = h.vertices_B;
     if (h.shape == bem::HullSection::Shape::Circle) {
@@ -179,17 +179,21 @@ std::vector<std::string> beamJointNames(const std::string& beam, int links) {
 RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOptions options,
                          const CheckpointFile* resume)
     : tank_(tank), out_(out), opt_(std::move(options)) {
-  const bem::TankOptions& o = tank.options();
+  const bem::TankOptions& o = tank.getOptions();
   const double dt = o.time.dt;
   outEvery_ = std::max(1L, std::lround(opt_.output_every / dt));
   snapEvery_ = opt_.snapshot_every > 0 ? std::max(1L, std::lround(opt_.snapshot_every / dt)) : 0;
   const bool moving = bem::wavemakerMoves(o.wavemaker);
   tQuiet_ = moving ? o.wavemaker.stop + o.wavemaker.ramp : 0.0;
+  if (opt_.gauges.size() != o.gauges.size())
+    throw InputError("gauges", fmt::format("gauges: {} names (RecorderOptions::gauges) for the tank's {} gauges: "
+                                           "give one gauges.csv column name per gauge",
+                                           opt_.gauges.size(), o.gauges.size()));
   etaRec_.resize(o.gauges.size());
   fs::create_directories(out_ / "snapshots");
 
   std::vector<std::string> gcols{"t"};
-  for (const auto& g : o.gauges) gcols.push_back(g.name);
+  gcols.insert(gcols.end(), opt_.gauges.begin(), opt_.gauges.end());
   gauges_ = openCsv(out_ / "gauges.csv", gcols, resume, "gauges");
   tankCsv_ = openCsv(out_ / "tank.csv",
                      {"t", "volume", "volume_error", "kinetic", "potential", "energy", "wavemaker_work",
@@ -252,10 +256,10 @@ void RunRecorder::save(CheckpointFile& c) const {
 }
 
 void RunRecorder::record(long step, RecordedSystem& sys) {
-  const bem::TankOptions& o = tank_.options();
+  const bem::TankOptions& o = tank_.getOptions();
   const double dt = o.time.dt;
   const bem::TankEvaluation& ev = sys.evaluation();
-  const bem::TankMeasurements m = tank_.measure(ev);
+  const bem::TankMeasurements m = tank_.calcMeasurements(ev);
   const bem::FreeSurfaceState s = sys.surface();
   const double t = sys.time();
   if (step == 0) V0_ = m.volume;
@@ -291,9 +295,9 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
   }
   if (paddleCsv_) {  // every step, whatever output_every: a replayable signal/file
     double X, Xd, Xdd, th, thd, thdd;
-    tank_.wavemaker().displacement(t, X, Xd, Xdd);
+    tank_.getWavemaker().displacement(t, X, Xd, Xdd);
     if (o.wavemaker.type == bem::WavemakerType::Flap) {
-      tank_.wavemaker().angle(t, th, thd, thdd);
+      tank_.getWavemaker().angle(t, th, thd, thdd);
       paddleCsv_->writeRow({t, X, th});
     } else {
       paddleCsv_->writeRow({t, X});
@@ -327,7 +331,7 @@ std::vector<std::string> RunRecorder::files() const {
 }
 
 nlohmann::json RunRecorder::summary() const {
-  const bem::TankOptions& o = tank_.options();
+  const bem::TankOptions& o = tank_.getOptions();
   nlohmann::json j;
   j["scenario"] = opt_.scenario_name;
   j["scenario_file"] = opt_.scenario_file;
@@ -342,10 +346,10 @@ nlohmann::json RunRecorder::summary() const {
     nlohmann::json e = gaugeHeight(o, o.gauges[g].x, tRec_, etaRec_[g]);
     if (e.is_null()) e = nlohmann::json::object();
     e["x_m"] = o.gauges[g].x;
-    gj[o.gauges[g].name] = e;
+    gj[opt_.gauges[g]] = e;
   }
   j["gauges"] = gj;
-  if (const nlohmann::json f = measuredFocus(o, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
+  if (const nlohmann::json f = measuredFocus(o, opt_.gauges, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
   return j;
 }
 

@@ -30,25 +30,26 @@ struct Record {
   std::vector<double> volume, energy, work;
 };
 
-/// Runs `o` to time.end, recording every `every` steps the gauges of `o`, the
-/// volume, the fluid energy and the wavemaker work (trapezoid over every step).
-inline Record runTank(const TankOptions& o, int every = 1) {
+/// Runs `o` to `end` [s] (a run's RunSettings::end), recording every `every` steps the
+/// gauges of `o`, the volume, the fluid energy and the wavemaker work (trapezoid over
+/// every step).
+inline Record runTank(const TankOptions& o, double end, int every = 1) {
   const Tank tank(o);
   TankSimulation sim(tank);
   Record r;
   r.eta.resize(o.gauges.size());
-  const long n = std::lround(o.time.end / o.time.dt);
+  const long n = std::lround(end / o.time.dt);
   double work = 0.0, lastPower = 0.0;
   for (long i = 0; i <= n; ++i) {
     if (i > 0) sim.step();
     const TankEvaluation& ev = sim.current(true);
-    const TankMeasurements m = tank.measure(ev);
+    const TankMeasurements m = tank.calcMeasurements(ev);
     if (i > 0) work += 0.5 * o.time.dt * (lastPower + m.wavemakerPower);
     lastPower = m.wavemakerPower;
     if (i % every) continue;
     r.t.push_back(sim.getTime());
     const FreeSurfaceState s = sim.getSurface();
-    for (size_t g = 0; g < o.gauges.size(); ++g) r.eta[g].push_back(tank.elevation(s, o.gauges[g].x));
+    for (size_t g = 0; g < o.gauges.size(); ++g) r.eta[g].push_back(tank.calcElevation(s, o.gauges[g].x));
     r.volume.push_back(m.volume);
     r.energy.push_back(m.kinetic + m.potential);
     r.work.push_back(work);
@@ -70,7 +71,7 @@ inline std::pair<double, double> crest(const FreeSurfaceState& s) {
   return {xv, y0 + d1 * (xv - x0) + c * (xv - x0) * (xv - x1)};
 }
 
-inline TankOptions solitaryTank(double end) {
+inline TankOptions solitaryTank() {
   TankOptions o;
   o.tank.length = 40.0;
   o.tank.depth = 1.0;
@@ -80,7 +81,6 @@ inline TankOptions solitaryTank(double end) {
   o.mesh.wall_spacing = 0.1;
   o.mesh.bottom_spacing = 0.25;
   o.time.dt = 0.02;
-  o.time.end = end;
   o.time.integrator = Integrator::ABM4;
   return o;
 }

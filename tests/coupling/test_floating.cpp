@@ -227,7 +227,7 @@ TEST(Floating, ClosedTankConservesTotalEnergy) {
   coupling::CoupledSimulation sim(M.system, M.state, 0.01, bem::Integrator::ABM4);
   std::vector<double> E;
   sim.runTo(20.0, [&](const SimTK::State& st) {
-    const bem::TankMeasurements m = M.tank->measure(M.hydro->getLastEvaluation());
+    const bem::TankMeasurements m = M.tank->calcMeasurements(M.hydro->getLastEvaluation());
     E.push_back(m.kinetic + m.potential + M.system.calcEnergy(st));
   });
   // The excess energy over the body at rest at equilibrium in still water.
@@ -235,7 +235,7 @@ TEST(Floating, ClosedTankConservesTotalEnergy) {
   s0.p_WB = {1.0, 0.0};
   FloatingModel rest(stillTank(2.0, 0.6, 0.02, 0.01), {s0});
   rest.system.realize(rest.state, SimTK::Stage::Acceleration);
-  const bem::TankMeasurements mr = rest.tank->measure(rest.hydro->getLastEvaluation());
+  const bem::TankMeasurements mr = rest.tank->calcMeasurements(rest.hydro->getLastEvaluation());
   const double E0 = E.front() - (mr.kinetic + mr.potential + rest.system.calcEnergy(rest.state));
   double drift = 0.0;
   for (double e : E) drift = std::max(drift, std::abs(e - E.front()));
@@ -331,4 +331,26 @@ TEST(Floating, LaggingCouplingsRestartBitForBit) {
   bem::SteppingState exact;
   pontoonY(coupling::TankHydro::Coupling::Exact, 2, &exact);
   EXPECT_EQ(exact.model.size(), 0);  // the exact coupling keeps none
+}
+
+// The profile and the thread count are the model's solver's, not the process's: a
+// coupled run counts one BEM assembly per model evaluation of its HydroForce (hand
+// count: each evaluation lays and assembles the boundary once), and a second model
+// in the same process keeps its own counts.
+TEST(Floating, ProfileIsTheModelsSolver) {
+  HullSpec s = box(0.2, 0.2, 2.0);
+  s.p_WB = {2.0, 0.01};
+  FloatingModel M(stillTank(4.0, 1.0, 0.05, 0.01), {s}), other(stillTank(4.0, 1.0, 0.05, 0.01), {s});
+  const long before = other.hydro->getProfile().assemblies;
+  coupling::CoupledSimulation sim(M.system, M.state, 0.01, bem::Integrator::ABM4, *M.force, 1);
+  sim.setNumThreads(2);
+  sim.step();
+  sim.step();
+  EXPECT_GT(sim.getProfile().assemblies, 0);
+  EXPECT_EQ(sim.getProfile().assemblies, M.force->getNumEvaluations());
+  EXPECT_EQ(sim.getProfile().assemblies, M.hydro->getProfile().assemblies);
+  EXPECT_EQ(other.hydro->getProfile().assemblies, before);
+  EXPECT_THROW(sim.setNumThreads(0), InputError);
+  coupling::CoupledSimulation plain(other.system, other.state, 0.01, bem::Integrator::ABM4);  // no HydroForce given
+  EXPECT_EQ(plain.getProfile().assemblies, 0);
 }

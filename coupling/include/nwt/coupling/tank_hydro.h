@@ -26,7 +26,7 @@ class TankHydro : public HydroModel {
   /// Starts from a given free surface (restarts, or a surface from another run).
   TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial);
 
-  int getNumBodies() const override { return tank_.numBodies(); }
+  int getNumBodies() const override { return tank_.getNumBodies(); }
   int getFluidStateSize() const override { return 3 * initial_.size(); }
   Eigen::VectorXd getInitialFluidState() const override { return initial_.pack(); }
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
@@ -43,6 +43,10 @@ class TankHydro : public HydroModel {
   Eigen::VectorXd getMemory() const override;
   /// Throws InputError (key "restart") for a memory of another coupling or size.
   void setMemory(const Eigen::VectorXd& memory) override;
+
+  /// The profile of the solver of its evaluation (every evaluate() and getLastEvaluation()).
+  bem::Profile getProfile() const override { return ev_.solver.getProfile(); }
+  void setNumThreads(int n) override { ev_.solver.setNumThreads(n); }
 
   const bem::Tank& getTank() const { return tank_; }
   /// The free surface of a fluid state z.
