@@ -14,7 +14,7 @@
 
 int main() {
   using namespace nwt;
-  // The tank: 4 m long, 1 m deep, a flap making 1 Hz waves, a beach at the far end.
+  // The tank: 6 m long, 1 m deep, a flap making 1 Hz waves, a beach at the far end.
   bem::TankOptions o;
   o.tank.length = 6.0;
   o.tank.depth = 1.0;
