@@ -17,7 +17,10 @@ wavemaker:
   hinge_height: 0.0   # m (unused by a piston)
   frequency: 0.35     # Hz (T = 2.857 s)
   amplitude: 0        # m (0: derived from wave_height)
-  wave_height: 0.0411 # m (linear, at the paddle's depth 0.8 m): 0.04 m x 21.46 / 20.89, the measured / computed first harmonic at gauge 1
+  wave_height: 0.04   # m (linear, at the paddle's depth 0.8 m): the run's incident first harmonic at gauges 1-2
+                      # is then 20.41 mm, the measured one 20.39 mm (both split from their reflection,
+                      # nwt_harmonics.py --separate 3.04 9.44 --depth 0.8; docs/validation.md, B3)
+  order: 2            # Schaeffer (1996) second-order generation: no spurious free second harmonic
   ramp: 5.7           # s (2 periods)
   stop: .inf          # s
 beach:
@@ -30,7 +33,7 @@ mesh:
   bottom_spacing: 0.15         # m
 time:
   dt: 0.0286          # s (100 steps per period; Courant c dt / dx = 1.0)
-  end: 52.0           # s
+  end: 70.0           # s: the window of the measured series, its last 4 periods (58.5-69.9 s)
   integrator: abm4
 gauges:
   - {name: g1, x: 3.04}
