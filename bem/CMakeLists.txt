@@ -60,3 +60,27 @@ target_link_libraries(nwt_bem PUBLIC $<BUILD_INTERFACE:nwt_native>)
 target_compile_definitions(nwt_bem PUBLIC ${NWT_ISA_DEFINITIONS})
 target_compile_options(nwt_bem PRIVATE -Wall -Wextra)
 target_sources(nwt_bem PRIVATE src/analytic/ursell_heave.cpp)
+# glibc's vector math library for the log of the assembly's far pass (bem/src/vector_log.h):
+# used when it links and the build targets AVX2 (NWT_NATIVE on an AVX2 machine);
+# otherwise Eigen's log (the portable build). Debian: libc6-dev (libmvec.so).
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "${NWT_ARCH_FLAGS}")
+set(CMAKE_REQUIRED_LIBRARIES mvec)
+check_cxx_source_compiles([=[
+#ifndef __AVX2__
+#error "no AVX2"
+#endif
+#include <immintrin.h>
+extern "C" __m256d _ZGVdN4v_log(__m256d);
+int main() {
+  double o[4];
+  _mm256_storeu_pd(o, _ZGVdN4v_log(_mm256_set1_pd(1.0)));
+  return o[0] == 0.0 ? 0 : 1;
+}
+]=] NWT_HAS_LIBMVEC_AVX2)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(NWT_HAS_LIBMVEC_AVX2)
+  target_compile_definitions(nwt_bem PRIVATE NWT_BEM_LIBMVEC)
+  target_link_libraries(nwt_bem PRIVATE mvec)
+endif()

@@ -27,7 +27,13 @@ target_compile_definitions(test_cli PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_cli nwt)
 
 # --- bem core ---
-nwt_add_test(test_bem SOURCES bem/test_spline_quadrature.cpp bem/test_bem_solver.cpp LIBS nwt::bem)
+nwt_add_test(test_bem SOURCES bem/test_spline_quadrature.cpp bem/test_bem_solver.cpp bem/test_vector_log.cpp LIBS nwt::bem)
+# test_vector_log.cpp tests an internal header of bem/src with nwt_bem's own choice of log
+target_include_directories(test_bem PRIVATE ${PROJECT_SOURCE_DIR}/bem/src)
+if(NWT_HAS_LIBMVEC_AVX2)
+  target_compile_definitions(test_bem PRIVATE NWT_BEM_LIBMVEC)
+  target_link_libraries(test_bem PRIVATE mvec)
+endif()
 nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp LIBS nwt::bem)
 nwt_add_test(test_tank SOURCES bem/test_tank.cpp LIBS nwt::bem)
 nwt_add_test(test_option_checks SOURCES bem/test_option_checks.cpp LIBS nwt::bem)

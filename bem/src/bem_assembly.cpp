@@ -16,6 +16,7 @@
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/quadrature.h"
+#include "vector_log.h"
 
 namespace nwt::bem {
 using detail::kFarOrder;
@@ -304,7 +305,7 @@ void BemSolver::Workspace::farKernels(const RowScratch::AB& X, const RowScratch:
   for (int k = 0; k < nf; ++k) {
     const AB rx = fpx[k] - X, ry = fpy[k] - Y;
     const AB r2 = rx * rx + ry * ry;
-    Eigen::Map<AB>(gk + B * k) = ((-0.5 * kInv2Pi) * fwj[k]) * r2.log();
+    Eigen::Map<AB>(gk + B * k) = ((-0.5 * kInv2Pi) * fwj[k]) * detail::logBlock<B>(r2);
     Eigen::Map<AB>(hk + B * k) = (-kInv2Pi) * (rx * fnx[k] + ry * fny[k]) / r2;
   }
 }
