@@ -4,11 +4,11 @@
 //
 // With glibc's vector math library (libmvec; NWT_BEM_LIBMVEC, set by bem/CMakeLists.txt
 // when the library links and the build targets AVX2) the block goes through
-// _ZGVdN4v_log, 4 lanes a call, at most 4 ulp from the correctly rounded log
-// (glibc's manual, "Errors in Math Functions"; 2 ulp against std::log measured over
-// [1e-4, 1e5]); otherwise through Eigen's ArrayBase::log (1 ulp, slower: on the
-// catamaran's assembly the far pass took 1.21 ms against 0.83 ms with libmvec,
-// docs/benchmarks.md, issue 17).
+// _ZGVdN4v_log, 4 lanes a call; glibc 2.22, which introduced libmvec, gives its
+// functions a maximum error of 4 ulp (2 ulp against std::log measured here over
+// [1e-12, 1e12], tests/bem/test_vector_log.cpp). Otherwise Eigen's ArrayBase::log
+// (about 1 ulp), which is slower: on the catamaran (AMD EPYC, AVX2) the assembly took
+// 16 % less time with libmvec (docs/benchmarks.md, issue 17).
 #pragma once
 
 #include <Eigen/Core>

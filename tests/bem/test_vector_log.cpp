@@ -1,8 +1,10 @@
 // The far pass's block log (bem/src/vector_log.h) against std::log: glibc's libmvec
-// promises at most 4 ulp (glibc manual, "Errors in Math Functions"), Eigen's log 1 ulp.
+// gives its functions at most 4 ulp (glibc 2.22, which introduced it), Eigen's log about 1 ulp.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 
 #include "vector_log.h"
@@ -41,6 +43,9 @@ TEST(VectorLog, WithinFourUlpOfStdLog) {
     check(x);
   }
   EXPECT_EQ(n, 64000);
+  RecordProperty("worst_ulp", std::to_string(worst));
+  std::printf("logBlock (%s): largest error %.2f ulp of std::log over %d values\n",
+              logBlockIsLibmvec() ? "libmvec" : "Eigen", worst, n);
   EXPECT_LE(worst, 4.0) << "largest error in ulp of std::log";
 }
 
