@@ -8,7 +8,7 @@
 // functions a maximum error of 4 ulp (2 ulp against std::log measured here over
 // [1e-12, 1e12], tests/bem/test_vector_log.cpp). Otherwise Eigen's ArrayBase::log
 // (about 1 ulp), which is slower: on the catamaran (AMD EPYC, AVX2) the assembly took
-// 16 % less time with libmvec (docs/benchmarks.md, issue 17).
+// 11-20 % less time with libmvec (docs/benchmarks.md, issue 17).
 #pragma once
 
 #include <Eigen/Core>
