@@ -289,7 +289,7 @@ def plot_beam(plt, header, rows, out, run_dir, times, exaggerate):
         row[0].set_ylabel("y [m]")
     fig.suptitle(f"Beam deflection from its chord exaggerated x{exaggerate:g} (red; grey: true); "
                  f"largest shown {1000 * wmax:.1f} mm", fontsize=10)
-    save(plt, fig, out)
+    save(plt, fig, out, top_in=0.7)
 
 
 def plot_moments(plt, header, rows, out, bodies, times):
@@ -331,9 +331,31 @@ def plot_moments(plt, header, rows, out, bodies, times):
     save(plt, fig, out)
 
 
-def save(plt, fig, out):
-    fig.tight_layout()
-    fig.savefig(out, dpi=DPI)
+# Fixed margins and gaps [in] instead of a per-figure tight layout: tight_layout measured
+# every tick label of every axes and took a third of the plotting time (the catamaran's six
+# figures: 2.1 s of 6.2 s under cProfile; docs/benchmarks.md, issue 17).
+MARGIN_IN = {"left": 0.85, "right": 0.2, "bottom": 0.55, "top": 0.4}
+GAP_IN = {"h": 0.62, "w": 0.95}  # a title and the tick labels above; a y label and its ticks beside
+
+
+def layout(fig, top_in=MARGIN_IN["top"]):
+    """Place the axes grid of fig with fixed margins and gaps in inches."""
+    w, h = fig.get_size_inches()
+    nrow, ncol = fig.axes[0].get_subplotspec().get_gridspec().get_geometry() if fig.axes else (1, 1)
+    left, right = MARGIN_IN["left"] / w, 1.0 - MARGIN_IN["right"] / w
+    bottom, top = MARGIN_IN["bottom"] / h, 1.0 - top_in / h
+    # hspace, wspace are fractions of the mean axes height, width.
+    ax_h = max(1e-3, (h * (top - bottom) - (nrow - 1) * GAP_IN["h"]) / nrow)
+    ax_w = max(1e-3, (w * (right - left) - (ncol - 1) * GAP_IN["w"]) / ncol)
+    fig.subplots_adjust(left=left, right=right, bottom=bottom, top=top,
+                        hspace=GAP_IN["h"] / ax_h, wspace=GAP_IN["w"] / ax_w)
+
+
+def save(plt, fig, out, top_in=MARGIN_IN["top"]):
+    layout(fig, top_in)
+    # zlib level 1: PNG encoding took 0.45 s of the catamaran's plots at the default 6,
+    # for files about a third smaller
+    fig.savefig(out, dpi=DPI, pil_kwargs={"compress_level": 1})
     plt.close(fig)
 
 
