@@ -23,43 +23,42 @@ that a run can be set to the measured incident wave rather than to one gauge's s
 incident and reflected waves. Singular where k (X2 - X1) is a multiple of pi.
 """
 import argparse
+import os
 import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from nwt_phase import wave_number  # noqa: E402  omega^2 = g k tanh(k h)
 
-def harmonics(t, eta, f, n):
-    """Amplitudes [same unit as eta] of harmonics 1..n of frequency f [Hz]."""
+
+def fit(t, eta, f, n):
+    """Least-squares coefficients [m, a_1, b_1, ..., a_n, b_n] of
+    eta(t) ~ m + sum_k [a_k cos(k w t) + b_k sin(k w t)], w = 2 pi f [unit of eta]."""
     w = 2 * np.pi * f
     cols = [np.ones_like(t)]
     for k in range(1, n + 1):
         cols += [np.cos(k * w * t), np.sin(k * w * t)]
     c, *_ = np.linalg.lstsq(np.column_stack(cols), eta, rcond=None)
+    return c
+
+
+def harmonics(t, eta, f, n):
+    """Amplitudes [same unit as eta] of harmonics 1..n of frequency f [Hz]."""
+    c = fit(t, eta, f, n)
     return np.hypot(c[1::2], c[2::2])
 
 
 def complex_first(t, eta, f):
-    """Z = a_1 - i b_1 of the first harmonic (eta = Re(Z exp(i w t)) + ...) [unit of eta]."""
-    w = 2 * np.pi * f
-    cols = [np.ones_like(t)]
-    for k in range(1, 4):
-        cols += [np.cos(k * w * t), np.sin(k * w * t)]
-    c, *_ = np.linalg.lstsq(np.column_stack(cols), eta, rcond=None)
+    """Z = a_1 - i b_1 of the first harmonic (eta = Re(Z exp(i w t)) + ...) [unit of eta],
+    fitted with the second and third harmonics beside it."""
+    c = fit(t, eta, f, 3)
     return c[1] - 1j * c[2]
-
-
-def wavenumber(f, h, g=9.81):
-    """k [1/m] of omega^2 = g k tanh(k h), by fixed-point iteration from the deep-water k."""
-    w = 2 * np.pi * f
-    k = w * w / g
-    for _ in range(200):
-        k = w * w / (g * np.tanh(k * h))
-    return k
 
 
 def separate(t, e1, e2, f, x1, x2, h):
     """(|a_I|, |a_R|) of the first harmonic from two gauges at x1, x2 [m], depth h [m]."""
-    k = wavenumber(f, h)
+    k = wave_number(2 * np.pi * f, h)
     if abs(np.sin(k * (x2 - x1))) < 0.1:
         sys.exit(f"nwt_harmonics: k (X2 - X1) = {k * (x2 - x1):.3f} rad is too near a multiple of pi")
     m = np.array([[np.exp(-1j * k * x1), np.exp(1j * k * x1)], [np.exp(-1j * k * x2), np.exp(1j * k * x2)]])

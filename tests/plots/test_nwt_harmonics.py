@@ -13,7 +13,7 @@ import nwt_harmonics as nh  # noqa: E402
 def test_wavenumber_solves_the_dispersion_relation():
     # The bar's case: T = 2.857 s in 0.8 m of water, kh = 0.67 (docs/validation.md, B3).
     f, h = 0.35, 0.8
-    k = nh.wavenumber(f, h)
+    k = nh.wave_number(2 * np.pi * f, h)
     assert (2 * np.pi * f) ** 2 == pytest.approx(9.81 * k * np.tanh(k * h), rel=1e-12)
     assert k * h == pytest.approx(0.67, abs=0.005)
 
@@ -29,7 +29,8 @@ def test_separation_recovers_incident_and_reflected_waves():
     # eta(x, t) = aI cos(w t - k x + pI) + aR cos(w t + k x + pR) at the bar's gauges 1 and 2,
     # plus a bound second harmonic that the first-harmonic split must ignore.
     f, h, x1, x2 = 0.35, 0.8, 3.04, 9.44
-    k, w = nh.wavenumber(f, h), 2 * np.pi * f
+    w = 2 * np.pi * f
+    k = nh.wave_number(w, h)
     t = np.arange(40.0, 40.0 + 4 / f, 0.02)
     a_i, a_r = 0.0204, 0.0015
 
@@ -44,7 +45,7 @@ def test_separation_recovers_incident_and_reflected_waves():
 
 def test_separation_refuses_gauges_half_a_wavelength_apart():
     f, h = 0.35, 0.8
-    half = np.pi / nh.wavenumber(f, h)
+    half = np.pi / nh.wave_number(2 * np.pi * f, h)
     t = np.arange(0.0, 10.0, 0.05)
     with pytest.raises(SystemExit):
         nh.separate(t, np.cos(t), np.cos(t), f, 1.0, 1.0 + half, h)
