@@ -54,7 +54,7 @@ struct Accumulator {
     const auto& E = mesh.element(e);
     const A8 rx = Eigen::Map<const A8>(ps.px) - x.x(), ry = Eigen::Map<const A8>(ps.py) - x.y();
     const A8 r2 = rx * rx + ry * ry;
-    const A8 gk = (-0.5 * kInv2Pi) * r2.log() * Eigen::Map<const A8>(ps.wj);
+    const A8 gk = (-0.5 * kInv2Pi) * detail::logBlock<kNearOrder>(r2) * Eigen::Map<const A8>(ps.wj);
     const A8 hk = (-kInv2Pi) * (rx * Eigen::Map<const A8>(ps.nx) + ry * Eigen::Map<const A8>(ps.ny)) / r2;
     for (int a = 0; a < E.np; ++a) {
       double gs = 0.0, hs = 0.0;
