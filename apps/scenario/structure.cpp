@@ -63,9 +63,11 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
       const BodyOptions& to = sc.bodies[B.to];
       const SimTK::MassProperties mp =
           bodies::planarMassProperties(to.mass, to.inertia, SimTK::Vec2(to.com_B.x(), to.com_B.y()));
-      const SimTK::Transform X_WE(SimTK::Rotation(alphaW, SimTK::ZAxis), SimTK::Vec3(pc.x(), pc.y(), 0));
-      const SimTK::Transform X_WB(SimTK::Rotation(C.theta, SimTK::ZAxis), SimTK::Vec3(C.p_WB.x(), C.p_WB.y(), 0));
-      const SimTK::Transform X_EB = ~X_WE * X_WB;
+      // X_EB = ~X_WE * X_WB with X_WE = (R(alphaW), pc) and pc = p_WB + R(theta) to_point,
+      // formed without the cancellation p_WB - pc: R_EB = R(theta - alphaW) and
+      // p_EB = -R_EB to_point (exactly -to_point for a level beam and hull).
+      const SimTK::Rotation R_EB(C.theta - alphaW, SimTK::ZAxis);
+      const SimTK::Transform X_EB(R_EB, -(R_EB * SimTK::Vec3(B.to_point.x(), B.to_point.y(), 0)));
       out.beams[i] = bodies::addBeam(matter, forces, out.hulls[B.from], SimTK::Vec2(B.from_point.x(), B.from_point.y()),
                                      alphaW - A.theta, opt, &mp, &X_EB, {&sc.bodies[B.from].section, &to.section});
       out.hulls[B.to] = out.beams[i].endBody;

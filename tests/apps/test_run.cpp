@@ -286,12 +286,14 @@ double csvRoundOffRatio(const fs::path& a, const fs::path& b) {
 // The installed apps `catamaran` and `trimaran` (apps/examples/03, 04: built with the C++
 // API, no scenario file) give the results of `nwt run` on data/catamaran.yaml and
 // data/trimaran.yaml: the same model and the same RunRecorder, so the same rows of
-// every CSV file to round-off and the same summary. Not bit for bit: the loader places
-// a hull carried by a beam from its scenario position (its frame X_EB at 5.425 -
-// (5.425 - 0.225) = 0.22499999999999964 m from the beam's end), the app at 0.225 m, so
-// the static equilibrium and every value after it differ in the last bits (measured
-// over 1 s: the hulls' fx at t = 0, 8e-12 vs -2e-12 N/m on a weight of 2359 N/m; the
-// others in the CSV's 10th digit at most). Tolerance: csvRoundOffRatio <= 1.
+// every CSV file to round-off and the same summary. Not bit for bit: the static
+// equilibrium differs in its last bits (the hulls' fx at t = 0: -1.7e-12 vs -6.9e-12 N/m
+// on a weight of 2359 N/m), and every value after it (measured over 1 s, Intel Xeon with
+// AVX-512, 2026-12-18: csvRoundOffRatio at most 0.45 for the catamaran and 0.64 for the
+// trimaran, both joints.csv). Until 2026-12-18 the loader also formed the carried hull's
+// frame X_EB as 5.425 - (5.425 - 0.225) = 0.22499999999999964 m from the beam's end,
+// where the app has 0.225 m; the ratio was then 1.02 on this machine (apps/scenario/
+// structure.cpp now forms it without that cancellation). Tolerance: csvRoundOffRatio <= 1.
 TEST(Run, ExampleAppsMatchTheScenarioRuns) {
   fs::create_directories(kWork);
   for (const auto& [exe, scenario, end] : {std::tuple<std::string, std::string, std::string>{EXAMPLE_CATAMARAN, "catamaran", "1"},
