@@ -23,6 +23,7 @@ add_library(nwt_bem
   src/csv_table.cpp
   src/body.cpp
   src/time_stepper.cpp
+  src/time_step.cpp
   src/run_settings.cpp
   src/simulation.cpp
   src/regrid.cpp

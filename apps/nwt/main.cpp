@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
                                             : nwt::app::loadScenario(file, sets);
     if (check->parsed() || !run_options.quiet)
       for (const auto& w : scenario.warnings) std::cerr << "nwt: warning: " << w << "\n";
+    if ((check->parsed() || !run_options.quiet) && scenario.auto_dt)
+      std::cerr << "nwt: " << nwt::app::describeAutoTimeStep(scenario) << "\n";
     if (check->parsed()) {
       std::cout << nwt::app::resolvedYaml(scenario);
       return 0;

@@ -12,6 +12,7 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank.h"
+#include "nwt/bem/time_step.h"
 #include "nwt/bem/wavemaker.h"
 #include "scenario_reader.h"
 
@@ -124,7 +125,6 @@ void readTimeAndGauges(const Reader& r, const YAML::Node& root, bem::TankOptions
   const YAML::Node time = Reader::get(root, "time"), init = Reader::get(root, "initial");
   auto& t = o.time;
   run.end = r.number(time, "time.end", std::nullopt).v;
-  t.dt = r.number(time, "time.dt", std::nullopt).v;
   t.integrator = r.choice(time, "time.integrator", kIntegrators, t.integrator);
   t.dphidt = r.choice(time, "time.dphidt", kDphiDt, t.dphidt);
   run.structure_substeps = int(r.integer(time, "time.structure_substeps", run.structure_substeps).v);
@@ -168,6 +168,52 @@ void adviseResolution(Scenario& s, double lambda, const char* what) {
         lambda / spacing, lambda, what, str(spacing)));
 }
 
+/// The Courant-type advice's scales: c [m/s] the linear phase speed at the wavemaker's
+/// frequency (0 when the wavemaker does not move or plays a file) and dx [m] the free
+/// surface's smallest spacing (mesh.body_spacing with bodies, else free_surface_spacing).
+struct CourantScale {
+  double c = 0.0, dx = 0.0;
+};
+CourantScale courantScale(const bem::TankOptions& o, bool hasBodies) {
+  const auto& w = o.wavemaker;
+  CourantScale cs;
+  cs.dx = o.mesh.body_spacing > 0.0 && hasBodies ? o.mesh.body_spacing : o.mesh.free_surface_spacing;
+  if (bem::wavemakerMoves(w) && w.signal != bem::WaveSignal::File)
+    cs.c = 2 * kPi * w.frequency / bem::analytic::waveNumber(2 * kPi * w.frequency, o.tank.depth, o.fluid.gravity);
+  return cs;
+}
+
+/// Key time.dt: a step [s], or `auto`: bem::calcAutoTimeStep on the free surface's
+/// smallest spacing, the wavemaker's highest frequency with time.dt_phase_error [rad]
+/// per period (default 1e-4), the Courant-type limit and the output interval
+/// (output_every, else snapshot_every) that the step must divide. After readNumerics,
+/// readOutput and readTimeAndGauges (the integrator).
+void readTimeStep(const Reader& r, const YAML::Node& root, Scenario& s) {
+  const YAML::Node time = Reader::get(root, "time"), dtNode = Reader::get(time, "dt");
+  const bool autoDt = dtNode.IsScalar() && dtNode.Scalar() == "auto";
+  const Num pe = r.number(time, "time.dt_phase_error", s.dt_phase_error);
+  if (!autoDt) {
+    s.tank.time.dt = r.number(time, "time.dt", std::nullopt).v;
+    if (pe.given) r.fail(pe.path, pe.node, "time.dt_phase_error is the tolerance of `time.dt: auto`; time.dt is a number here");
+    return;
+  }
+  s.dt_phase_error = pe.v;
+  const YAML::Node bodies = Reader::get(root, "bodies");
+  const CourantScale cs = courantScale(s.tank, bodies.IsSequence() && bodies.size() > 0);
+  bem::AutoTimeStepInputs in;
+  in.method = s.tank.time.integrator;
+  in.gravity = s.tank.fluid.gravity;
+  in.dx_min = cs.dx;
+  in.wave_speed = cs.c;
+  in.phase_error = pe.v;
+  in.base = s.output.output_every > 0.0 ? s.output.output_every : s.output.snapshot_every;
+  s.auto_dt = r.library([&] {
+    in.f_top = bem::calcTopWaveFrequency(s.tank.wavemaker);
+    return bem::calcAutoTimeStep(in);
+  });
+  s.tank.time.dt = s.auto_dt->dt;
+}
+
 /// Non-fatal advice on the validated options: resolution, steepness, Courant number, beach.
 void advise(Scenario& s) {
   const auto& o = s.tank;
@@ -178,7 +224,7 @@ void advise(Scenario& s) {
   const bool spectral = w.signal == bem::WaveSignal::Irregular || w.signal == bem::WaveSignal::Focused;
   if (moving && w.signal != bem::WaveSignal::File) {
     const double k = bem::analytic::waveNumber(2 * kPi * w.frequency, h, o.fluid.gravity);
-    const double lambda = 2 * kPi / k, c = 2 * kPi * w.frequency / k;
+    const double lambda = 2 * kPi / k;
     adviseResolution(s, lambda, "");
     // Linear range: the linear wave steepness k H / 2 (H by Biesel for the stroke;
     // irregular: Hs at the peak; focused: the linear crest at the peak).
@@ -199,18 +245,27 @@ void advise(Scenario& s) {
       adviseResolution(s, 2 * kPi / kmax, ", at wavemaker.f_max");
     }
     // Courant-type limit of the free surface: the wave crosses one node spacing per step at most.
-    const double dxMin = o.mesh.body_spacing > 0.0 && !s.bodies.empty() ? o.mesh.body_spacing : o.mesh.free_surface_spacing;
-    const double courant = c * o.time.dt / dxMin;
+    const CourantScale cs = courantScale(o, !s.bodies.empty());
+    const double courant = cs.c * o.time.dt / cs.dx;
     if (courant > 1.0)
       s.warnings.push_back(fmt::format(
           "time.dt = {} s: Courant number c dt / dx = {:.3g} > 1 (c = {:.3g} m/s, dx = {} m); a smaller step is advised",
-          str(o.time.dt), courant, c, str(dxMin)));
+          str(o.time.dt), courant, cs.c, str(cs.dx)));
     if (o.beach.enabled && o.beach.length < lambda)
       s.warnings.push_back(fmt::format(
           "beach.length = {} m is shorter than one wavelength ({:.3g} m): expect reflection from the far wall",
           str(o.beach.length), lambda));
   }
   if (ini.type == bem::InitialSurface::StandingWave) adviseResolution(s, 2 * L / ini.mode, ", standing wave");
+  // Linear stability of the mesh's shortest wave (bem/time_step.h).
+  const double dx = courantScale(o, !s.bodies.empty()).dx, omegaN = std::sqrt(o.fluid.gravity * kPi / dx);
+  const double bound = bem::getOscillatorStepBound(o.time.integrator);
+  if (omegaN * o.time.dt > bound)
+    s.warnings.push_back(fmt::format(
+        "time.dt = {} s: omega dt = {:.3g} for the mesh's shortest wave (omega = sqrt(g pi / dx) = {:.3g} rad/s, "
+        "dx = {} m) is beyond {} for {}; the free surface may go unstable (time.dt: auto keeps it within)",
+        str(o.time.dt), omegaN * o.time.dt, omegaN, str(dx), str(bound),
+        o.time.integrator == bem::Integrator::RK4 ? "rk4" : "abm4"));
 }
 
 Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origin) {
@@ -226,6 +281,8 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   readWaves(r, root, s);
   readNumerics(r, root, s.tank);
   readTimeAndGauges(r, root, s.tank, s.run);
+  readOutput(r, root, s.output);
+  readTimeStep(r, root, s);
   // The library's rules of every value read so far, located at the key they name: the
   // run's (time.end against time.dt first), then the tank's; the Tank derives a regular
   // wave's stroke from wave_height (Biesel).
@@ -233,13 +290,25 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
   s.tank.wavemaker = r.library([&] { return bem::Tank(s.tank); }).getOptions().wavemaker;
   readBodies(r, root, s);
   readBeams(r, root, s);
-  readOutput(r, root, s.output);
   advise(s);
   s.resolved = buildResolved(s, Reader::get(root, "bodies"), Reader::get(root, "beams"));
   return s;
 }
 
 }  // namespace
+
+std::string describeAutoTimeStep(const Scenario& s) {
+  if (!s.auto_dt) return "";
+  const bem::AutoTimeStep& a = *s.auto_dt;
+  const double base = s.output.output_every > 0.0 ? s.output.output_every : s.output.snapshot_every;
+  auto limit = [](double v) { return std::isfinite(v) ? fmt::format("{:.4g} s", v) : std::string("none"); };
+  return fmt::format(
+      "time.dt: auto = {} s{}: the least of stability {} (omega dt <= {} for the mesh's shortest wave, omega = {:.4g} "
+      "rad/s), accuracy {} (phase error {} rad per period at the wavemaker's highest frequency) and Courant {}",
+      str(a.dt), base > 0.0 ? fmt::format(" ({} s / {})", str(base), a.divisions) : std::string(),
+      limit(a.dt_stability), str(bem::getOscillatorStepBound(s.tank.time.integrator)), a.omega_nyquist,
+      limit(a.dt_accuracy), str(s.dt_phase_error), limit(a.dt_courant));
+}
 
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& origin,
                                 const std::vector<std::string>& sets) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -460,6 +461,8 @@ TEST(Scenario, WarningsGiveTheirNumbers) {
   EXPECT_NE(steep.find("linear wave steepness k H / 2 = "), std::string::npos) << steep;
   const std::string courant = warnings({"time.dt=0.05"});
   EXPECT_NE(courant.find("Courant number c dt / dx = "), std::string::npos) << courant;
+  const std::string unstable = warnings({"time.dt=0.2"});  // RK4: omega_N dt = 3.5 > 2.4
+  EXPECT_NE(unstable.find("for the mesh's shortest wave"), std::string::npos) << unstable;
   const std::string beach = warnings({"beach.enabled=true", "beach.length=1.0"});
   EXPECT_NE(beach.find("beach.length = 1 m is shorter than one wavelength (1.56 m)"), std::string::npos) << beach;
 }
@@ -668,4 +671,33 @@ TEST(Scenario, TheLibrarysRulesAtTheirLine) {
               {"time.structure_substeps=2"});
   // a default that breaks a rule is reported at its section (or the file) with its key
   expectError(kBase + "initial: {type: solitary_wave}\n", "initial.amplitude", {"t.yaml:19:10", "initial.amplitude = 0 m"});
+}
+
+// time.dt: auto: the least of the three limits (bem/time_step.h) rounded to divide the
+// output interval, stated once in the resolved tree (a number: the same run again),
+// and its tolerance only with it.
+TEST(Scenario, AutoTimeStep) {
+  const Scenario s = loadScenarioFromString(kBase, "t.yaml", {"time.dt=auto", "output.output_every=0.1"});
+  ASSERT_TRUE(s.auto_dt.has_value());
+  const nwt::bem::AutoTimeStep& a = *s.auto_dt;
+  EXPECT_EQ(s.tank.time.dt, a.dt);
+  EXPECT_NEAR(a.dt * a.divisions, 0.1, 1e-15);
+  const double least = std::min({a.dt_stability, a.dt_accuracy, a.dt_courant});
+  EXPECT_LE(a.dt, least);
+  ASSERT_GT(a.divisions, 1);
+  EXPECT_GT(0.1 / (a.divisions - 1), least) << "not the largest base / n";
+  EXPECT_TRUE(std::isfinite(a.dt_accuracy) && std::isfinite(a.dt_courant));  // 1 Hz flap
+  EXPECT_NE(describeAutoTimeStep(s).find("time.dt: auto = "), std::string::npos) << describeAutoTimeStep(s);
+  EXPECT_EQ(describeAutoTimeStep(loadScenarioFromString(kBase, "t.yaml")), "");
+  const Scenario again = loadScenarioFromString(resolvedYaml(s), "resolved.yaml");
+  EXPECT_FALSE(again.auto_dt.has_value());
+  EXPECT_EQ(again.tank.time.dt, s.tank.time.dt);
+  // A tighter tolerance, a shorter step.
+  const Scenario tight =
+      loadScenarioFromString(kBase, "t.yaml", {"time.dt=auto", "time.dt_phase_error=1e-7", "output.output_every=0.1"});
+  EXPECT_LT(tight.auto_dt->dt_accuracy, a.dt_accuracy);
+  expectError(kBase, "time.dt_phase_error", {"t.yaml (--set time.dt_phase_error=1e-3)", "time.dt: auto"},
+              {"time.dt_phase_error=1e-3"});
+  expectError(kBase, "time.dt_phase_error", {"time.dt_phase_error = 0 rad"}, {"time.dt=auto", "time.dt_phase_error=0"});
+  expectError(kBase, "time.dt", {"time.dt = fast"}, {"time.dt=fast"});
 }

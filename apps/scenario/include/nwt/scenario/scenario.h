@@ -10,12 +10,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "nwt/bem/body.h"
 #include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank_options.h"
+#include "nwt/bem/time_step.h"
 
 namespace nwt::app {
 
@@ -100,6 +102,12 @@ struct Scenario {
   /// The full tree with defaults filled in (numbers as shortest round-trip text,
   /// `wavemaker.amplitude: 0` when derived from `wave_height`, `bodies` as given).
   YAML::Node resolved;
+  /// Key `time.dt: auto`: the step chosen (bem::calcAutoTimeStep, already in
+  /// tank.time.dt) and the limits that chose it; empty when time.dt is a number.
+  std::optional<bem::AutoTimeStep> auto_dt;
+  /// [rad] key time.dt_phase_error: the phase error per period allowed at the
+  /// wavemaker's highest frequency by `time.dt: auto`.
+  double dt_phase_error = 1e-4;
   /// Non-fatal advice (e.g. too few free-surface nodes per wavelength), one line each.
   std::vector<std::string> warnings;
 
@@ -123,6 +131,11 @@ struct Scenario {
     return states;
   }
 };
+
+/// One line on the step `time.dt: auto` chose and the limits that chose it, e.g.
+/// "time.dt: auto = 0.0125 s (0.1 s / 8): the least of stability 0.0204 s, ...";
+/// empty when time.dt is a number.
+std::string describeAutoTimeStep(const Scenario& s);
 
 /// Reads and validates the scenario file at `path`. `sets` are `KEY=VALUE`
 /// overrides (dotted path, list indices as integers, value parsed as YAML) applied

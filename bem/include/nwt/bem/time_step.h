@@ -1,0 +1,70 @@
+// The largest stable and accurate time step of the free surface (`time.dt: auto`):
+// the integrators' amplification on the free surface's oscillations y' = i omega y,
+// the phase error they leave per wave period, and the step that keeps both the mesh's
+// shortest wave stable and the wavemaker's highest frequency within a phase tolerance.
+#pragma once
+
+#include <complex>
+#include <limits>
+
+#include "nwt/bem/tank_options.h"
+
+namespace nwt::bem {
+
+/// The step's linear map on y' = i omega y at x = omega dt [-]: its principal root,
+/// the one that tends to e^{i x} (RK4: R(i x) = sum_k (i x)^k / k!, k = 0..4; ABM4:
+/// PECE, AB4 predictor and AM4 corrector with the final evaluation, as TimeStepper
+/// and CoupledSimulation step the fluid). Throws std::invalid_argument for x < 0.
+std::complex<double> calcOscillatorAmplification(Integrator method, double x);
+
+/// The spectral radius of that map at x [-], its parasitic roots included: the growth
+/// of the fastest-growing mode per step. > 1 is unstable.
+double calcOscillatorGrowth(Integrator method, double x);
+
+/// The phase error per period of an oscillation resolved with x = omega dt:
+/// |arg r(x) - x| 2 pi / x [rad]. To leading order 2 pi |C| x^4 with C the local error
+/// constant (RK4: 1/120; ABM4 PECE: 19/720, AM4's).
+double calcPhaseErrorPerPeriod(Integrator method, double x);
+
+/// The bound on omega dt that `time.dt: auto` keeps for the mesh's shortest wave
+/// [-]: RK4 2.4 (its stability limit on the imaginary axis is 2 sqrt 2); ABM4 0.8
+/// (its growth jumps from 1.005 at 0.9 to 1.12 at 1.0; the seed catamaran runs at 0.79
+/// and 0.83 and tangles at 0.93, 0.98 and 1.11, docs/scenario.md).
+double getOscillatorStepBound(Integrator method);
+
+/// The highest frequency the wavemaker makes [Hz]: a regular wave's frequency, the
+/// largest of a bichromatic pair, a spectrum's band edge f_max (componentBand's
+/// default 3 fp when 0); 0 for a file signal and for a wavemaker that does not move.
+/// Throws InputError as componentBand and WaveSpectrum do.
+double calcTopWaveFrequency(const WavemakerOptions& w);
+
+/// Inputs of the automatic step: everything in SI.
+struct AutoTimeStepInputs {
+  Integrator method = Integrator::ABM4;
+  double gravity = 9.81;      ///< [m/s^2]
+  double dx_min = 0.0;        ///< [m] the free surface's smallest node spacing, > 0
+  double f_top = 0.0;         ///< [Hz] highest wave frequency to keep accurate; 0 = none (stability only)
+  double phase_error = 1e-4;  ///< [rad] allowed phase error per period at f_top, > 0
+  double base = 0.0;          ///< [s] an interval dt must divide (the output interval); 0 = none
+  double wave_speed = 0.0;    ///< [m/s] c of the Courant-type limit c dt / dx_min <= 1; 0 = none
+};
+
+/// The step chosen and what chose it.
+struct AutoTimeStep {
+  double dt = 0.0;              ///< [s] the step: base / n, or the least of the three limits without a base
+  double dt_stability = 0.0;    ///< [s] getOscillatorStepBound / omega_N
+  double dt_accuracy = std::numeric_limits<double>::infinity();  ///< [s] phase_error met at f_top
+  double dt_courant = std::numeric_limits<double>::infinity();   ///< [s] dx_min / wave_speed
+  double omega_nyquist = 0.0;   ///< [rad/s] the mesh's shortest wave: sqrt(g pi / dx_min) (deep water)
+  long divisions = 1;           ///< [-] n = ceil(base / min(...)) when base > 0
+};
+
+/// dt for `time.dt: auto`: the largest step with omega_N dt <= getOscillatorStepBound
+/// (omega_N = sqrt(g k), k = pi / dx_min, the two-node wave: Dommermuth & Yue's
+/// dt^2 <= 8 dx / (pi g) for RK4), with calcPhaseErrorPerPeriod(2 pi f_top dt) <=
+/// phase_error and with c dt / dx_min <= 1 (the scenario's Courant-type advice),
+/// rounded down to base / n. Throws InputError (keys time.dt_phase_error,
+/// mesh.free_surface_spacing) for a tolerance or spacing that is not positive.
+AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in);
+
+}  // namespace nwt::bem

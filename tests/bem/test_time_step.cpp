@@ -1,0 +1,127 @@
+// time.dt: auto (bem/time_step.h): the integrators on y' = i omega y by hand and by
+// stepping TimeStepper itself, and the step chosen from the three limits.
+#include "nwt/bem/time_step.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "nwt/bem/error.h"
+#include "nwt/bem/time_stepper.h"
+
+using namespace nwt::bem;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// The phase error per period measured by stepping y1' = w y2, y2' = -w y1 (w = 1)
+// with TimeStepper for n steps of x, against the exact rotation.
+double steppedPhaseErrorPerPeriod(Integrator method, double x, int n) {
+  TimeStepper stepper(method, x);
+  Eigen::VectorXd y(2);
+  y << 1.0, 0.0;
+  double t = 0.0;
+  auto f = [](double, const Eigen::VectorXd& v, Eigen::VectorXd& d) {
+    d.resize(2);
+    d << v(1), -v(0);
+  };
+  for (int k = 0; k < n; ++k) stepper.step(t, y, f);
+  // y = (cos phi, -sin phi) with phi the numerical phase; the exact one is t.
+  const double phi = std::atan2(-y(1), y(0));
+  const double lag = std::remainder(t - phi, 2.0 * kPi);
+  return std::abs(lag) / (t / (2.0 * kPi));
+}
+}  // namespace
+
+// Hand: RK4's amplification is the Taylor polynomial of e^{ix}; |R(ix)|^2 =
+// 1 - x^6/72 + x^8/576 equals 1 at x^2 = 8 (its imaginary-axis limit, 2 sqrt 2).
+TEST(TimeStep, Rk4AmplificationByHand) {
+  const double x = 0.7;
+  const std::complex<double> R = calcOscillatorAmplification(Integrator::RK4, x);
+  EXPECT_NEAR(R.real(), 1 - x * x / 2 + std::pow(x, 4) / 24, 1e-15);
+  EXPECT_NEAR(R.imag(), x - std::pow(x, 3) / 6, 1e-15);
+  EXPECT_NEAR(calcOscillatorGrowth(Integrator::RK4, 2 * std::sqrt(2.0)), 1.0, 1e-14);
+  EXPECT_LT(calcOscillatorGrowth(Integrator::RK4, getOscillatorStepBound(Integrator::RK4)), 1.0);
+}
+
+// Hand: to leading order the phase error per period is 2 pi |C| x^4, C the local
+// error constant (RK4 1/120; ABM4 PECE -19/720, AM4's). The next term is relative
+// O(x^2): for ABM4 0.4 % at x = 0.02, 0.03 % at x = 0.005.
+TEST(TimeStep, PhaseErrorLeadingTermByHand) {
+  const double x = 0.005;
+  EXPECT_NEAR(calcPhaseErrorPerPeriod(Integrator::RK4, x) / (2 * kPi / 120 * std::pow(x, 4)), 1.0, 1e-3);
+  EXPECT_NEAR(calcPhaseErrorPerPeriod(Integrator::ABM4, x) / (2 * kPi * 19.0 / 720 * std::pow(x, 4)), 1.0, 1e-3);
+  EXPECT_EQ(calcPhaseErrorPerPeriod(Integrator::ABM4, 0.0), 0.0);
+  EXPECT_THROW(calcPhaseErrorPerPeriod(Integrator::ABM4, -1.0), std::invalid_argument);
+}
+
+// Fast path against brute force: the root's phase error against TimeStepper's own
+// steps over about 100 periods (3 RK4 start-up steps of ABM4 add an O(x^5) offset:
+// 1 % at most here).
+TEST(TimeStep, PhaseErrorMatchesTheStepper) {
+  for (Integrator m : {Integrator::RK4, Integrator::ABM4})
+    for (double x : {0.2, 0.4}) {
+      const int n = static_cast<int>(std::lround(100 * 2 * kPi / x));
+      const double stepped = steppedPhaseErrorPerPeriod(m, x, n), root = calcPhaseErrorPerPeriod(m, x);
+      EXPECT_NEAR(stepped / root, 1.0, 0.01) << "x = " << x << (m == Integrator::RK4 ? " rk4" : " abm4");
+    }
+}
+
+// ABM4 PECE's growth on the imaginary axis: weak below 0.9 (at most 0.7 % a step),
+// a parasitic root beyond 1 takes over (1.12 at x = 1). The bound 0.8 is below the jump.
+TEST(TimeStep, Abm4GrowthJumpsBeyondItsBound) {
+  EXPECT_LT(calcOscillatorGrowth(Integrator::ABM4, 0.8), 1.01);
+  EXPECT_LT(calcOscillatorGrowth(Integrator::ABM4, 0.9), 1.01);
+  EXPECT_GT(calcOscillatorGrowth(Integrator::ABM4, 1.0), 1.1);
+  EXPECT_EQ(getOscillatorStepBound(Integrator::ABM4), 0.8);
+}
+
+// Hand: dx = 0.02 m, g = 9.81: omega_N = sqrt(9.81 pi / 0.02) = 39.254 rad/s, the
+// stability limit 0.8 / 39.254 = 0.020380 s; the Courant limit 0.02 / 1.5 = 0.013333 s;
+// base 0.1 s: n = ceil(0.1 / 0.013333) = 8, dt = 0.0125 s.
+TEST(TimeStep, AutoStepByHand) {
+  AutoTimeStepInputs in;
+  in.method = Integrator::ABM4;
+  in.gravity = 9.81;
+  in.dx_min = 0.02;
+  in.f_top = 1.0;
+  in.phase_error = 1e-4;
+  in.base = 0.1;
+  in.wave_speed = 1.5;
+  const AutoTimeStep a = calcAutoTimeStep(in);
+  EXPECT_NEAR(a.omega_nyquist, std::sqrt(9.81 * kPi / 0.02), 1e-12);
+  EXPECT_NEAR(a.dt_stability, 0.8 / std::sqrt(9.81 * kPi / 0.02), 1e-15);
+  EXPECT_NEAR(a.dt_courant, 0.02 / 1.5, 1e-15);
+  EXPECT_EQ(a.divisions, 8);
+  EXPECT_NEAR(a.dt, 0.0125, 1e-15);
+  // The accuracy limit meets its tolerance, and a step 1 % longer does not.
+  const double x = 2 * kPi * in.f_top * a.dt_accuracy;
+  EXPECT_NEAR(calcPhaseErrorPerPeriod(Integrator::ABM4, x), 1e-4, 1e-9);
+  EXPECT_GT(calcPhaseErrorPerPeriod(Integrator::ABM4, 1.01 * x), 1e-4);
+  // Without the Courant speed and the base the accuracy limit is the step at 2 Hz.
+  in.wave_speed = 0.0;
+  in.base = 0.0;
+  in.f_top = 2.0;
+  const AutoTimeStep b = calcAutoTimeStep(in);
+  EXPECT_EQ(b.dt, std::min(b.dt_stability, b.dt_accuracy));
+  EXPECT_NEAR(b.dt_accuracy, a.dt_accuracy / 2, 1e-9);
+  // No frequency: stability alone.
+  in.f_top = 0.0;
+  EXPECT_EQ(calcAutoTimeStep(in).dt, calcAutoTimeStep(in).dt_stability);
+}
+
+TEST(TimeStep, AutoStepBadInputs) {
+  AutoTimeStepInputs in;
+  in.dx_min = 0.02;
+  in.phase_error = 0.0;
+  try {
+    calcAutoTimeStep(in);
+    FAIL() << "no throw";
+  } catch (const nwt::InputError& e) {
+    EXPECT_EQ(e.key(), "time.dt_phase_error");
+    EXPECT_NE(std::string(e.what()).find("0 rad"), std::string::npos) << e.what();
+  }
+  in.phase_error = 1e-4;
+  in.dx_min = 0.0;
+  EXPECT_THROW(calcAutoTimeStep(in), nwt::InputError);
+}
