@@ -6,7 +6,7 @@ Fits eta(t) ~ m + sum_{n=1..N} [a_n cos(n w t) + b_n sin(n w t)] by least square
 A_n = hypot(a_n, b_n) [mm] of every gauge, and their ratio computed / measured.
 
     nwt_harmonics.py RUN/gauges.csv --measured data/bar_tank_measured.csv \
-        --frequency 0.35 --window 40 --periods 4
+        --frequency 0.3488 --window 40 --periods 4
 
 The measured file: '#' comment lines, then a header `time,<gauge>...` whose gauge
 columns pair with the run's gauge columns in order. Its window is its last
