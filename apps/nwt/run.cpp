@@ -374,6 +374,14 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                     {"total", ev ? nlohmann::json(ev->mesh.numNodes()) : nlohmann::json(nullptr)},
                     {"unknowns", ev ? nlohmann::json(ev->mesh.numLocations()) : nlohmann::json(nullptr)}};
   extra["wall_time_s"] = wall();
+  extra["dt_s"] = o.time.dt;
+  if (sc.auto_dt) {  // time.dt: auto, and the limits that chose it (bem/time_step.h)
+    const bem::AutoTimeStep& a = *sc.auto_dt;
+    auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},
+                        {"courant_s", limit(a.dt_courant)},     {"omega_nyquist_rad_s", a.omega_nyquist},
+                        {"phase_error_rad", sc.dt_phase_error}, {"divisions", a.divisions}};
+  }
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
     const bem::Profile p = driver.getProfile();
     const double sub = sim.substepTime(), other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime;

@@ -47,6 +47,30 @@ TEST(Run, ShortRunWritesEveryOutput) {
   EXPECT_NE(pvd.find("snapshots/tank_000002.vtp"), std::string::npos);
 }
 
+// time.dt: auto: the run takes the chosen step, and summary.json states it with the
+// limits that chose it; a given step is stated too, without the limits.
+TEST(Run, AutoTimeStepIsInTheSummary) {
+  fs::create_directories(kWork);
+  const fs::path out = kWork / "auto_dt";
+  fs::remove_all(out);
+  ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort + " --set time.dt=auto"), 0)
+      << slurp(nwt_test::errPath(kWork));
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  const double dt = j["dt_s"].get<double>();
+  const auto& a = j["dt_auto"];
+  EXPECT_NEAR(dt * a["divisions"].get<long>(), 0.25, 1e-12);  // divides output.snapshot_every
+  EXPECT_LE(dt, a["stability_s"].get<double>());
+  EXPECT_LE(dt, a["accuracy_s"].get<double>());
+  EXPECT_LE(dt, a["courant_s"].get<double>());
+  EXPECT_EQ(a["phase_error_rad"].get<double>(), 1e-4);
+  EXPECT_EQ(j["steps"].get<long>(), std::lround(0.5 / dt));
+  fs::remove_all(out);
+  ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort), 0) << slurp(nwt_test::errPath(kWork));
+  const auto k = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(k["dt_s"].get<double>(), 0.025);
+  EXPECT_FALSE(k.contains("dt_auto"));
+}
+
 TEST(Run, RunThatGoesBadExitsThreeAndKeepsRows) {
   fs::create_directories(kWork);
   const fs::path out = kWork / "bad";
