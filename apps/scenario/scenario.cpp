@@ -222,6 +222,7 @@ void advise(Scenario& s) {
   const double h = o.tank.depth, L = o.tank.length;
   const bool moving = bem::wavemakerMoves(w), regular = w.signal == bem::WaveSignal::Regular;
   const bool spectral = w.signal == bem::WaveSignal::Irregular || w.signal == bem::WaveSignal::Focused;
+  const CourantScale cs = courantScale(o, !s.bodies.empty());
   if (moving && w.signal != bem::WaveSignal::File) {
     const double k = bem::analytic::waveNumber(2 * kPi * w.frequency, h, o.fluid.gravity);
     const double lambda = 2 * kPi / k;
@@ -245,7 +246,6 @@ void advise(Scenario& s) {
       adviseResolution(s, 2 * kPi / kmax, ", at wavemaker.f_max");
     }
     // Courant-type limit of the free surface: the wave crosses one node spacing per step at most.
-    const CourantScale cs = courantScale(o, !s.bodies.empty());
     const double courant = cs.c * o.time.dt / cs.dx;
     if (courant > 1.0)
       s.warnings.push_back(fmt::format(
@@ -258,14 +258,13 @@ void advise(Scenario& s) {
   }
   if (ini.type == bem::InitialSurface::StandingWave) adviseResolution(s, 2 * L / ini.mode, ", standing wave");
   // Linear stability of the mesh's shortest wave (bem/time_step.h).
-  const double dx = courantScale(o, !s.bodies.empty()).dx, omegaN = std::sqrt(o.fluid.gravity * kPi / dx);
+  const double omegaN = bem::calcShortestWaveFrequency(o.fluid.gravity, cs.dx);
   const double bound = bem::getOscillatorStepBound(o.time.integrator);
   if (omegaN * o.time.dt > bound)
     s.warnings.push_back(fmt::format(
         "time.dt = {} s: omega dt = {:.3g} for the mesh's shortest wave (omega = sqrt(g pi / dx) = {:.3g} rad/s, "
         "dx = {} m) is beyond {} for {}; the free surface may go unstable (time.dt: auto keeps it within)",
-        str(o.time.dt), omegaN * o.time.dt, omegaN, str(dx), str(bound),
-        o.time.integrator == bem::Integrator::RK4 ? "rk4" : "abm4"));
+        str(o.time.dt), omegaN * o.time.dt, omegaN, str(cs.dx), str(bound), nameOf(kIntegrators, o.time.integrator)));
 }
 
 Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origin) {
@@ -300,12 +299,11 @@ Scenario parse(const YAML::Node& root, const Reader& r, const std::string& origi
 std::string describeAutoTimeStep(const Scenario& s) {
   if (!s.auto_dt) return "";
   const bem::AutoTimeStep& a = *s.auto_dt;
-  const double base = s.output.output_every > 0.0 ? s.output.output_every : s.output.snapshot_every;
   auto limit = [](double v) { return std::isfinite(v) ? fmt::format("{:.4g} s", v) : std::string("none"); };
   return fmt::format(
       "time.dt: auto = {} s{}: the least of stability {} (omega dt <= {} for the mesh's shortest wave, omega = {:.4g} "
       "rad/s), accuracy {} (phase error {} rad per period at the wavemaker's highest frequency) and Courant {}",
-      str(a.dt), base > 0.0 ? fmt::format(" ({} s / {})", str(base), a.divisions) : std::string(),
+      str(a.dt), a.base > 0.0 ? fmt::format(" ({} s / {})", str(a.base), a.divisions) : std::string(),
       limit(a.dt_stability), str(bem::getOscillatorStepBound(s.tank.time.integrator)), a.omega_nyquist,
       limit(a.dt_accuracy), str(s.dt_phase_error), limit(a.dt_courant));
 }

@@ -75,6 +75,8 @@ double calcTopWaveFrequency(const WavemakerOptions& w) {
   return 0.0;
 }
 
+double calcShortestWaveFrequency(double gravity, double dx) { return std::sqrt(gravity * kPi / dx); }
+
 double getOscillatorStepBound(Integrator method) { return method == Integrator::RK4 ? 2.4 : 0.8; }
 
 AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in) {
@@ -86,7 +88,8 @@ AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in) {
                      detail::cat("the free surface's smallest spacing = ", in.dx_min, " m: must be > 0"));
   AutoTimeStep a;
   const double xs = getOscillatorStepBound(in.method);
-  a.omega_nyquist = std::sqrt(in.gravity * kPi / in.dx_min);
+  a.omega_nyquist = calcShortestWaveFrequency(in.gravity, in.dx_min);
+  a.base = in.base;
   a.dt_stability = xs / a.omega_nyquist;
   if (in.f_top > 0.0 && calcPhaseErrorPerPeriod(in.method, xs) > in.phase_error) {
     // The phase error grows monotonically in x on (0, xs]: bisect for the tolerance.

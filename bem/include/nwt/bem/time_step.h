@@ -38,6 +38,11 @@ double getOscillatorStepBound(Integrator method);
 /// Throws InputError as componentBand and WaveSpectrum do.
 double calcTopWaveFrequency(const WavemakerOptions& w);
 
+/// The frequency of the shortest wave a free surface of node spacing dx carries, the
+/// two-node wave k = pi / dx in deep water: omega_N = sqrt(g pi / dx) [rad/s].
+/// `gravity` [m/s^2], `dx` [m] > 0.
+double calcShortestWaveFrequency(double gravity, double dx);
+
 /// Inputs of the automatic step: everything in SI.
 struct AutoTimeStepInputs {
   Integrator method = Integrator::ABM4;
@@ -57,6 +62,7 @@ struct AutoTimeStep {
   double dt_courant = std::numeric_limits<double>::infinity();   ///< [s] dx_min / wave_speed
   double omega_nyquist = 0.0;   ///< [rad/s] the mesh's shortest wave: sqrt(g pi / dx_min) (deep water)
   long divisions = 1;           ///< [-] n = ceil(base / min(...)) when base > 0
+  double base = 0.0;            ///< [s] the interval divided (AutoTimeStepInputs::base)
 };
 
 /// dt for `time.dt: auto`: the largest step with omega_N dt <= getOscillatorStepBound
