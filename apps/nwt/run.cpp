@@ -380,7 +380,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},
                         {"courant_s", limit(a.dt_courant)},     {"omega_nyquist_rad_s", a.omega_nyquist},
-                        {"phase_error_rad", sc.dt_phase_error}, {"divisions", a.divisions}};
+                        {"phase_error_rad", a.phase_error}, {"divisions", a.divisions}};
   }
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
     const bem::Profile p = driver.getProfile();

@@ -191,13 +191,12 @@ CourantScale courantScale(const bem::TankOptions& o, bool hasBodies) {
 void readTimeStep(const Reader& r, const YAML::Node& root, Scenario& s) {
   const YAML::Node time = Reader::get(root, "time"), dtNode = Reader::get(time, "dt");
   const bool autoDt = dtNode.IsScalar() && dtNode.Scalar() == "auto";
-  const Num pe = r.number(time, "time.dt_phase_error", s.dt_phase_error);
+  const Num pe = r.number(time, "time.dt_phase_error", bem::AutoTimeStepInputs{}.phase_error);
   if (!autoDt) {
     s.tank.time.dt = r.number(time, "time.dt", std::nullopt).v;
     if (pe.given) r.fail(pe.path, pe.node, "time.dt_phase_error is the tolerance of `time.dt: auto`; time.dt is a number here");
     return;
   }
-  s.dt_phase_error = pe.v;
   const YAML::Node bodies = Reader::get(root, "bodies");
   const CourantScale cs = courantScale(s.tank, bodies.IsSequence() && bodies.size() > 0);
   bem::AutoTimeStepInputs in;
@@ -305,7 +304,7 @@ std::string describeAutoTimeStep(const Scenario& s) {
       "rad/s), accuracy {} (phase error {} rad per period at the wavemaker's highest frequency) and Courant {}",
       str(a.dt), a.base > 0.0 ? fmt::format(" ({} s / {})", str(a.base), a.divisions) : std::string(),
       limit(a.dt_stability), str(bem::getOscillatorStepBound(s.tank.time.integrator)), a.omega_nyquist,
-      limit(a.dt_accuracy), str(s.dt_phase_error), limit(a.dt_courant));
+      limit(a.dt_accuracy), str(a.phase_error), limit(a.dt_courant));
 }
 
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& origin,

@@ -90,6 +90,7 @@ AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in) {
   const double xs = getOscillatorStepBound(in.method);
   a.omega_nyquist = calcShortestWaveFrequency(in.gravity, in.dx_min);
   a.base = in.base;
+  a.phase_error = in.phase_error;
   a.dt_stability = xs / a.omega_nyquist;
   if (in.f_top > 0.0 && calcPhaseErrorPerPeriod(in.method, xs) > in.phase_error) {
     // The phase error grows monotonically in x on (0, xs]: bisect for the tolerance.

@@ -63,6 +63,7 @@ struct AutoTimeStep {
   double omega_nyquist = 0.0;   ///< [rad/s] the mesh's shortest wave: sqrt(g pi / dx_min) (deep water)
   long divisions = 1;           ///< [-] n = ceil(base / min(...)) when base > 0
   double base = 0.0;            ///< [s] the interval divided (AutoTimeStepInputs::base)
+  double phase_error = 0.0;     ///< [rad] the tolerance met at f_top (AutoTimeStepInputs::phase_error)
 };
 
 /// dt for `time.dt: auto`: the largest step with omega_N dt <= getOscillatorStepBound

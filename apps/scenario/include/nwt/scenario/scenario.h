@@ -104,10 +104,8 @@ struct Scenario {
   YAML::Node resolved;
   /// Key `time.dt: auto`: the step chosen (bem::calcAutoTimeStep, already in
   /// tank.time.dt) and the limits that chose it; empty when time.dt is a number.
+  /// Its phase_error is key time.dt_phase_error (default AutoTimeStepInputs's).
   std::optional<bem::AutoTimeStep> auto_dt;
-  /// [rad] key time.dt_phase_error: the phase error per period allowed at the
-  /// wavemaker's highest frequency by `time.dt: auto`.
-  double dt_phase_error = 1e-4;
   /// Non-fatal advice (e.g. too few free-surface nodes per wavelength), one line each.
   std::vector<std::string> warnings;
 
