@@ -69,6 +69,10 @@ TankOptions flapTank(int cells, Integrator integ) {
   o.mesh.bottom_spacing = kSpacing;
   o.time.dt = 0.02;
   o.time.integrator = integ;
+  // The timed steps lie in the first 0.2 s of the ramp, where the nodes hardly move
+  // and every corrector would keep the predictor's matrices: time the step that
+  // assembles twice, as a developed wave field needs at coarser steps.
+  o.time.corrector_reuse = 0.0;
   return o;
 }
 

@@ -24,11 +24,18 @@ namespace fs = std::filesystem;
 namespace nwt::app {
 namespace {
 
-// One Eigen::PartialPivLU of a random n x n matrix (fixed seed), min over `reps` [s].
+// One Eigen::PartialPivLU of a random n x n matrix (fixed seed), min over `reps` [s],
+// after 0.3 s of the same factorisations untimed, so that it runs at the clock of a
+// sustained load like the time loop's, not in a burst after the wait for the plots
+// (session 12, N = 293: min of 20 without the warm-up 0.46-0.67 ms between runs whose
+// loops took 5.22-5.30 ms a step; with it 0.59-0.63 ms).
 double denseLuSeconds(int n, int reps) {
   std::srand(12345);
   const Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n) + n * Eigen::MatrixXd::Identity(n, n);
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
+  for (const auto w0 = std::chrono::steady_clock::now();
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() < 0.3;)
+    lu.compute(A);
   double best = 1e30;
   for (int r = 0; r < reps; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -92,11 +99,14 @@ int runBench(Scenario sc, int threads) {
              j["status"].get<std::string>());
   const nlohmann::json& pr = j["linear_solver"];  // the run's solver (summary.json)
   const long gmresColumns = pr["gmres_columns"].get<long>();
-  fmt::print("  {} LU factorisations for {} assemblies; {} refinement steps on an earlier LU; GMRES: {} right-hand "
-             "sides, {:.2f} iterations each\n",
-             pr["factorisations"].get<long>(), t["assemblies"].get<long>(), pr["refinements"].get<long>(), gmresColumns,
+  fmt::print("  {} LU factorisations for {} assemblies; {} evaluations on the previous one's matrices "
+             "(time.corrector_reuse); {} refinement steps on an earlier LU; GMRES: {} right-hand sides, {:.2f} "
+             "iterations each\n",
+             pr["factorisations"].get<long>(), t["assemblies"].get<long>(), pr["reused_matrices"].get<long>(),
+             pr["refinements"].get<long>(), gmresColumns,
              gmresColumns ? double(pr["gmres_iterations"].get<long>()) / gmresColumns : 0.0);
-  fmt::print("  dense LU of the same size (PartialPivLU, random {}x{}, min of 20): {:.3f} ms\n", unknowns, unknowns,
+  fmt::print("  dense LU of the same size (PartialPivLU, random {}x{}, min of 20 after a 0.3 s warm-up): {:.3f} ms\n",
+             unknowns, unknowns,
              1e3 * lu);
   fmt::print("\n| per step | ms | / LU |\n|---|---|---|\n");
   for (const char* k : {"assembly", "factorisation", "solves", "structure_substeps", "output", "other"})

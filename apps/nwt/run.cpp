@@ -390,7 +390,8 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                          {"output", outputTime},     {"other", other},
                          {"assemblies", p.assemblies}};
     extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
-                              {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements}};
+                              {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements},
+                              {"reused_matrices", p.reuses}};
   }
   extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
   if (sim.statics()) extra["statics"] = staticsJson(*sim.statics());

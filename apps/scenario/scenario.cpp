@@ -127,6 +127,7 @@ void readTimeAndGauges(const Reader& r, const YAML::Node& root, bem::TankOptions
   run.end = r.number(time, "time.end", std::nullopt).v;
   t.integrator = r.choice(time, "time.integrator", kIntegrators, t.integrator);
   t.dphidt = r.choice(time, "time.dphidt", kDphiDt, t.dphidt);
+  t.corrector_reuse = r.number(time, "time.corrector_reuse", t.corrector_reuse).v;
   run.structure_substeps = int(r.integer(time, "time.structure_substeps", run.structure_substeps).v);
   auto& ini = o.initial;
   ini.type = r.choice(init, "initial.type", kInitial, ini.type);

@@ -96,6 +96,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["time"]["end"] = scalar(s.run.end);
   r["time"]["integrator"] = nameOf(kIntegrators, o.time.integrator);
   r["time"]["dphidt"] = nameOf(kDphiDt, o.time.dphidt);
+  r["time"]["corrector_reuse"] = scalar(o.time.corrector_reuse);
   r["time"]["structure_substeps"] = s.run.structure_substeps;
   r["initial"]["type"] = nameOf(kInitial, o.initial.type);
   r["initial"]["amplitude"] = scalar(o.initial.amplitude);

@@ -70,6 +70,7 @@ const std::vector<KeyInfo> kKeys = {
     {"time.end", "s", ""},
     {"time.integrator", "", "rk4 | abm4"},
     {"time.dphidt", "", "bvp | backward_difference"},
+    {"time.corrector_reuse", "-", "abm4: the corrector solves on the predictor's matrices below this node displacement [chords]; 0 = off"},
     {"time.structure_substeps", "", "integer >= 1; > 1 needs abm4"},
     {"initial.type", "", "still | standing_wave | solitary_wave"},
     {"initial.amplitude", "m", ""},

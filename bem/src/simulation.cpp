@@ -42,10 +42,17 @@ void TankSimulation::setNumThreads(int n) {
 }
 
 void TankSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
-  const int slot = last_ == 0 ? 1 : 0;
   std::vector<BodyState> bodies(tank_.getNumBodies());
   Eigen::VectorXd accel;
   if (motion_) motion_(t, bodies, accel);
+  const bool reuse = reuseNext_ && last_ >= 0 && ev_[last_]->t == t;
+  reuseNext_ = false;
+  if (reuse) {  // the corrector's evaluation, on the predictor's (Tank::reevaluate)
+    tank_.reevaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[last_]);
+    dydt = ev_[last_]->dstate;
+    return;
+  }
+  const int slot = last_ == 0 ? 1 : 0;
   tank_.evaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[slot]);
   last_ = slot;
   dydt = ev_[slot]->dstate;
@@ -82,7 +89,9 @@ void TankSimulation::step() {
   const Eigen::VectorXd y0 = y_;
   const double t0 = t_;
   try {
-    stepper_.step(t_, y_, [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); });
+    stepper_.step(
+        t_, y_, [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); },
+        [this] { reuseNext_ = true; });
   } catch (const RunError&) {
     y_ = y0;
     t_ = t0;

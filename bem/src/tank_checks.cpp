@@ -44,6 +44,8 @@ const TankOptions& checkSections(const TankOptions& o) {
   const double L = o.tank.length, h = o.tank.depth;
   // time.dt against time.end is the run's rule (checkRunSettings): the model needs a step.
   requirePositive(o.time.dt, "time.dt", "s");
+  require(o.time.corrector_reuse >= 0.0 && o.time.corrector_reuse <= 1e-3, "time.corrector_reuse",
+          o.time.corrector_reuse, "", "must be in [0, 1e-3] (a fraction of an element's chord)");
   checkSolverOptions(o.solver);
   const auto& ini = o.initial;
   if (ini.type == InitialSurface::SolitaryWave)

@@ -2,6 +2,7 @@
 // the absorbing beach).
 #include "nwt/bem/tank.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "nwt/bem/error.h"
@@ -25,6 +26,18 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, TankEvaluation& ev) con
 
 void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies,
                     TankEvaluation& ev) const {
+  checkState(t, s, bodies);
+  ev.t = t;
+  ev.hasPressure = false;
+  ev.hasBodyLoads = false;
+  ev.bodies = bodies;
+  ev.segments = s.segments;
+  ev.mesh = BoundaryMesh(buildPieces(t, s, ev));
+  ev.solver.assemble(ev.mesh, o_.solver);
+  solveOnBoundary(s, bodies, ev);
+}
+
+void Tank::checkState(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies) const {
   NWT_ASSERT(static_cast<int>(bodies.size()) == getNumBodies(), "one BodyState per hull");
   const int n = s.size();
   // Where segment g lies, for the messages: "between body 0 and body 1".
@@ -54,13 +67,41 @@ void Tank::evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyS
     if (!bodies[k].p_WB.allFinite() || !std::isfinite(bodies[k].theta) || !bodies[k].v_WB.allFinite() ||
         !std::isfinite(bodies[k].omega))
       throw RunError(t, detail::cat("non-finite state of body ", k));
-  ev.t = t;
+}
+
+bool Tank::reevaluate(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies,
+                      TankEvaluation& ev) const {
+  NWT_ASSERT(t == ev.t && s.segments == ev.segments && bodies.size() == ev.bodies.size(),
+             "reevaluate: not an evaluation at the same time and segmentation");
+  checkState(t, s, bodies);
+  BoundaryMesh fresh(buildPieces(t, s, ev));
+  const bool reuse = calcBoundaryChange(ev.mesh, fresh) <= o_.time.corrector_reuse;
   ev.hasPressure = false;
   ev.hasBodyLoads = false;
   ev.bodies = bodies;
-  ev.segments = s.segments;
-  ev.mesh = BoundaryMesh(buildPieces(t, s, ev));
-  ev.solver.assemble(ev.mesh, o_.solver);
+  ev.mesh = std::move(fresh);  // the solver keeps its pointer: the same object, this boundary
+  if (reuse) ev.solver.countReuse();
+  else ev.solver.assemble(ev.mesh, o_.solver);
+  solveOnBoundary(s, bodies, ev);
+  return reuse;
+}
+
+double calcBoundaryChange(const BoundaryMesh& a, const BoundaryMesh& b) {
+  if (a.numNodes() != b.numNodes() || a.numPieces() != b.numPieces()) return INFINITY;
+  for (int k = 0; k < a.numPieces(); ++k)
+    if (a.pieceSize(k) != b.pieceSize(k) || a.piece(k).kind != b.piece(k).kind) return INFINITY;
+  double worst = 0.0;
+  for (int e = 0; e < a.numElements(); ++e) {
+    const auto& E = a.element(e);
+    const double d = std::max((b.position(E.node0) - a.position(E.node0)).norm(),
+                              (b.position(E.node0 + 1) - a.position(E.node0 + 1)).norm());
+    worst = std::max(worst, d / E.chord);
+  }
+  return worst;
+}
+
+void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyState>& bodies, TankEvaluation& ev) const {
+  const int n = s.size();
   const BoundaryMesh& m = ev.mesh;
   const int N = m.numNodes();
   ev.phi.setZero(N);

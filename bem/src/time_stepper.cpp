@@ -50,7 +50,7 @@ void TimeStepper::prepare(double t, const Eigen::VectorXd& y, const Rhs& f) {
   nhist_ = 1;  // a fresh start: older derivatives are not of this trajectory
 }
 
-void TimeStepper::step(double& t, Eigen::VectorXd& y, const Rhs& f) {
+void TimeStepper::step(double& t, Eigen::VectorXd& y, const Rhs& f, const std::function<void()>& beforeCorrector) {
   prepare(t, y, f);
   const double h = dt_;
   const Eigen::VectorXd& k1 = hist_[0];
@@ -81,6 +81,7 @@ void TimeStepper::step(double& t, Eigen::VectorXd& y, const Rhs& f) {
   eval(f, t + h, tmp_, k2_);
   y += h / 24.0 * (9.0 * k2_ + 19.0 * k1 - 5.0 * f1 + f2);
   t += h;
+  if (beforeCorrector) beforeCorrector();
   Eigen::VectorXd fn;
   eval(f, t, y, fn);
   push(fn);

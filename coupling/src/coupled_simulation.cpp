@@ -127,6 +127,9 @@ void CoupledSimulation::stepMultirate() {
   }
   // E: the derivative and loads at the new point.
   Eigen::VectorXd fn, ln;
+  // After the corrector only: the predictor's evaluation is this step's (restarts
+  // repeat the choice), its boundary within O(dt^5) of the corrected one.
+  if (nhist_ >= 4) hydro_->updModel().setBoundaryReuse(true);
   fullEval(t + H, y_, fn, ln);
   for (int k = 3; k > 0; --k) {
     fh_[k] = fh_[k - 1];
@@ -286,7 +289,9 @@ void CoupledSimulation::step() {
   const double t0 = t;
   const Eigen::VectorXd y0 = y_;
   try {
-    stepper_.step(t, y_, f);
+    stepper_.step(t, y_, f, [this] {
+      if (hydro_) hydro_->updModel().setBoundaryReuse(true);
+    });
   } catch (const RunError&) {
     y_ = y0;
     stepper_.reset();

@@ -19,7 +19,10 @@ TankHydro::TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial)
 
 void TankHydro::evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
                          Eigen::VectorXd& zdot, bem::BodyLoads& loads) {
-  tank_.evaluate(t, calcSurface(z), bodies, ev_);
+  const bool reuse = reuse_ && coupling_ == Coupling::Exact && ev_.t == t && !ev_.segments.empty();
+  reuse_ = false;
+  if (reuse) tank_.reevaluate(t, calcSurface(z), bodies, ev_);
+  else tank_.evaluate(t, calcSurface(z), bodies, ev_);
   if (coupling_ == Coupling::SeedBackwardDifference) {
     // Difference against the latest evaluation at an earlier time (RK stages share times).
     const bem::BodySurfacePhi* prev = nullptr;

@@ -33,6 +33,9 @@ class LinearFluid : public HydroModel {
   Eigen::VectorXd getInitialFluidState() const override { return Eigen::Vector2d(1.0, 0.0); }
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<nwt::bem::BodyState>& b, Eigen::VectorXd& zdot,
                 nwt::bem::BodyLoads& loads) override {
+    if (reuse_) ++(t == lastT_ ? reusedAtSameTime : reusedElsewhere);
+    reuse_ = false;
+    lastT_ = t;
     zdot = Eigen::Vector2d(z[1], -z[0]);
     loads.F0.resize(6);
     loads.Ma = Eigen::MatrixXd::Zero(6, 6);
@@ -46,8 +49,17 @@ class LinearFluid : public HydroModel {
       loads.Ma.diagonal().segment<3>(3 * k) = Ma;
     }
   }
+  void setBoundaryReuse(bool on) override {
+    reuse_ = on;
+    flags += on;
+  }
   Eigen::Vector3d p0_[2];
   double weight_[2] = {0, 0};
+  int flags = 0, reusedAtSameTime = 0, reusedElsewhere = 0;  // setBoundaryReuse's protocol
+
+ private:
+  bool reuse_ = false;
+  double lastT_ = NAN;
 };
 
 /// The seed's twin hull (docs/catamaran.md): hull 1 Planar, a 7-link beam, hull 2
@@ -173,6 +185,22 @@ TEST(StructureSubsteps, SteppingStateRestartsBitForBit) {
   const SimTK::Vector& ya = a.getState().getY();
   const SimTK::Vector& yb = b.getState().getY();
   for (int i = 0; i < ya.size(); ++i) EXPECT_EQ(ya[i], yb[i]) << "entry " << i;
+}
+
+// The corrector's evaluation of every ABM4 step after the RK4 start-up, and only it,
+// is offered the previous evaluation's boundary (HydroModel::setBoundaryReuse), and
+// it comes at that evaluation's time: with and without sub-steps.
+TEST(StructureSubsteps, CorrectorOffersBoundaryReuse) {
+  for (int m : {1, 4}) {  // one step (m = 1) within ABM4's limit for the 40 Hz mode
+    const double dt = m == 1 ? 0.002 : 0.01;
+    Catamaran c(0.1);
+    CoupledSimulation sim(c.system, c.s0, dt, nwt::bem::Integrator::ABM4, *c.hydro, m);
+    sim.runTo(20 * dt);
+    EXPECT_EQ(sim.getNumSteps(), 20);
+    EXPECT_EQ(c.fluid->flags, 20 - 3) << "m = " << m;  // 3 start-up steps
+    EXPECT_EQ(c.fluid->reusedAtSameTime, c.fluid->flags);
+    EXPECT_EQ(c.fluid->reusedElsewhere, 0);
+  }
 }
 
 TEST(StructureSubsteps, RejectsBadSettings) {

@@ -79,6 +79,8 @@ class BemSolver {
 
   /// The times and counts of this solver's assemblies, factorisations and solves.
   const Profile& getProfile() const { return profile_; }
+  /// Counts one evaluation solved on this assembly again (Profile::reuses).
+  void countReuse() { ++profile_.reuses; }
   /// Sets the counters back to zero.
   void resetProfile() { profile_ = {}; }
 

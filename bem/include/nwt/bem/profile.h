@@ -18,6 +18,7 @@ struct Profile {
   long gmresColumns = 0;       ///< right-hand sides solved by GMRES
   long gmresIterations = 0;    ///< their GMRES iterations (matrix-vector products)
   long refinements = 0;        ///< block refinement steps on a stale LU (residuals computed)
+  long reuses = 0;             ///< evaluations on an earlier evaluation's matrices (Tank::reevaluate)
 
   /// Adds the times and counts of `other` (the solvers of one simulation).
   Profile& operator+=(const Profile& other) {
@@ -29,6 +30,7 @@ struct Profile {
     gmresColumns += other.gmresColumns;
     gmresIterations += other.gmresIterations;
     refinements += other.refinements;
+    reuses += other.reuses;
     return *this;
   }
 };

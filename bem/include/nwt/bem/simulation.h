@@ -76,6 +76,7 @@ class TankSimulation : public Driver {
   std::vector<int> segments_;
   std::unique_ptr<TankEvaluation> ev_[2];
   int last_ = -1;  // slot of the last evaluation
+  bool reuseNext_ = false;  // the next rhs() is an ABM4 corrector's (Tank::reevaluate on slot last_)
   // For the backward-difference pressure: the evaluation of the previous step.
   std::unique_ptr<TankEvaluation> prevEv_;
   bool prevValid_ = false;

@@ -88,6 +88,12 @@ struct TankMeasurements {
 /// constructor adds the rules that involve the wavemaker, the mesh and the gauges.
 std::vector<Eigen::Vector2d> bottomCorners(const TankGeometryOptions& tank);
 
+/// The largest displacement of a node between two boundaries with the same pieces
+/// and node counts, in chords of a's element that holds it: max over elements e of
+/// a and their two nodes i of |p_i(b) - p_i(a)| / chord_e(a) [-]; infinity when the
+/// pieces (their kinds or node counts) differ.
+double calcBoundaryChange(const BoundaryMesh& a, const BoundaryMesh& b);
+
 class Tank {
  public:
   /// Validates the options (InputError with key, value and unit). `hulls` are the
@@ -111,6 +117,16 @@ class Tank {
   void evaluate(double t, const FreeSurfaceState& s, TankEvaluation& ev) const;
   void evaluate(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies,
                 TankEvaluation& ev) const;
+  /// evaluate() at a state near that of `ev`, an evaluation at the same time t [s]
+  /// and segmentation (an ABM4 step's corrector after its predictor): the boundary,
+  /// the boundary values, the Phi solve and the derivative are those of (s, bodies),
+  /// but when no node of the new boundary lies farther than time.corrector_reuse
+  /// chords of its element from the node of ev's boundary (calcBoundaryChange), the
+  /// solve keeps ev's influence matrices and LU instead of assembling: their error is
+  /// O(that displacement), the ABM4 corrector's change O(dt^5). Returns true when it
+  /// kept them (Profile::reuses). Throws what evaluate() throws.
+  bool reevaluate(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies,
+                  TankEvaluation& ev) const;
 
   /// Solves the dPhi/dt problem on the factorisation of `ev` and fills the
   /// pressure on every node (Bernoulli, seed Eq. 15). With bodies, `bodyAccel`
@@ -167,6 +183,8 @@ class Tank {
   const std::vector<Eigen::Vector2d>& getBottomCorners() const { return bed_; }
 
  private:
+  void checkState(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies) const;
+  void solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyState>& bodies, TankEvaluation& ev) const;
   std::vector<Piece> buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const;
   /// Initial free-surface nodes x [m] from a to b (ends included): spacing
   /// mesh.free_surface_spacing, refined toward the ends at bodies to mesh.body_spacing

@@ -201,6 +201,11 @@ struct TimeOptions {
   double dt = 0.01;   ///< [s] time step, > 0 (and in (0, RunSettings::end])
   Integrator integrator = Integrator::RK4;
   DphiDtMethod dphidt = DphiDtMethod::BoundaryValueProblem;
+  /// [-] ABM4 only: the corrector's evaluation of a step solves on the predictor's
+  /// influence matrices and LU when no boundary node has moved more than this
+  /// fraction of its element's chord since the predictor's evaluation (Tank::reevaluate),
+  /// in [0, 1e-3]; 0 assembles every evaluation.
+  double corrector_reuse = 1e-5;
 };
 
 /// Initial free surface. Standing wave: eta = a cos(k x) (+ the Tadjbakhsh &

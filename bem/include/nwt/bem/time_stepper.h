@@ -30,8 +30,10 @@ class TimeStepper {
   /// last evaluation was already there (ABM4's final E). After prepare(), the
   /// caller's last evaluation is the one at (t, y).
   void prepare(double t, const Eigen::VectorXd& y, const Rhs& f);
-  /// Advances (t, y) by dt.
-  void step(double& t, Eigen::VectorXd& y, const Rhs& f);
+  /// Advances (t, y) by dt. ABM4 calls `beforeCorrector` (when given) right before
+  /// the evaluation at the corrected point of a PECE step, which follows the
+  /// predicted point's evaluation at the same time (Tank::reevaluate may use it).
+  void step(double& t, Eigen::VectorXd& y, const Rhs& f, const std::function<void()>& beforeCorrector = nullptr);
   /// True when f at the current point is known (ABM4 after a step).
   bool hasCurrent() const { return have_; }
   /// Hands over f(t, y) at the current point, evaluated by the caller (for its

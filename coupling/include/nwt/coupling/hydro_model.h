@@ -66,6 +66,10 @@ class HydroModel {
       throw InputError("restart", "the checkpoint has a fluid-model memory of " + std::to_string(memory.size()) +
                                       " values; this model keeps none");
   }
+  /// Called by CoupledSimulation right before the corrector's evaluation of an
+  /// Adams step: `true` lets the next evaluate() (at the time of the previous one)
+  /// solve on the previous evaluation's boundary. Default: ignored.
+  virtual void setBoundaryReuse(bool on) { (void)on; }
   /// The times and counts of the model's BEM solver(s) so far (bem/profile.h).
   /// Default: none (zero).
   virtual bem::Profile getProfile() const { return {}; }

@@ -32,6 +32,9 @@ class TankHydro : public HydroModel {
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
                 Eigen::VectorXd& zdot, bem::BodyLoads& loads) override;
   void setAccelerations(const Eigen::VectorXd& a) override;
+  /// The next evaluate(), if at the time of the last one with the exact coupling,
+  /// is bem::Tank::reevaluate on it (time.corrector_reuse of the tank's options).
+  void setBoundaryReuse(bool on) override { reuse_ = on; }
   /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
   /// mesh.regrid_ratio of the tank's options).
   bool remapFluidState(long step, Eigen::VectorXd& z) override;
@@ -67,6 +70,7 @@ class TankHydro : public HydroModel {
   Eigen::VectorXd accelPrev_;                 // Explicit: a of the previous evaluation
   std::vector<bem::BodySurfacePhi> history_;  // Seed: hull Phi at the two latest distinct times
   Coupling coupling_ = Coupling::Exact;
+  bool reuse_ = false;
 };
 
 }  // namespace nwt::coupling
