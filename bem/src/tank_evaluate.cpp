@@ -74,11 +74,11 @@ bool Tank::reevaluate(double t, const FreeSurfaceState& s, const std::vector<Bod
   NWT_ASSERT(t == ev.t && s.segments == ev.segments && bodies.size() == ev.bodies.size(),
              "reevaluate: not an evaluation at the same time and segmentation");
   checkState(t, s, bodies);
-  BoundaryMesh fresh(buildPieces(t, s, ev));
-  const bool reuse = calcBoundaryChange(ev.mesh, fresh) <= o_.time.corrector_reuse;
   ev.hasPressure = false;
   ev.hasBodyLoads = false;
-  ev.bodies = bodies;
+  ev.bodies = bodies;  // before buildPieces: the hulls at these poses
+  BoundaryMesh fresh(buildPieces(t, s, ev));
+  const bool reuse = calcBoundaryChange(ev.mesh, fresh) <= o_.time.corrector_reuse;
   ev.mesh = std::move(fresh);  // the solver keeps its pointer: the same object, this boundary
   if (reuse) ev.solver.countReuse();
   else ev.solver.assemble(ev.mesh, o_.solver);

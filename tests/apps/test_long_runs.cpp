@@ -1,6 +1,6 @@
 // Long runs with free-surface regridding (validation label: minutes each). The close
 // catamaran at 0.8 Hz, dt = 0.01 s, started from its static equilibrium, whose free-surface
-// nodes beside hull 2 cross at 35.86 s without regridding (35.40 s with
+// nodes beside hull 2 cross at 35.66 s without regridding (35.40 s with
 // time.corrector_reuse = 0; docs/validation.md, "Regridding"), completes 40 s with mesh.regrid_every = 10, mesh.regrid_ratio = 1.5;
 // without, the failure says where and when. And 80 regrids of the flap tank keep its volume (docs/validation.md,
 // "Regridding and long runs").
@@ -29,10 +29,10 @@ TEST(LongRuns, CloseCatamaranAt08HzCompletesWithRegridding) {
   EXPECT_EQ(nwt("run " + kClose + " --out " + off.string()), 3);
   const auto a = summary(off);
   ASSERT_TRUE(a["failed_at"].is_object()) << a.dump(2);
-  // measured: t = 35.86 s, x = 5.739 m (beside hull 2, on its lee side; with
+  // measured: t = 35.66 s, x = 5.705 m (beside hull 2, on its lee side; with
   // time.corrector_reuse = 0, 35.40 s and 5.697 m: the waterline node's run-up before
-  // the crossing is fast, and a 1e-6 change of the path moves its end by 0.46 s)
-  EXPECT_NEAR(a["failed_at"]["t_s"].get<double>(), 35.86, 0.05);
+  // the crossing is fast, and a 1e-6 change of the path moves its end by 0.26 s)
+  EXPECT_NEAR(a["failed_at"]["t_s"].get<double>(), 35.66, 0.05);
   EXPECT_NEAR(a["failed_at"]["x_m"].get<double>(), 5.70, 0.2);
   ASSERT_EQ(nwt("run " + kClose + kRegrid + " --out " + on.string()), 0);
   const auto b = summary(on);

@@ -178,3 +178,42 @@ TEST(Tank, CorrectorReuseOutOfRange) {
   o.time.corrector_reuse = -1e-6;
   EXPECT_THROW(Tank{o}, nwt::InputError);
 }
+
+// The hulls of the new boundary are at the new poses: a box hull heaved by 1e-7 m
+// and given a heave velocity of 0.01 m/s (the free surface as it was). With
+// time.corrector_reuse = 0 reevaluate is evaluate bit for bit, loads included; with
+// the default it keeps the matrices and its loads agree with evaluate's within 1e-6
+// of the buoyancy.
+TEST(Tank, ReevaluateMovesTheHulls) {
+  TankOptions o;
+  o.tank.length = 4.0;
+  o.tank.depth = 1.0;
+  o.wavemaker.type = WavemakerType::None;
+  o.mesh.free_surface_spacing = 0.05;
+  o.mesh.wall_spacing = 0.1;
+  o.mesh.bottom_spacing = 0.2;
+  const HullSection box = HullSection::polygon({{-0.2, -0.1}, {0.2, -0.1}, {0.2, 0.1}, {-0.2, 0.1}}, 9);
+  BodyState b;
+  b.p_WB = {2.0, 0.0};
+  BodyState b2 = b;
+  b2.p_WB.y() += 1e-7;
+  b2.v_WB.y() = 0.01;
+  for (double reuse : {0.0, 1e-5}) {
+    o.time.corrector_reuse = reuse;
+    const Tank tank(o, {box});
+    const FreeSurfaceState s = tank.initialState({b});
+    TankEvaluation fresh, pred;
+    tank.evaluate(0.0, s, {b2}, fresh);
+    tank.evaluate(0.0, s, {b}, pred);
+    EXPECT_EQ(tank.reevaluate(0.0, s, {b2}, pred), reuse > 0.0);
+    for (int i = 0; i < fresh.mesh.numNodes(); ++i) ASSERT_EQ(pred.mesh.position(i), fresh.mesh.position(i)) << i;
+    const BodyLoads Lf = tank.calcBodyLoads(fresh), Lp = tank.calcBodyLoads(pred);
+    if (reuse == 0.0) {
+      EXPECT_EQ(pred.dstate, fresh.dstate);
+      EXPECT_EQ(Lp.F0, Lf.F0);
+    } else {
+      EXPECT_NE(pred.dstate, fresh.dstate);
+      EXPECT_LT((Lp.F0 - Lf.F0).cwiseAbs().maxCoeff(), 1e-6 * std::abs(Lf.F0(1)));
+    }
+  }
+}
