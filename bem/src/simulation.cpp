@@ -45,15 +45,12 @@ void TankSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy
   std::vector<BodyState> bodies(tank_.getNumBodies());
   Eigen::VectorXd accel;
   if (motion_) motion_(t, bodies, accel);
+  // The corrector's evaluation goes on the predictor's slot (Tank::reevaluate).
   const bool reuse = reuseNext_ && last_ >= 0 && ev_[last_]->t == t;
   reuseNext_ = false;
-  if (reuse) {  // the corrector's evaluation, on the predictor's (Tank::reevaluate)
-    tank_.reevaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[last_]);
-    dydt = ev_[last_]->dstate;
-    return;
-  }
-  const int slot = last_ == 0 ? 1 : 0;
-  tank_.evaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[slot]);
+  const int slot = reuse ? last_ : (last_ == 0 ? 1 : 0);
+  if (reuse) tank_.reevaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[slot]);
+  else tank_.evaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[slot]);
   last_ = slot;
   dydt = ev_[slot]->dstate;
 }

@@ -78,7 +78,8 @@ bool Tank::reevaluate(double t, const FreeSurfaceState& s, const std::vector<Bod
   ev.hasBodyLoads = false;
   ev.bodies = bodies;  // before buildPieces: the hulls at these poses
   BoundaryMesh fresh(buildPieces(t, s, ev));
-  const bool reuse = calcBoundaryChange(ev.mesh, fresh) <= o_.time.corrector_reuse;
+  const double tol = o_.time.corrector_reuse;  // 0: assemble every evaluation
+  const bool reuse = tol > 0.0 && calcBoundaryChange(ev.mesh, fresh) <= tol;
   ev.mesh = std::move(fresh);  // the solver keeps its pointer: the same object, this boundary
   if (reuse) ev.solver.countReuse();
   else ev.solver.assemble(ev.mesh, o_.solver);

@@ -129,7 +129,7 @@ void CoupledSimulation::stepMultirate() {
   Eigen::VectorXd fn, ln;
   // After the corrector only: the predictor's evaluation is this step's (restarts
   // repeat the choice), its boundary within O(dt^5) of the corrected one.
-  if (nhist_ >= 4) hydro_->updModel().setBoundaryReuse(true);
+  if (nhist_ >= 4) hydro_->updModel().offerBoundaryReuse();
   fullEval(t + H, y_, fn, ln);
   for (int k = 3; k > 0; --k) {
     fh_[k] = fh_[k - 1];
@@ -290,7 +290,7 @@ void CoupledSimulation::step() {
   const Eigen::VectorXd y0 = y_;
   try {
     stepper_.step(t, y_, f, [this] {
-      if (hydro_) hydro_->updModel().setBoundaryReuse(true);
+      if (hydro_) hydro_->updModel().offerBoundaryReuse();
     });
   } catch (const RunError&) {
     y_ = y0;

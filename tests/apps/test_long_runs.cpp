@@ -1,8 +1,8 @@
 // Long runs with free-surface regridding (validation label: minutes each). The close
 // catamaran at 0.8 Hz, dt = 0.01 s, started from its static equilibrium, whose free-surface
 // nodes beside hull 2 cross at 35.66 s without regridding (35.40 s with
-// time.corrector_reuse = 0; docs/validation.md, "Regridding"), completes 40 s with mesh.regrid_every = 10, mesh.regrid_ratio = 1.5;
-// without, the failure says where and when. And 80 regrids of the flap tank keep its volume (docs/validation.md,
+// time.corrector_reuse = 0; docs/validation.md, "Regridding"), completes 40 s with
+// mesh.regrid_every = 10, mesh.regrid_ratio = 1.5; without, the failure says where and when. And 80 regrids of the flap tank keep its volume (docs/validation.md,
 // "Regridding and long runs").
 #include <gtest/gtest.h>
 

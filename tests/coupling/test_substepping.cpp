@@ -49,13 +49,13 @@ class LinearFluid : public HydroModel {
       loads.Ma.diagonal().segment<3>(3 * k) = Ma;
     }
   }
-  void setBoundaryReuse(bool on) override {
-    reuse_ = on;
-    flags += on;
+  void offerBoundaryReuse() override {
+    reuse_ = true;
+    ++flags;
   }
   Eigen::Vector3d p0_[2];
   double weight_[2] = {0, 0};
-  int flags = 0, reusedAtSameTime = 0, reusedElsewhere = 0;  // setBoundaryReuse's protocol
+  int flags = 0, reusedAtSameTime = 0, reusedElsewhere = 0;  // offerBoundaryReuse's protocol
 
  private:
   bool reuse_ = false;
@@ -188,7 +188,7 @@ TEST(StructureSubsteps, SteppingStateRestartsBitForBit) {
 }
 
 // The corrector's evaluation of every ABM4 step after the RK4 start-up, and only it,
-// is offered the previous evaluation's boundary (HydroModel::setBoundaryReuse), and
+// is offered the previous evaluation's boundary (HydroModel::offerBoundaryReuse), and
 // it comes at that evaluation's time: with and without sub-steps.
 TEST(StructureSubsteps, CorrectorOffersBoundaryReuse) {
   for (int m : {1, 4}) {  // one step (m = 1) within ABM4's limit for the 40 Hz mode

@@ -120,7 +120,7 @@ class Tank {
   /// evaluate() at a state near that of `ev`, an evaluation at the same time t [s]
   /// and segmentation (an ABM4 step's corrector after its predictor): the boundary,
   /// the boundary values, the Phi solve and the derivative are those of (s, bodies),
-  /// but when no node of the new boundary lies farther than time.corrector_reuse
+  /// but when no node of the new boundary lies farther than time.corrector_reuse (> 0)
   /// chords of its element from the node of ev's boundary (calcBoundaryChange), the
   /// solve keeps ev's influence matrices and LU instead of assembling: their error is
   /// O(that displacement), the ABM4 corrector's change O(dt^5). Returns true when it

@@ -67,9 +67,9 @@ class HydroModel {
                                       " values; this model keeps none");
   }
   /// Called by CoupledSimulation right before the corrector's evaluation of an
-  /// Adams step: `true` lets the next evaluate() (at the time of the previous one)
-  /// solve on the previous evaluation's boundary. Default: ignored.
-  virtual void setBoundaryReuse(bool on) { (void)on; }
+  /// Adams step: the next evaluate() (at the time of the previous one) may solve on
+  /// the previous evaluation's boundary. Default: ignored.
+  virtual void offerBoundaryReuse() {}
   /// The times and counts of the model's BEM solver(s) so far (bem/profile.h).
   /// Default: none (zero).
   virtual bem::Profile getProfile() const { return {}; }

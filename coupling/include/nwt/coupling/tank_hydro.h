@@ -34,7 +34,7 @@ class TankHydro : public HydroModel {
   void setAccelerations(const Eigen::VectorXd& a) override;
   /// The next evaluate(), if at the time of the last one with the exact coupling,
   /// is bem::Tank::reevaluate on it (time.corrector_reuse of the tank's options).
-  void setBoundaryReuse(bool on) override { reuse_ = on; }
+  void offerBoundaryReuse() override { reuse_ = true; }
   /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
   /// mesh.regrid_ratio of the tank's options).
   bool remapFluidState(long step, Eigen::VectorXd& z) override;
