@@ -27,7 +27,7 @@ target_compile_definitions(test_cli PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_cli nwt)
 
 # --- bem core ---
-nwt_add_test(test_bem SOURCES bem/test_spline_quadrature.cpp bem/test_bem_solver.cpp bem/test_vector_log.cpp bem/test_time_step.cpp LIBS nwt::bem)
+nwt_add_test(test_bem SOURCES bem/test_spline_quadrature.cpp bem/test_boundary.cpp bem/test_bem_solver.cpp bem/test_vector_log.cpp bem/test_time_step.cpp LIBS nwt::bem)
 # test_vector_log.cpp tests an internal header of bem/src with nwt_bem's own choice of log
 target_include_directories(test_bem PRIVATE ${PROJECT_SOURCE_DIR}/bem/src)
 if(NWT_HAS_LIBMVEC_AVX2)

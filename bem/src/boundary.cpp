@@ -109,6 +109,9 @@ BoundaryMesh::BoundaryMesh(std::vector<Piece> pieces) : pieces_(std::move(pieces
       elems_.push_back(e);
     }
   }
+  const QuadratureRule& q = gaussLegendre(kRuleOrder);
+  rule_.resize(static_cast<size_t>(kRuleOrder) * elems_.size());
+  for (int e = 0; e < numElements(); ++e) evalRule(e, q.x, &rule_[static_cast<size_t>(kRuleOrder) * e]);
 }
 
 BoundaryMesh::Point BoundaryMesh::evalElement(int e, double s) const {
@@ -215,11 +218,13 @@ double BoundaryMesh::integrateProduct(const Eigen::VectorXd& a, const Eigen::Vec
                                       int n) const {
   const QuadratureRule& q = gaussLegendre(n);
   double sum = 0.0;
-  Point pts[kMaxBatch];
+  Point buf[kMaxBatch];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
-    evalRule(e, q.x, pts);
+    const Point* pts = buf;
+    if (n == kRuleOrder) pts = rulePoints(e);
+    else evalRule(e, q.x, buf);
     for (int g = 0; g < n; ++g) {
       const Point& P = pts[g];
       double va = 0.0, vb = 0.0;
@@ -234,14 +239,13 @@ double BoundaryMesh::integrateProduct(const Eigen::VectorXd& a, const Eigen::Vec
 }
 
 double BoundaryMesh::area() const {
-  const QuadratureRule& q = gaussLegendre(6);
+  const QuadratureRule& q = gaussLegendre(kRuleOrder);
   double sum = 0.0;
-  Point pts[6];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
-    evalRule(e, q.x, pts);
-    for (int g = 0; g < 6; ++g) {
+    const Point* pts = rulePoints(e);
+    for (int g = 0; g < kRuleOrder; ++g) {
       const Point& P = pts[g];
       sum += q.w[g] * h * P.p.x() * P.dp.y();
     }
@@ -250,14 +254,13 @@ double BoundaryMesh::area() const {
 }
 
 double BoundaryMesh::firstMomentY() const {
-  const QuadratureRule& q = gaussLegendre(6);
+  const QuadratureRule& q = gaussLegendre(kRuleOrder);
   double sum = 0.0;
-  Point pts[6];
   for (int e = 0; e < numElements(); ++e) {
     const Element& E = elems_[e];
     const double h = E.s1 - E.s0;
-    evalRule(e, q.x, pts);
-    for (int g = 0; g < 6; ++g) {
+    const Point* pts = rulePoints(e);
+    for (int g = 0; g < kRuleOrder; ++g) {
       const Point& P = pts[g];
       sum -= q.w[g] * h * 0.5 * P.p.y() * P.p.y() * P.dp.x();
     }

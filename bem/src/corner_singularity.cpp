@@ -1,6 +1,7 @@
 #include "nwt/bem/corner_singularity.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "nwt/bem/error.h"
@@ -59,18 +60,20 @@ CornerSingularities::CornerSingularities(const BoundaryMesh& mesh, const Eigen::
   // g = f minus the singular parts on the faces, differentiated by the piece's spline.
   gs_.setZero(M.numNodes(), m_);
   Eigen::VectorXd g(M.numNodes()), gs(M.numNodes());
+  std::vector<double> rl;  // sgn r^lambda of each node of the piece, per corner of it
   for (int k = 0; k < M.numPieces(); ++k) {
     if (ofPiece_[k].empty()) continue;
+    const int n = M.pieceSize(k), nc = static_cast<int>(ofPiece_[k].size());
+    rl.resize(static_cast<size_t>(n) * nc);
+    for (int j = 0; j < n; ++j)
+      for (int c = 0; c < nc; ++c) {
+        const Corner& C = corners_[ofPiece_[k][c]];
+        rl[j * nc + c] = (C.b == k ? 1.0 : -1.0) * std::pow((M.position(M.node(k, j)) - C.c).norm(), C.lambda);
+      }
     for (int col = 0; col < m_; ++col) {
       g = F.col(col);
-      for (int j = 0; j < M.pieceSize(k); ++j) {
-        const int i = M.node(k, j);
-        for (int ci : ofPiece_[k]) {
-          const Corner& C = corners_[ci];
-          const double sgn = C.b == k ? 1.0 : -1.0;
-          g(i) -= sgn * C.A(col) * std::pow((M.position(i) - C.c).norm(), C.lambda);
-        }
-      }
+      for (int j = 0; j < n; ++j)
+        for (int c = 0; c < nc; ++c) g(M.node(k, j)) -= corners_[ofPiece_[k][c]].A(col) * rl[j * nc + c];
       M.tangentialDerivatives(k, g, &gs, nullptr);
       for (int j = 0; j < M.pieceSize(k); ++j) gs_(M.node(k, j), col) = gs(M.node(k, j));
     }
@@ -124,16 +127,16 @@ void CornerSingularities::singularRule(bool atStart, int n, std::vector<double>&
 
 int CornerSingularities::elementRule(int e, bool corners, std::vector<double>& w, BoundaryMesh::Point* pts) const {
   bool atStart = false;
-  std::vector<double> x;
   if (corners && singularEnd(e, &atStart)) {
+    std::vector<double> x;
     singularRule(atStart, 8, x, w);
-  } else {
-    const QuadratureRule& q = gaussLegendre(6);
-    x = q.x;
-    w = q.w;
+    mesh_->evalRule(e, x, pts);
+    return static_cast<int>(x.size());
   }
-  mesh_->evalRule(e, x, pts);
-  return static_cast<int>(x.size());
+  constexpr int n = BoundaryMesh::kRuleOrder;  // the mesh's own points of gaussLegendre(n)
+  w = gaussLegendre(n).w;
+  std::copy(mesh_->rulePoints(e), mesh_->rulePoints(e) + n, pts);
+  return n;
 }
 
 }  // namespace nwt::bem

@@ -32,9 +32,7 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
   const Eigen::VectorXd &phis = ev.phis, &phiss = ev.phiss;
   Eigen::VectorXd qreg = phitn.col(0);  // Neumann data; on straight hull pieces without V_n Phi_ss
   Eigen::VectorXd Vn = Eigen::VectorXd::Zero(N);
-  // Per node, contiguous: psi_i, dpsi_i/dn (free surface) and psi_i,s (straight hull
-  // pieces without a convex corner).
-  const Eigen::MatrixXd psiT = ev.psi.transpose(), psinT = phitn.rightCols(nm).transpose();
+  // psi_i,s per node (rows: modes) on the straight hull pieces without a convex corner.
   Eigen::MatrixXd psisT = Eigen::MatrixXd::Zero(nm, N);
   Eigen::VectorXd f(N), fs(N);
   for (int k = 0; k < m.numPieces(); ++k) {
@@ -53,7 +51,13 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
       for (int j = 0; j < m.pieceSize(k); ++j) psisT(c, m.node(k, j)) = fs(m.node(k, j));
     }
   }
-  Eigen::VectorXd I = Eigen::VectorXd::Zero(nm), psiv(nm), psisv(nm), dpsinv(nm), ds(1 + nm);
+  // The integrands are (scalar at a Gauss point) x (psi_i, psi_i,s or dpsi_i/dn
+  // interpolated there). Each scalar times the basis is gathered onto the nodes
+  // (cPsi, cPsis, cPsin), and the nodal psi's are applied once at the end: the same
+  // sums as point by point, without an nm-vector per point. The corner elements'
+  // psi_s, from `cs` at the point, are added there.
+  Eigen::VectorXd I = Eigen::VectorXd::Zero(nm), ds(1 + nm);
+  Eigen::VectorXd cPsi = Eigen::VectorXd::Zero(N), cPsis = Eigen::VectorXd::Zero(N), cPsin = Eigen::VectorXd::Zero(N);
   std::vector<double> ws;
   for (int e = 0; e < m.numElements(); ++e) {
     const auto& E = m.element(e);
@@ -67,43 +71,39 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
     for (int gq = 0; gq < ng; ++gq) {
       const auto& Pt = pts[gq];
       const double J = Pt.dp.norm(), w = ws[gq] * h * J;
-      if (P.dirichlet) {
+      if (P.dirichlet) {  // - int phit0 dpsi_i/dn ds
         double fv = 0.0;
-        dpsinv.setZero();
-        for (int a = 0; a < E.np; ++a) {
-          fv += Pt.N[a] * phit(E.first + a, 0);
-          dpsinv += Pt.N[a] * psinT.col(E.first + a);
-        }
-        I -= (w * fv) * dpsinv;
+        for (int a = 0; a < E.np; ++a) fv += Pt.N[a] * phit(E.first + a, 0);
+        for (int a = 0; a < E.np; ++a) cPsin(E.first + a) -= (w * fv) * Pt.N[a];
         continue;
       }
       double qv = 0.0, ps = 0.0;
-      psiv.setZero();
-      psisv.setZero();
       for (int a = 0; a < E.np; ++a) {
-        const int i = E.first + a;
-        qv += Pt.N[a] * qreg(i);
-        psiv += Pt.N[a] * psiT.col(i);
-        if (byParts) {
-          ps += Pt.N[a] * phis(i);
-          psisv += Pt.N[a] * psisT.col(i);
-        }
+        qv += Pt.N[a] * qreg(E.first + a);
+        if (byParts) ps += Pt.N[a] * phis(E.first + a);
       }
       if (corner) {
         cs.derivative(e, Pt, ds.data());
         ps = ds(0);
-        psisv = ds.tail(nm);
       }
-      I += (w * qv) * psiv;
-      if (!byParts) continue;
-      const BodyState& b = ev.bodies[P.tag];
-      I -= (w * b.omega * ps) * psiv;  // the -omega Phi_s term of q0
-      const Eigen::Vector2d t = Pt.dp / J, n(t.y(), -t.x());
-      const double vn = b.velocityAt(Pt.p).dot(n);
-      const double dvn = b.omega * Eigen::Vector2d(-t.y(), t.x()).dot(n);  // d(V.n)/ds = w (e_z x t).n
-      I -= (w * ps) * (vn * psisv + dvn * psiv);
+      double kPsi = w * qv, kPsis = 0.0;  // the factors of psi_i and psi_i,s
+      if (byParts) {
+        const BodyState& b = ev.bodies[P.tag];
+        const Eigen::Vector2d t = Pt.dp / J, n(t.y(), -t.x());
+        const double vn = b.velocityAt(Pt.p).dot(n);
+        const double dvn = b.omega * Eigen::Vector2d(-t.y(), t.x()).dot(n);  // d(V.n)/ds = w (e_z x t).n
+        kPsi -= w * b.omega * ps + w * ps * dvn;  // the -omega Phi_s term of q0; by parts
+        kPsis = -w * ps * vn;
+      }
+      for (int a = 0; a < E.np; ++a) cPsi(E.first + a) += kPsi * Pt.N[a];
+      if (corner) I += kPsis * ds.tail(nm);
+      else if (byParts)
+        for (int a = 0; a < E.np; ++a) cPsis(E.first + a) += kPsis * Pt.N[a];
     }
   }
+  I.noalias() += ev.psi.transpose() * cPsi;
+  I.noalias() += psisT * cPsis;
+  I.noalias() += phitn.rightCols(nm).transpose() * cPsin;
   // End terms [psi V_n Phi_s] of each straight hull piece.
   for (int k = 0; k < m.numPieces(); ++k) {
     const Piece& P = m.piece(k);
@@ -115,7 +115,7 @@ Eigen::VectorXd Tank::calcPhit0Moments(const TankEvaluation& ev, const Eigen::Ma
       const int i = m.node(k, end == 0 ? 0 : m.pieceSize(k) - 1);
       const double Vs = ev.bodies[P.tag].velocityAt(m.position(i)).dot(m.tangent(i));
       const double phisEnd = corner ? Vs : phis(i);
-      I += ((end == 0 ? -1.0 : 1.0) * Vn(i) * phisEnd) * psiT.col(i);
+      I += ((end == 0 ? -1.0 : 1.0) * Vn(i) * phisEnd) * ev.psi.row(i).transpose();
     }
   }
   return I;

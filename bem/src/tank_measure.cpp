@@ -17,15 +17,14 @@ TankMeasurements Tank::calcMeasurements(const TankEvaluation& ev) const {
   out.kinetic = 0.5 * rho * m.integrateProduct(ev.phi, &ev.phin);
   out.potential = rho * g * m.firstMomentY() - stillPotential_;
   if (ev.hasPressure && m.piece(ev.wmPiece).kind == PieceKind::Wavemaker) {
-    const QuadratureRule& q = gaussLegendre(6);
+    const QuadratureRule& q = gaussLegendre(BoundaryMesh::kRuleOrder);
     const Eigen::Vector2d ref = m.position(m.node(ev.wmPiece, m.pieceSize(ev.wmPiece) - 1));
     for (int e = 0; e < m.numElements(); ++e) {
       const auto& E = m.element(e);
       if (E.piece != ev.wmPiece) continue;
       const double h = E.s1 - E.s0;
-      BoundaryMesh::Point pts[6];
-      m.evalRule(e, q.x, pts);
-      for (int gq = 0; gq < 6; ++gq) {
+      const BoundaryMesh::Point* pts = m.rulePoints(e);
+      for (int gq = 0; gq < BoundaryMesh::kRuleOrder; ++gq) {
         const auto& P = pts[gq];
         double p = 0.0;
         for (int a = 0; a < E.np; ++a) p += P.N[a] * ev.pressure(E.first + a);
@@ -46,15 +45,14 @@ TankMeasurements Tank::calcMeasurements(const TankEvaluation& ev) const {
     for (int k = 0; k < getNumBodies(); ++k) out.bodyLoads[k] = F.segment<3>(3 * k);
   } else if (ev.hasPressure && getNumBodies() > 0) {
     out.bodyLoads.assign(getNumBodies(), Eigen::Vector3d::Zero());
-    const QuadratureRule& q = gaussLegendre(6);
+    const QuadratureRule& q = gaussLegendre(BoundaryMesh::kRuleOrder);
     for (int e = 0; e < m.numElements(); ++e) {
       const auto& E = m.element(e);
       const Piece& P = m.piece(E.piece);
       if (P.kind != PieceKind::Body) continue;
       const double h = E.s1 - E.s0;
-      BoundaryMesh::Point pts[6];
-      m.evalRule(e, q.x, pts);
-      for (int gq = 0; gq < 6; ++gq) {
+      const BoundaryMesh::Point* pts = m.rulePoints(e);
+      for (int gq = 0; gq < BoundaryMesh::kRuleOrder; ++gq) {
         const auto& Pt = pts[gq];
         double p = 0.0;
         for (int a = 0; a < E.np; ++a) p += Pt.N[a] * ev.pressure(E.first + a);

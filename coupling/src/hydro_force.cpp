@@ -172,20 +172,15 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     //    buffers: this runs at every force evaluation, many times per step when the
     //    structure is sub-stepped.)
     matter.calcM(s, M_);
-    matter.calcFrameJacobian(s, ids_, stations_, JF_);  // 6 nb x n, rows [w; v] per body
+    calcPlanarJacobian(s);
     matter.calcBiasForFrameJacobian(s, ids_, stations_, JFdotu_);
-    static constexpr int kRow[3] = {3, 4, 2};  // vx, vy, wz
+    static constexpr int kRow[3] = {3, 4, 2};  // vx, vy, wz of the rows [w; v] per body
     Eigen::MatrixXd& J = J_;
     Eigen::VectorXd& bias = bias_;
-    J.resize(3 * nb, n);
     bias.resize(3 * nb);
-    const Eigen::Map<const Eigen::MatrixXd> JFm(&JF_(0, 0), JF_.nrow(), JF_.ncol());
-    NWT_ASSERT(JF_.hasContiguousData() && M_.hasContiguousData(), "Simbody matrices not contiguous");
+    NWT_ASSERT(M_.hasContiguousData(), "Simbody matrices not contiguous");
     for (int k = 0; k < nb; ++k)
-      for (int i = 0; i < 3; ++i) {
-        bias[3 * k + i] = JFdotu_[6 * k + kRow[i]];
-        J.row(3 * k + i) = JFm.row(6 * k + kRow[i]);
-      }
+      for (int i = 0; i < 3; ++i) bias[3 * k + i] = JFdotu_[6 * k + kRow[i]];
     for (UIndex u : known) bias += J.col(u) * udot0[u];
 
     // 4. (M_FF + J_F^T Ma J_F) udot_F = -r_F + J_F^T (F0 - Ma b').
@@ -236,6 +231,23 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     if (!fz.active) model_.setAccelerations(res.accel);
   }
 
+  // J_ = the rows [vx, vy, wz] of each body's frame Jacobian (3 nb x n), one row per
+  // multiplyByFrameJacobianTranspose (a unit force or torque on one body): 3 nb O(n)
+  // passes, where calcFrameJacobian forms all six rows of every body.
+  void calcPlanarJacobian(const State& s) const {
+    const SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
+    const int nb = static_cast<int>(bodies_.size()), n = matter.getNumMobilities();
+    J_.resize(3 * nb, n);
+    unitF_.resize(nb);
+    for (int k = 0; k < nb; ++k)
+      for (int i = 0; i < 3; ++i) {
+        unitF_ = SpatialVec(Vec3(0), Vec3(0));
+        unitF_[k] = i < 2 ? SpatialVec(Vec3(0), Vec3(i == 0, i == 1, 0)) : SpatialVec(Vec3(0, 0, 1), Vec3(0));
+        matter.multiplyByFrameJacobianTranspose(s, ids_, stations_, unitF_, jrow_);
+        for (int u = 0; u < n; ++u) J_(3 * k + i, u) = jrow_[u];
+      }
+  }
+
   const MultibodySystem& system_;
   HydroModel& model_;
   std::vector<MobilizedBody> bodies_;
@@ -251,8 +263,9 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
   mutable long evaluations_ = 0;
   // Work buffers of calcForce: they hold no result (each evaluation overwrites them
   // before reading them), only allocations reused between evaluations.
-  mutable SimTK::Vector r_, JFdotu_;
-  mutable SimTK::Matrix M_, JF_;
+  mutable SimTK::Vector r_, JFdotu_, jrow_;
+  mutable SimTK::Vector_<SpatialVec> unitF_;
+  mutable SimTK::Matrix M_;
   mutable Eigen::MatrixXd J_, JFree_, A_;
   mutable Eigen::VectorXd bias_, rhs_, zdot_;
   mutable Eigen::LDLT<Eigen::MatrixXd> ldlt_;

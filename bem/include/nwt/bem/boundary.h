@@ -90,6 +90,12 @@ class BoundaryMesh {
   /// evalElement at the points s0 + x_g (s1 - s0) of the rule with abscissae
   /// x[0..n) on [0, 1] (n <= kMaxBatch): the Gauss points of element e.
   void evalRule(int e, const std::vector<double>& x, Point* out) const;
+  /// Points of the standard rule, gaussLegendre(kRuleOrder), on every element.
+  static constexpr int kRuleOrder = 6;
+  /// evalRule(e, gaussLegendre(kRuleOrder).x, ...) of element e, evaluated once when
+  /// the mesh is built: the kRuleOrder points shared by the hull loads, Green's
+  /// identity and the tank's measurements (area, energies, wavemaker power).
+  const Point* rulePoints(int e) const { return &rule_[static_cast<size_t>(kRuleOrder) * e]; }
 
   /// Derivatives of nodal values f along each piece with respect to arc length:
   /// f_s and (optionally) f_ss at every node, from a not-a-knot spline per piece.
@@ -117,6 +123,7 @@ class BoundaryMesh {
   std::vector<std::vector<int>> locNode_;
   int nloc_ = 0;
   std::vector<Element> elems_;
+  std::vector<Point> rule_;  // kRuleOrder points per element (rulePoints)
   std::vector<CubicSpline> sx_, sy_;  // per piece (curved pieces only)
 };
 
