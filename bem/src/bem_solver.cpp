@@ -138,6 +138,43 @@ void BemSolver::solveMixed(Eigen::MatrixXd& b) {
   b = x;
 }
 
+void BemSolver::addKnownProducts(const Matrix& A, const Eigen::MatrixXd& X,
+                                 const std::vector<std::pair<int, int>>& runs, bool subtract, Eigen::MatrixXd& y) {
+  // Most known values are exact zeros: Phi_n on fixed walls and the bottom, and the
+  // added-mass modes psi_i (zero on the free surface, no flux off their own hull).
+  // Skipped: the rows of X that are zero in every column, and, when some columns are
+  // zero on every run, those columns. The sum is the same, without its zero terms.
+  const int m = static_cast<int>(X.cols());
+  auto zeroRow = [&](int i) { return (X.row(i).array() == 0.0).all(); };
+  std::vector<int> cols;
+  for (int j = 0; j < m; ++j)
+    for (const auto& [a, len] : runs)
+      if (!(X.col(j).segment(a, len).array() == 0.0).all()) {
+        cols.push_back(j);
+        break;
+      }
+  if (cols.empty()) return;
+  const bool every = static_cast<int>(cols.size()) == m;
+  for (const auto& [a, len] : runs) {
+    for (int i = a, end = a + len; i < end;) {
+      while (i < end && zeroRow(i)) ++i;
+      int k = i;
+      while (k < end && !zeroRow(k)) ++k;
+      const auto Ak = A.middleCols(i, k - i);
+      if (k > i && every) {
+        if (subtract) y.noalias() -= Ak * X.middleRows(i, k - i);
+        else y.noalias() += Ak * X.middleRows(i, k - i);
+      } else if (k > i) {
+        for (int c : cols) {
+          if (subtract) y.col(c).noalias() -= Ak * X.col(c).segment(i, k - i);
+          else y.col(c).noalias() += Ak * X.col(c).segment(i, k - i);
+        }
+      }
+      i = k;
+    }
+  }
+}
+
 void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) {
   // The time of a refactorisation inside is the factorisation's, not the solve's.
   Profile& prof = profile_;
@@ -157,11 +194,10 @@ void BemSolver::solve(Eigen::MatrixXd& phi, Eigen::MatrixXd& phin) {
   for (int L = 0; L < nl; ++L)
     if (dirNode_(L) >= 0) phiLocKnown.row(L) = phi.row(dirNode_(L));
   // b = G Phi_n (Neumann nodes) - H Phi (Dirichlet locations), over the contiguous
-  // column runs of the known values only: half the work of the full products.
+  // column runs of the known values only, and of those only where they are not zero.
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(nl, m);
-  for (const auto& [a, len] : neumannNodeRuns_) y.noalias() += G_.middleCols(a, len) * phin.middleRows(a, len);
-  for (const auto& [a, len] : dirichletLocationRuns_)
-    y.noalias() -= Hloc_.middleCols(a, len) * phiLocKnown.middleRows(a, len);
+  addKnownProducts(G_, phin, neumannNodeRuns_, false, y);
+  addKnownProducts(Hloc_, phiLocKnown, dirichletLocationRuns_, true, y);
   solveMixed(y);
   for (int L = 0; L < nl; ++L) {
     if (dirNode_(L) >= 0) {

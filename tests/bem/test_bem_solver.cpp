@@ -230,6 +230,51 @@ GmresRun runGmres(double liftBefore, int maxIt, int cols) {
 // the relative residual tolerance 1e-12 the difference must stay below 1e-10 of the
 // largest value (the matrix's condition number is far below 100 here); the solve
 // must not refactorise, and it must converge in at most 6 iterations.
+// Invariant: solve() skips the known values that are exactly zero (whole rows, and
+// columns zero on every known node). Its results must still satisfy the discrete BIE
+// H Phi = G Phi_n on every row, with the known values untouched: column 0 known
+// everywhere, column 1 with Phi_n on a few bottom nodes only and Phi = 0 on the free
+// surface (the pattern of a rigid mode), column 2 all zero (its solution is zero).
+TEST(BemSolver, ZeroKnownValuesAreSkippedExactly) {
+  const BoundaryMesh m = tankDomain(2);
+  BemSolver s;
+  s.assemble(m);
+  const int N = m.numNodes(), nl = m.numLocations();
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(N, 3), phin = Eigen::MatrixXd::Zero(N, 3);
+  int bottomSet = 0;
+  for (int i = 0; i < N; ++i) {
+    const Eigen::Vector2d& p = m.position(i);
+    if (m.dirichlet(i)) {
+      phi(i, 0) = std::sin(p.x()) + 0.3 * p.y();
+    } else {
+      phin(i, 0) = std::cos(2.0 * p.x()) * (1.0 + p.y());
+      if (m.pieceOf(i) == 0 && p.x() > 0.7 && p.x() < 1.1) {
+        phin(i, 1) = 1.0 + p.x();
+        ++bottomSet;
+      }
+    }
+  }
+  ASSERT_GT(bottomSet, 1);
+  const Eigen::MatrixXd phiKnown = phi, phinKnown = phin;
+  s.solve(phi, phin);
+  for (int c = 0; c < 3; ++c) {
+    Eigen::VectorXd phiLoc(nl);
+    for (int L = 0; L < nl; ++L) phiLoc(L) = phi(m.locationNodes(L)[0], c);
+    const Eigen::VectorXd r = s.H() * phiLoc - s.G() * phin.col(c);
+    const double scale = (s.G() * phin.col(c)).norm() + (s.H() * phiLoc).norm();
+    if (c == 2) {
+      EXPECT_EQ(phi.col(c).norm(), 0.0);
+      EXPECT_EQ(phin.col(c).norm(), 0.0);
+      continue;
+    }
+    EXPECT_LT(r.norm(), 1e-12 * scale) << "column " << c;
+    for (int i = 0; i < N; ++i) {
+      if (m.dirichlet(i)) EXPECT_EQ(phi(i, c), phiKnown(i, c));
+      else EXPECT_EQ(phin(i, c), phinKnown(i, c));
+    }
+  }
+}
+
 TEST(BemSolver, GmresOnAnEarlierLuMatchesTheDirectSolve) {
   const GmresRun r = runGmres(-0.005, 12, 2);
   EXPECT_EQ(r.p1.factorisations, r.p0.factorisations) << "GMRES refactorised";

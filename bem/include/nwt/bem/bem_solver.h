@@ -98,6 +98,10 @@ class BemSolver {
   static constexpr int kRefinements = 3;
 
  private:
+  /// y += (or -=, `subtract`) A(:, runs) X(runs, :): the known values' part of the
+  /// right-hand side, without the rows and columns of X that are exactly zero.
+  static void addKnownProducts(const Matrix& A, const Eigen::MatrixXd& X,
+                               const std::vector<std::pair<int, int>>& runs, bool subtract, Eigen::MatrixXd& y);
   // x = A^-1 b for the columns of b: LU solves, or GMRES on the stale LU.
   void solveMixed(Eigen::MatrixXd& b);
   // GMRES on one column; false when max_iterations were not enough.
