@@ -211,8 +211,9 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     if (nf > 0) {
       ldlt_.compute(A);
       if (ldlt_.info() != Eigen::Success || !ldlt_.isPositive()) {
-        throw RunError(t, "HydroForce: M + J^T Ma J is not positive definite (is the added-mass matrix Ma symmetric "
-                          "positive semi-definite?)");
+        throw RunError(t, "HydroForce: M + J^T Ma J is not positive definite: the added-mass matrix Ma is not "
+                          "symmetric positive semi-definite (a HydroModel's Ma, or a hull whose wetted surface has "
+                          "degenerated, such as a free surface folded at its waterline)");
       }
       udotF = ldlt_.solve(rhs);
     }

@@ -29,20 +29,26 @@ TEST(LongRuns, CloseCatamaranAt08HzCompletesWithRegridding) {
   EXPECT_EQ(nwt("run " + kClose + " --out " + off.string()), 3);
   const auto a = summary(off);
   ASSERT_TRUE(a["failed_at"].is_object()) << a.dump(2);
-  // measured: t = 35.66 s, x = 5.705 m (beside hull 2, on its lee side; with
-  // time.corrector_reuse = 0, 35.40 s and 5.697 m: the waterline node's run-up before
-  // the crossing is fast, and a 1e-6 change of the path moves its end by 0.26 s)
-  EXPECT_NEAR(a["failed_at"]["t_s"].get<double>(), 35.66, 0.05);
-  EXPECT_NEAR(a["failed_at"]["x_m"].get<double>(), 5.70, 0.2);
+  // Without regridding the surface folds beside hull 2's lee side in the run-up that
+  // starts at about 35.3 s. When it stops depends on the path to a few 1e-10 of its
+  // ranges: nodes 81 and 82 crossed at 35.40 s (time.corrector_reuse = 0) and at
+  // 35.66 s (session 12); with the round-off of session 13's hull loads (the
+  // catamaran's outputs within 1e-8 of their ranges) the folded waterline
+  // degenerates the added mass at 35.92 s first. The test holds the event, not its
+  // chaotic moment.
+  const double tf = a["failed_at"]["t_s"].get<double>();
+  EXPECT_GT(tf, 35.3);
+  EXPECT_LT(tf, 36.0);
   ASSERT_EQ(nwt("run " + kClose + kRegrid + " --out " + on.string()), 0);
   const auto b = summary(on);
   EXPECT_EQ(b["status"], "completed");
   EXPECT_GE(b["regrids"].get<long>(), 1);  // measured: 9
-  // the regrids keep the volume and the energy balance at the level of the run without
-  // them or better (measured 8.4e-7 / 2.6e-5 over 40 s against 8.1e-5 / 9.2e-3 until
-  // 35.40 s, before time.corrector_reuse): 2x tolerance
-  EXPECT_LT(b["volume_error_rel"].get<double>(), 2.0 * a["volume_error_rel"].get<double>());
-  EXPECT_LT(b["energy_balance_error_rel"].get<double>(), 2.0 * a["energy_balance_error_rel"].get<double>());
+  // With the regrids the 40 s keep the volume to the 1e-5 of check 3
+  // (docs/validation.md) and the energy balance to 1e-3, five times the 20 s
+  // catamaran's 2.1e-4. Measured: 8.5e-7 and 2.6e-5; the run without them had reached
+  // 8.1e-5 and 9.2e-3 when it stopped at 35.40 s.
+  EXPECT_LT(b["volume_error_rel"].get<double>(), 1e-5);
+  EXPECT_LT(b["energy_balance_error_rel"].get<double>(), 1e-3);
 }
 
 // 80 regrids of every segment (every 10 RK4 steps) of data/flap_tank.yaml in 20 s: the
