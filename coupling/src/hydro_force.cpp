@@ -174,7 +174,6 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     matter.calcM(s, M_);
     calcPlanarJacobian(s);
     matter.calcBiasForFrameJacobian(s, ids_, stations_, JFdotu_);
-    static constexpr int kRow[3] = {3, 4, 2};  // vx, vy, wz of the rows [w; v] per body
     Eigen::MatrixXd& J = J_;
     Eigen::VectorXd& bias = bias_;
     bias.resize(3 * nb);
@@ -240,14 +239,18 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     const int nb = static_cast<int>(bodies_.size()), n = matter.getNumMobilities();
     J_.resize(3 * nb, n);
     unitF_.resize(nb);
+    unitF_ = SpatialVec(Vec3(0), Vec3(0));
     for (int k = 0; k < nb; ++k)
       for (int i = 0; i < 3; ++i) {
-        unitF_ = SpatialVec(Vec3(0), Vec3(0));
-        unitF_[k] = i < 2 ? SpatialVec(Vec3(0), Vec3(i == 0, i == 1, 0)) : SpatialVec(Vec3(0, 0, 1), Vec3(0));
+        double& unit = unitF_[k][kRow[i] / 3][kRow[i] % 3];  // [torque; force], as the rows [w; v]
+        unit = 1.0;
         matter.multiplyByFrameJacobianTranspose(s, ids_, stations_, unitF_, jrow_);
+        unit = 0.0;
         for (int u = 0; u < n; ++u) J_(3 * k + i, u) = jrow_[u];
       }
   }
+  // The planar rows vx, vy, wz of a body's six frame-Jacobian rows [w; v].
+  static constexpr int kRow[3] = {3, 4, 2};
 
   const MultibodySystem& system_;
   HydroModel& model_;

@@ -10,6 +10,13 @@
 
 namespace nwt::bem::testing {
 
+/// n points evenly from a to b [m], both ends included (a straight boundary piece).
+inline std::vector<Eigen::Vector2d> line(Eigen::Vector2d a, Eigen::Vector2d b, int n) {
+  std::vector<Eigen::Vector2d> v;
+  for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * double(i) / (n - 1));
+  return v;
+}
+
 /// x(t) = S(t / ramp) sin(omega t) per unit amplitude and its two time derivatives,
 /// S the quintic smoothstep 10 s^3 - 15 s^4 + 6 s^5 (1 after the ramp).
 struct RampedSine {

@@ -8,17 +8,14 @@
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/simulation.h"
+#include "tank_test_util.h"
 
 using namespace nwt::bem;
 
 static constexpr double d_ = 1e-4;  // [s] finite-difference half step
 
 namespace {
-std::vector<Eigen::Vector2d> line(Eigen::Vector2d a, Eigen::Vector2d b, int n) {
-  std::vector<Eigen::Vector2d> v;
-  for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * double(i) / (n - 1));
-  return v;
-}
+using nwt::bem::testing::line;
 
 // A tank-like domain [0, 2] x [-1, eta(x)]: bottom, right wall, curved free
 // surface (Dirichlet), left wall. `ref` scales the node counts; `lift` [m] raises

@@ -7,15 +7,12 @@
 
 #include "nwt/bem/boundary.h"
 #include "nwt/bem/quadrature.h"
+#include "tank_test_util.h"
 
 using namespace nwt::bem;
 
 namespace {
-std::vector<Eigen::Vector2d> line(Eigen::Vector2d a, Eigen::Vector2d b, int n) {
-  std::vector<Eigen::Vector2d> v;
-  for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * double(i) / (n - 1));
-  return v;
-}
+using nwt::bem::testing::line;
 
 // [0, 2] x [-1, eta(x)], the free surface curved (a spline) when `curved`.
 BoundaryMesh box(bool curved, double amplitude) {
