@@ -155,15 +155,14 @@ void checkSolverOptions(const SolverOptions& options) {
                                                           ": must be an integer in [1, ", kMaxGmresIterations, "]"));
 }
 
-void BemSolver::Workspace::setElementRules(const BoundaryMesh& mesh) {
-  const int ne = mesh.numElements();
+void BemSolver::Workspace::setElementRules(const BoundaryMesh& mesh, int e0, int e1) {
   const QuadratureRule& qf = gaussLegendre(kFarOrder);
   const QuadratureRule& qn = gaussLegendre(kNearOrder);
   const QuadratureRule& qs = gaussLegendre(kSingOrder);
   constexpr int kPts = kFarOrder + 3 * kNearOrder + 2 * kSingOrder + 3;
   double sp[kPts];
   BoundaryMesh::Point P[kPts];
-  for (int e = 0; e < ne; ++e) {
+  for (int e = e0; e < e1; ++e) {
     const auto& E = mesh.element(e);
     const double h = E.s1 - E.s0, sm = 0.5 * (E.s0 + E.s1);
     // Parameters of every point of every rule: far, near (whole, halves), singular
@@ -235,16 +234,24 @@ void BemSolver::Workspace::assembleRows(const BoundaryMesh& mesh, BemSolver::Mat
   // the block's rows (one SIMD lane per row), so that the gather to the nodes is
   // plain lane-wise multiply-adds and the block's G and H entries are contiguous
   // column segments (column-major G and H).
+  // The element rules first, in one contiguous range of elements per thread, then the
+  // far windows on one thread (they are built in element order).
+  const int ne = mesh.numElements();
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
 #ifdef _OPENMP
-  RowScratch& sc = rows[omp_get_thread_num()];
+  const int t = omp_get_thread_num(), nt = omp_get_num_threads();
 #else
-  RowScratch& sc = rows[0];
+  const int t = 0, nt = 1;
 #endif
+  RowScratch& sc = rows[t];
+  setElementRules(mesh, static_cast<int>(long(ne) * t / nt), static_cast<int>(long(ne) * (t + 1) / nt));
+#pragma omp barrier
+#pragma omp single
+  setFarWindows(mesh);
   constexpr int B = RowScratch::kBlock;
   const int nblocks = (nl + B - 1) / B;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static, kBlocksPerChunk)
   for (int blk = 0; blk < nblocks; ++blk) assembleBlock(mesh, blk, sc, G, H, qSing, wSing, lnSigma);
   }
 }
@@ -380,8 +387,6 @@ void BemSolver::assemble(const BoundaryMesh& mesh, const SolverOptions& options)
   Workspace& w = *work_;
   const int threads = std::max(1, threads_);
   w.resize(ne, nn, threads);
-  w.setElementRules(mesh);
-  w.setFarWindows(mesh);
   w.assembleRows(mesh, G_, Hloc_, threads);
   // c(x_L) from the rigid mode: c_L + sum_M Hint(L, M) = 0.
   c_ = -Hloc_.rowwise().sum();

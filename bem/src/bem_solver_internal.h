@@ -106,14 +106,17 @@ struct BemSolver::Workspace {
     ends.resize(ne);
   }
   // The steps of BemSolver::assemble (bem_assembly.cpp), after resize():
-  /// Per element, once: the far rule (structure of arrays over all elements, for the
+  /// Per element e in [e0, e1), once: the far rule (structure of arrays over all elements, for the
   /// vectorised row pass), the near rules, the singular rules at both ends, and the
   /// element's end and mid points (for the distance tests).
-  void setElementRules(const BoundaryMesh& mesh);
+  void setElementRules(const BoundaryMesh& mesh, int e0, int e1);
   /// The per-node windows of the far rule (W, start, extra) from fN.
   void setFarWindows(const BoundaryMesh& mesh);
-  /// Every row of G (numLocations x numNodes) and the rows' dG/dn integrals added to
-  /// H (numLocations x numLocations), on `threads` threads (OpenMP).
+  /// setElementRules, setFarWindows, then every row of G (numLocations x numNodes) and
+  /// the rows' dG/dn integrals added to H (numLocations x numLocations), all on
+  /// `threads` threads (OpenMP; the rows in chunks of kBlocksPerChunk blocks, dealt out
+  /// in turn, so that the costly rows beside the hulls fall to every thread).
+  static constexpr int kBlocksPerChunk = 2;
   void assembleRows(const BoundaryMesh& mesh, BemSolver::Matrix& G, BemSolver::Matrix& H, int threads);
 
  private:

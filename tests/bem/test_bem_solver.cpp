@@ -367,3 +367,33 @@ TEST(Profile, TwoTanksCountApart) {
   EXPECT_EQ((sa.getSurface().pack() - sb.getSurface().pack()).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_THROW(sa.setNumThreads(0), nwt::InputError);
 }
+
+// Fast path against the plain one: the element rules are split over the threads in
+// contiguous ranges and the rows dealt out in chunks of blocks, but every entry is
+// computed by the same arithmetic whichever thread does it, so G, H, c and the
+// solution are the 1-thread ones bit for bit. tankDomain(3) has 94 nodes at 90
+// locations: 11 blocks of 8 rows and a short last one, which 2 and 3 threads split
+// unevenly.
+TEST(BemSolver, ThreadsGiveTheOneThreadMatricesBitForBit) {
+  const BoundaryMesh m = tankDomain(3);
+  ASSERT_EQ(m.numNodes(), 94);
+  ASSERT_EQ(m.numLocations(), 90);
+  BemSolver one;
+  one.assemble(m);
+  Eigen::MatrixXd phi1, phin1;
+  harmonicData(m, 2, phi1, phin1);
+  one.solve(phi1, phin1);
+  for (int threads : {2, 3}) {
+    BemSolver s;
+    s.setNumThreads(threads);
+    s.assemble(m);
+    EXPECT_EQ((s.G() - one.G()).cwiseAbs().maxCoeff(), 0.0) << threads << " threads";
+    EXPECT_EQ((s.H() - one.H()).cwiseAbs().maxCoeff(), 0.0) << threads << " threads";
+    EXPECT_EQ((s.c() - one.c()).cwiseAbs().maxCoeff(), 0.0) << threads << " threads";
+    Eigen::MatrixXd phi, phin;
+    harmonicData(m, 2, phi, phin);
+    s.solve(phi, phin);
+    EXPECT_EQ((phi - phi1).cwiseAbs().maxCoeff(), 0.0) << threads << " threads";
+    EXPECT_EQ((phin - phin1).cwiseAbs().maxCoeff(), 0.0) << threads << " threads";
+  }
+}
