@@ -22,7 +22,8 @@ PlotLaunch drawPlots(const std::string& run_dir, bool wait) {
   if (script.empty()) return r;
   const std::string py = pythonExe();
   if (wait) {
-    const std::string cmd = fmt::format("'{}' '{}' '{}' > /dev/null 2>&1", py, script, run_dir);
+    // The run is over and the user waits: the figures on two processes (nwt_plot.py --jobs).
+    const std::string cmd = fmt::format("'{}' '{}' '{}' --jobs 2 > /dev/null 2>&1", py, script, run_dir);
     r.started = true;
     r.ok = std::system(cmd.c_str()) == 0;
     return r;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plot the time series of an nwt run folder.
 
-Usage: python3 apps/plots/nwt_plot.py RUN_DIR [--times T [T ...]] [--exaggerate F]
+Usage: python3 apps/plots/nwt_plot.py RUN_DIR [--times T [T ...]] [--exaggerate F] [--jobs N]
 
 Reads (CSV, first column t [s]):
   RUN_DIR/gauges.csv  one column per gauge, free-surface elevation [m]
@@ -18,6 +18,8 @@ Writes RUN_DIR/plots/ for the files present and prints their paths:
                chosen so that the largest is about 0.15 m; stated in the title) (Figs. 13, 14)
   moments.png  the bending moment at the joints against the distance from the beam's
                centre [m], at those times, and its envelope max |M| over the run (Fig. 15)
+--jobs N draws the figures in N processes (forked after matplotlib is imported; default 1),
+the figures dealt out by their number of axes; nwt run --wait-plots asks for 2.
 A file with a header but no rows is reported and skipped. Rows of the wrong length (a
 run killed mid-write) are skipped.
 Exit status: 0 ok; 1 no input file at all, or a malformed CSV; 2 bad usage.
@@ -366,7 +368,11 @@ def main(argv):
                         help="times [s] of beam.png and moments.png (default: 6 spread over the run)")
     parser.add_argument("--exaggerate", type=float, metavar="F",
                         help="factor on the beam deflection in beam.png (default: automatic)")
+    parser.add_argument("--jobs", type=int, default=1, metavar="N",
+                        help="processes that draw the figures (default 1)")
     args = parser.parse_args(argv[1:])
+    if args.jobs < 1:
+        parser.error(f"--jobs {args.jobs}: expected an integer >= 1")
     run_dir = args.run_dir
     jobs = [("gauges", plot_gauges), ("bodies", plot_bodies), ("joints", plot_joints)]
     try:
@@ -399,8 +405,8 @@ def main(argv):
         data["moments"] = joints
 
     plots_dir = os.path.join(run_dir, "plots")
-    written = []
-    for name, plot in jobs:
+    todo = []
+    for k, (name, _) in enumerate(jobs):
         d = data[name]
         if d is None:
             continue
@@ -408,18 +414,82 @@ def main(argv):
         if not rows or len(header) < 2:
             print(f"nwt_plot: {name}.csv has no data rows or no data columns; no plot")
             continue
+        todo.append(k)
+    if todo:
         os.makedirs(plots_dir, exist_ok=True)
-        out = os.path.join(plots_dir, name + ".png")
-        try:
-            plot(plt, header, rows, out)
-        except ValueError as e:
-            print(f"nwt_plot: {e}", file=sys.stderr)
-            return 1
-        written.append(out)
-    for out in written:
-        print(out)
-    return 0
 
+    def draw(indices):
+        """Draws jobs[k] for k in indices: (exit status, [(k, png path)])."""
+        done = []
+        for k in indices:
+            name, plot = jobs[k]
+            header, rows = data[name]
+            out = os.path.join(plots_dir, name + ".png")
+            try:
+                plot(plt, header, rows, out)
+            except ValueError as e:
+                print(f"nwt_plot: {e}", file=sys.stderr)
+                return 1, done
+            done.append((k, out))
+        return 0, done
+
+    status, written = draw_in_processes(draw, todo, [axes_count(jobs[k][0], data[jobs[k][0]][0]) for k in todo],
+                                        min(args.jobs, len(todo)))
+    for _, out in sorted(written):
+        print(out)
+    return status
+
+
+def axes_count(name, header):
+    """About how many axes the figure of job `name` has (the cost of drawing it)."""
+    groups = grouped(header)
+    if name == "gauges":
+        return len(header) - 1
+    if name == "bodies":
+        return 3 * sum(1 for f in groups.values() if {"x", "y", "roll"} & f.keys())
+    if name == "joints":
+        return sum(1 for f in groups.values() if "moment" in f)
+    return {"beam": 6, "moments": 2}.get(name, 1)
+
+
+def draw_in_processes(draw, todo, weights, n):
+    """draw(indices) over `todo` split in n groups of about equal weight (the largest
+    first to the lightest group), each group but the first in a forked child: the exit
+    status (the worst) and every (index, path) written."""
+    groups = [[] for _ in range(max(1, n))]
+    load = [0] * len(groups)
+    for k, w in sorted(zip(todo, weights), key=lambda kw: -kw[1]):
+        g = load.index(min(load))
+        groups[g].append(k)
+        load[g] += w
+    children = []
+    sys.stdout.flush()
+    sys.stderr.flush()
+    for g in groups[1:]:
+        r, w = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: draw, report through the pipe, exit without cleanup
+            os.close(r)
+            code = 1
+            try:
+                code, done = draw(sorted(g))
+                os.write(w, "".join(f"{k}\t{p}\n" for k, p in done).encode())
+            finally:
+                sys.stdout.flush()
+                sys.stderr.flush()
+                os._exit(code)
+        os.close(w)
+        children.append((pid, r))
+    status, written = draw(sorted(groups[0]))
+    for pid, r in children:
+        with os.fdopen(r, "rb") as f:
+            for line in f.read().decode().splitlines():
+                k, p = line.split("\t", 1)
+                written.append((int(k), p))
+        _, st = os.waitpid(pid, 0)
+        status = max(status, os.waitstatus_to_exitcode(st) if hasattr(os, "waitstatus_to_exitcode")
+                     else (st >> 8))
+    return status, written
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv))

@@ -332,6 +332,31 @@ TEST(PlotScript, WritesGaugeAndBodyPngs) {
   }
   EXPECT_FALSE(fs::exists(dir / "plots" / "joints.png"));
 
+  // The same figures drawn by forked processes (--jobs), listed in the same order; a
+  // bad --jobs is a usage error (exit status 2).
+  const std::string log1 = slurp(dir / "log.txt");
+  fs::remove_all(dir / "plots");
+  const std::string script = py + " \"" + NWT_SOURCE_DIR + "/apps/plots/nwt_plot.py\" \"" + dir.string() + "\" ";
+  ASSERT_EQ(std::system((script + "--jobs 3 > \"" + (dir / "log3.txt").string() + "\" 2>&1").c_str()), 0)
+      << slurp(dir / "log3.txt");
+  EXPECT_EQ(slurp(dir / "log3.txt"), log1);
+  for (const char* png : {"gauges.png", "bodies.png"})
+    EXPECT_EQ(slurp(dir / "plots" / png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+  const int bad = std::system((script + "--jobs 0 > /dev/null 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(bad) && WEXITSTATUS(bad) == 2) << bad;
+  // A figure that fails in a child process fails the script (exit status 1).
+  const auto broken = dir / "broken_run";
+  fs::create_directories(broken);
+  fs::copy_file(dir / "gauges.csv", broken / "gauges.csv");
+  std::ofstream(broken / "bodies.csv") << "t,foo\n0,1\n";  // no <body>.x/.y/.roll columns
+  const std::string cmd3 = py + " \"" + NWT_SOURCE_DIR + "/apps/plots/nwt_plot.py\" \"" + broken.string() +
+                           "\" --jobs 2 > \"" + (dir / "log4.txt").string() + "\" 2>&1";
+  const int rc3 = std::system(cmd3.c_str());
+  EXPECT_TRUE(WIFEXITED(rc3) && WEXITSTATUS(rc3) == 1) << rc3 << slurp(dir / "log4.txt");
+  EXPECT_NE(slurp(dir / "log4.txt").find("bodies.csv: no <body>.x/.y/.roll columns"), std::string::npos)
+      << slurp(dir / "log4.txt");
+  EXPECT_TRUE(fs::exists(broken / "plots" / "gauges.png"));
+
   // No input file at all: exit status 1.
   const auto empty = dir / "empty_run";
   fs::create_directories(empty);
