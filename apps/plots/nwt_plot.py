@@ -66,6 +66,16 @@ def grouped(columns):
     return groups
 
 
+def body_fields(header):
+    """{body: fields} of bodies.csv for the bodies with an x, y or roll column."""
+    return {n: f for n, f in grouped(header).items() if {"x", "y", "roll"} & f.keys()}
+
+
+def joint_moments(header):
+    """{joint: column index of its moment} of joints.csv."""
+    return {n: f["moment"] for n, f in grouped(header).items() if "moment" in f}
+
+
 def column(rows, i):
     return [r[i] for r in rows]
 
@@ -87,7 +97,7 @@ def plot_gauges(plt, header, rows, out):
 
 def plot_bodies(plt, header, rows, out):
     t = column(rows, 0)
-    bodies = {n: f for n, f in grouped(header).items() if {"x", "y", "roll"} & f.keys()}
+    bodies = body_fields(header)
     if not bodies:
         raise ValueError("bodies.csv: no <body>.x/.y/.roll columns")
     panels = [("x", "x - x0 [mm]", lambda v, v0: 1000.0 * (v - v0)),
@@ -111,7 +121,7 @@ def plot_bodies(plt, header, rows, out):
 
 def plot_joints(plt, header, rows, out):
     t = column(rows, 0)
-    joints = {n: f["moment"] for n, f in grouped(header).items() if "moment" in f}
+    joints = joint_moments(header)
     if not joints:
         raise ValueError("joints.csv: no <joint>.moment columns")
     fig, axes = plt.subplots(len(joints), 1, sharex=True, squeeze=False,
@@ -442,13 +452,12 @@ def main(argv):
 
 def axes_count(name, header):
     """About how many axes the figure of job `name` has (the cost of drawing it)."""
-    groups = grouped(header)
     if name == "gauges":
         return len(header) - 1
     if name == "bodies":
-        return 3 * sum(1 for f in groups.values() if {"x", "y", "roll"} & f.keys())
+        return 3 * len(body_fields(header))
     if name == "joints":
-        return sum(1 for f in groups.values() if "moment" in f)
+        return len(joint_moments(header))
     return {"beam": 6, "moments": 2}.get(name, 1)
 
 
@@ -487,8 +496,8 @@ def draw_in_processes(draw, todo, weights, n):
                 k, p = line.split("\t", 1)
                 written.append((int(k), p))
         _, st = os.waitpid(pid, 0)
-        status = max(status, os.waitstatus_to_exitcode(st) if hasattr(os, "waitstatus_to_exitcode")
-                     else (st >> 8))
+        if os.waitstatus_to_exitcode(st) != 0:  # a failure, or killed by a signal (< 0)
+            status = 1
     return status, written
 
 if __name__ == "__main__":

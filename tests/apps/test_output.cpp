@@ -336,7 +336,10 @@ TEST(PlotScript, WritesGaugeAndBodyPngs) {
   // bad --jobs is a usage error (exit status 2).
   const std::string log1 = slurp(dir / "log.txt");
   fs::remove_all(dir / "plots");
-  const std::string script = py + " \"" + NWT_SOURCE_DIR + "/apps/plots/nwt_plot.py\" \"" + dir.string() + "\" ";
+  auto plotCommand = [&](const fs::path& run) {
+    return py + " \"" + NWT_SOURCE_DIR + "/apps/plots/nwt_plot.py\" \"" + run.string() + "\" ";
+  };
+  const std::string script = plotCommand(dir);
   ASSERT_EQ(std::system((script + "--jobs 3 > \"" + (dir / "log3.txt").string() + "\" 2>&1").c_str()), 0)
       << slurp(dir / "log3.txt");
   EXPECT_EQ(slurp(dir / "log3.txt"), log1);
@@ -349,8 +352,7 @@ TEST(PlotScript, WritesGaugeAndBodyPngs) {
   fs::create_directories(broken);
   fs::copy_file(dir / "gauges.csv", broken / "gauges.csv");
   std::ofstream(broken / "bodies.csv") << "t,foo\n0,1\n";  // no <body>.x/.y/.roll columns
-  const std::string cmd3 = py + " \"" + NWT_SOURCE_DIR + "/apps/plots/nwt_plot.py\" \"" + broken.string() +
-                           "\" --jobs 2 > \"" + (dir / "log4.txt").string() + "\" 2>&1";
+  const std::string cmd3 = plotCommand(broken) + "--jobs 2 > \"" + (dir / "log4.txt").string() + "\" 2>&1";
   const int rc3 = std::system(cmd3.c_str());
   EXPECT_TRUE(WIFEXITED(rc3) && WEXITSTATUS(rc3) == 1) << rc3 << slurp(dir / "log4.txt");
   EXPECT_NE(slurp(dir / "log4.txt").find("bodies.csv: no <body>.x/.y/.roll columns"), std::string::npos)
