@@ -398,6 +398,11 @@ def main(argv):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    # A fixed title height: with axes.titley unset, every draw of every axes measured its
+    # x axis' tight bounding box to lift the title over top tick labels, which these
+    # figures never have. The PNGs are the same pixels; the catamaran's six figures took
+    # 1.96-1.97 s against 2.11-2.13 s on one process (docs/benchmarks.md, issue 17).
+    matplotlib.rcParams["axes.titley"] = 1.0
 
     bodies = data["bodies"] if data["bodies"] and data["bodies"][1] else None
     joints = data["joints"] if data["joints"] and data["joints"][1] else None
