@@ -33,6 +33,7 @@ add_library(nwt_bem
   src/analytic/solitary_wave.cpp
   src/analytic/harmonic_fit.cpp
   src/analytic/shoaling.cpp
+  src/analytic/reflection.cpp
   src/analytic/second_order.cpp
 )
 add_library(nwt::bem ALIAS nwt_bem)

@@ -19,6 +19,7 @@ endfunction()
 
 # --- apps/output ---
 nwt_add_test(test_output SOURCES apps/test_output.cpp LIBS nwt_output)
+nwt_add_test(test_wave_report SOURCES apps/test_wave_report.cpp LIBS nwt_output)
 
 # --- apps/scenario and the nwt CLI ---
 nwt_add_test(test_scenario SOURCES apps/test_scenario.cpp LIBS nwt_scenario)
@@ -34,7 +35,7 @@ if(NWT_HAS_LIBMVEC_AVX2)
   target_compile_definitions(test_bem PRIVATE NWT_BEM_LIBMVEC)
   target_link_libraries(test_bem PRIVATE mvec)
 endif()
-nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp LIBS nwt::bem)
+nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp bem/analytic/test_reflection.cpp LIBS nwt::bem)
 nwt_add_test(test_tank SOURCES bem/test_tank.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_reevaluate SOURCES bem/test_tank_reevaluate.cpp LIBS nwt::bem)
 nwt_add_test(test_option_checks SOURCES bem/test_option_checks.cpp LIBS nwt::bem)
@@ -120,3 +121,6 @@ endif()
 nwt_add_test(test_absorber_validation SOURCES apps/test_absorber_validation.cpp LIBS nwt::bem LABELS validation)
 target_compile_definitions(test_absorber_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_absorber_validation nwt)
+nwt_add_test(test_wave_report_validation SOURCES apps/test_wave_report_validation.cpp LIBS nlohmann_json::nlohmann_json LABELS validation)
+target_compile_definitions(test_wave_report_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_wave_report_validation nwt)

@@ -38,6 +38,7 @@
 #include "nwt/output/checkpoint_file.h"
 #include "nwt/output/coupled_recording.h"
 #include "nwt/output/run_recorder.h"
+#include "nwt/output/wave_report.h"
 
 namespace fs = std::filesystem;
 
@@ -440,18 +441,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
       r += fmt::format(", drift after the wavemaker stopped {:.2e}", j["energy_drift_after_stop_rel"].get<double>());
     r += "\n";
     r += eventsReport(j["events"]);
-    for (std::size_t i = 0; i < o.gauges.size(); ++i) {
-      const std::string& name = sc.run.gauge_names[i];
-      const nlohmann::json& e = j["gauges"][name];
-      r += fmt::format("  gauge {:<6} x = {:g} m: ", name, o.gauges[i].x);
-      if (!e.contains("linear_height_m")) r += "no wavemaker motion\n";
-      else if (e["height_m"].is_null())
-        r += fmt::format("H = -- (record too short), linear {:.4g} m\n", e["linear_height_m"].get<double>());
-      else {
-        const double H = e["height_m"].get<double>(), Hl = e["linear_height_m"].get<double>();
-        r += fmt::format("H = {:.4g} m, linear {:.4g} m ({:+.1f}%)\n", H, Hl, 100.0 * (H / Hl - 1.0));
-      }
-    }
+    r += waveReport(j, o, sc.run.gauge_names);
     r += fmt::format("  results in {}/\n", out.string());
     for (const auto& f : rec.files()) r += fmt::format("    {}\n", (out / f).string());
     r += fmt::format("    {}\n", (out / "summary.json").string());

@@ -4,45 +4,15 @@
 
 #include <cmath>
 
-#include "nwt/bem/analytic/harmonic_fit.h"
-#include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/wavemaker.h"
 #include "nwt/output/json_writer.h"
+#include "nwt/output/wave_report.h"
 
 namespace fs = std::filesystem;
 
 namespace nwt::app {
 namespace {
-
-// First-harmonic wave height at a gauge over the window between the arrival of
-// the steady train and the first reflection (or the end of the record).
-nlohmann::json gaugeHeight(const bem::TankOptions& o, double xg, const std::vector<double>& t,
-                           const std::vector<double>& eta) {
-  nlohmann::json j;
-  const auto& w = o.wavemaker;
-  if (w.type == bem::WavemakerType::None || w.signal != bem::WaveSignal::Regular || w.amplitude <= 0.0)
-    return nullptr;
-  const double omega = 2.0 * M_PI * w.frequency, h = o.tank.depth, g = o.fluid.gravity;
-  const double k = bem::analytic::waveNumber(omega, h, g), cg = bem::analytic::groupSpeed(omega, h, g);
-  const double T = 1.0 / w.frequency;
-  const double t0 = w.ramp + xg / cg + T;
-  double t1 = std::min(t.empty() ? 0.0 : t.back(), w.stop + xg / cg);
-  if (!o.beach.enabled) t1 = std::min(t1, (2.0 * o.tank.length - xg) / cg);
-  const double hs = w.type == bem::WavemakerType::Flap ? bem::analytic::bieselFlap(k, h, w.hinge_height)
-                                                       : bem::analytic::bieselPiston(k, h);
-  j["linear_height_m"] = hs * 2.0 * w.amplitude;
-  j["window_s"] = {t0, t1};
-  if (t1 - t0 < 2.0 * T) {
-    j["height_m"] = nullptr;
-    j["note"] = "record too short between the arrival of the train and its reflection";
-    return j;
-  }
-  const auto fit = bem::analytic::fitFirstHarmonic(t, eta, omega, t0, t1);
-  j["height_m"] = 2.0 * fit.amplitude;
-  j["mean_m"] = fit.mean;
-  return j;
-}
 
 /// Abscissa and value of the top of the parabola through (x0, y0), (x1, y1), (x2, y2),
 /// x0 < x1 < x2, y1 the largest; (x1, y1) when the three are collinear.
@@ -269,6 +239,7 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   V0_ = b[0], maxVolErr_ = b[1], lastVolErr_ = b[2], work_ = b[3], lastPower_ = b[4], maxE_ = b[5];
   maxBalanceErr_ = b[6], E0_ = b[7], Estop_ = b[8], maxStopDrift_ = b[9];
   snapCount_ = static_cast<long>(b[10]);
+  if (c.has("rec.first_body_x")) firstBodyX_ = c.getDouble("rec.first_body_x");
 }
 
 void RunRecorder::save(CheckpointFile& c) const {
@@ -294,6 +265,7 @@ void RunRecorder::save(CheckpointFile& c) const {
   for (size_t g = 0; g < etaRec_.size(); ++g) c.putDoubles(fmt::format("rec.eta.{}", g), etaRec_[g]);
   c.putDoubles("rec.book", {V0_, maxVolErr_, lastVolErr_, work_, lastPower_, maxE_, maxBalanceErr_, E0_, Estop_,
                             maxStopDrift_, static_cast<double>(snapCount_)});
+  if (std::isfinite(firstBodyX_)) c.putDouble("rec.first_body_x", firstBodyX_);
 }
 
 void RunRecorder::record(long step, RecordedSystem& sys) {
@@ -304,7 +276,13 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
   const bem::FreeSurfaceState s = sys.surface();
   const double t = sys.time();
   writeEvents(sys);
-  if (step == 0) V0_ = m.volume;
+  if (step == 0) {
+    V0_ = m.volume;
+    for (int k = 0; k < ev.mesh.numPieces(); ++k)  // the wave report's first reflector
+      if (ev.mesh.piece(k).kind == bem::PieceKind::Body)
+        for (int i = 0; i < ev.mesh.pieceSize(k); ++i)
+          firstBodyX_ = std::min(firstBodyX_, ev.mesh.position(ev.mesh.node(k, i)).x());
+  }
   else work_ += 0.5 * dt * (lastPower_ + m.wavemakerPower);  // trapezoid, every step
   lastPower_ = m.wavemakerPower;
   const double volErr = (m.volume - V0_) / V0_, E = m.kinetic + m.potential + sys.bodyEnergy();
@@ -399,12 +377,13 @@ nlohmann::json RunRecorder::summary() const {
   j["wavemaker_amplitude_m"] = o.wavemaker.amplitude;
   nlohmann::json gj = nlohmann::json::object();
   for (size_t g = 0; g < o.gauges.size(); ++g) {
-    nlohmann::json e = gaugeHeight(o, o.gauges[g].x, tRec_, etaRec_[g]);
+    nlohmann::json e = gaugeHeight(o, static_cast<int>(g), firstBodyX_, tRec_, etaRec_[g]);
     if (e.is_null()) e = nlohmann::json::object();
     e["x_m"] = o.gauges[g].x;
     gj[opt_.gauges[g]] = e;
   }
   j["gauges"] = gj;
+  j["incident_wave"] = incidentWave(o, opt_.gauges, firstBodyX_, tRec_, etaRec_);
   if (const nlohmann::json f = measuredFocus(o, opt_.gauges, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
   j["events"] = eventsJson();
   return j;

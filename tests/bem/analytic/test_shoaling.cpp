@@ -1,4 +1,4 @@
-// Linear shoaling and the Mansard & Funke separation: hand values and limits.
+// Linear shoaling: hand values and limits (the separation: test_reflection.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,21 +25,4 @@ TEST(Shoaling, EnergyFluxCoefficientLimits) {
   // cg(h0) / cg(h) by the formulas of linear_waves.h at kh = 0.6 -> 0.29
   const double w = 1.988, r = groupSpeed(w, 0.8, g) / groupSpeed(w, 0.2, g);
   EXPECT_DOUBLE_EQ(shoalingCoefficient(w, 0.8, 0.2, g), std::sqrt(r));
-}
-
-// Round trip: amplitudes made from a known incident (0.01 m) and reflected (0.002 m,
-// phase 1 rad) wave at 3 gauges come back to round-off; Kr = 0.2.
-TEST(Shoaling, SeparationRecoversIncidentAndReflected) {
-  const double k = 1.3;
-  const std::complex<double> I(0, 1), AI = 0.01, AR = 0.002 * std::exp(I * 1.0);
-  const std::vector<double> x = {2.0, 2.4, 3.1};
-  std::vector<std::complex<double>> Z;
-  for (double xp : x) Z.push_back(AI * std::exp(-I * (k * xp)) + AR * std::exp(I * (k * xp)));
-  const WaveSeparation s = separateReflection(k, x, Z);
-  EXPECT_NEAR(std::abs(s.incident - AI), 0.0, 1e-15);
-  EXPECT_NEAR(std::abs(s.reflected - AR), 0.0, 1e-15);
-  EXPECT_NEAR(s.reflection, 0.2, 1e-12);
-  // two gauges half a wavelength apart cannot separate the waves
-  EXPECT_THROW(separateReflection(k, {1.0, 1.0 + M_PI / k}, {Z[0], Z[1]}), nwt::InputError);
-  EXPECT_THROW(separateReflection(k, {1.0}, {Z[0]}), nwt::InputError);
 }

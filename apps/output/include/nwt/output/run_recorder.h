@@ -8,6 +8,7 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -105,8 +106,9 @@ class RunRecorder {
   void close();
 
   /// summary.json's fields from the bookkeeping: scenario, volume and energy errors,
-  /// gauge heights (first harmonic over the steady window vs linear theory). The
-  /// caller adds status, counts and times.
+  /// gauge heights (first harmonic before the first reflection vs linear theory) and
+  /// the incident wave split from the reflected one (wave_report.h). The caller adds
+  /// status, counts and times.
   nlohmann::json summary() const;
   /// summary.json's `events`: `total`, `counts` per kind (every kind, 0 when none),
   /// `volume_removed_m2` [m^2] and `energy_removed_J_per_m` [J/m] summed over them, and
@@ -141,6 +143,9 @@ class RunRecorder {
   double V0_ = 0, maxVolErr_ = 0, lastVolErr_ = 0, work_ = 0, lastPower_ = 0, maxE_ = 0, maxBalanceErr_ = 0;
   double E0_ = 0, Estop_ = NAN, maxStopDrift_ = 0;
   long snapCount_ = 0;
+  /// [m] the smallest x of the wetted hulls at step 0 (the wave report's first
+  /// reflector, wave_report.h); +inf without bodies
+  double firstBodyX_ = std::numeric_limits<double>::infinity();
   bem::EventList events_, pending_;
 };
 
