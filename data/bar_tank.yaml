@@ -2,8 +2,8 @@
 # twice its size, as run at Delft Hydraulics by Luth, Klopman & Kitou (1994) and
 # reported by Dingemans (1994, case A; 1997): 0.8 m of water, a 1:20 slope from
 # x = 11.01 m up to a crest 0.2 m deep (x = 23.04-27.04 m), a 1:10 slope down to
-# 0.8 m at x = 33.07 m; T = 2.867 s (the measured series' period: nominally 2.02 s x sqrt 2
-# = 2.857 s), H = 4 cm (kh = 0.67).
+# 0.8 m at x = 33.07 m; T = 2.857 s (2.02 s x sqrt 2, the experiment's, and the measured
+# series' period by least squares and by zero crossings), H = 4 cm (kh = 0.67).
 # The gauges are those of the measured series (docs/validation.md, "Waves over a bar").
 # The shortest resolved wave, the free third harmonic on the crest (0.2 m deep),
 # is 1.14 m long: 15 free-surface nodes per wavelength (20 for the third harmonic
@@ -16,10 +16,11 @@ tank:
 wavemaker:
   type: piston
   hinge_height: 0.0   # m (unused by a piston)
-  frequency: 0.3488   # Hz (T = 2.867 s): fitted to the measured series (docs/validation.md, B3); nominal 0.35 Hz
+  frequency: 0.35     # Hz (T = 2.857 s): the nominal 1 / (2.02 s x sqrt 2) = 0.35005 Hz; the measured series' least-squares
+                      # frequency is 0.3498-0.3505 Hz at gauges 1-3, its zero up-crossing period 2.854 s (docs/validation.md, B3)
   amplitude: 0        # m (0: derived from wave_height)
   wave_height: 0.04   # m (linear, at the paddle's depth 0.8 m): the run's incident first harmonic at gauges 1-2
-                      # is then 20.30 mm, the measured one 20.39 mm (both split from their reflection,
+                      # is then 20.41 mm, the measured one 20.56 mm (both split from their reflection,
                       # nwt_harmonics.py --separate 3.04 9.44 --depth 0.8; docs/validation.md, B3)
   order: 2            # Schaeffer (1996) second-order generation: no spurious free second harmonic
   ramp: 5.7           # s (2 periods)
@@ -33,7 +34,7 @@ mesh:
   wall_spacing: 0.05           # m
   bottom_spacing: 0.15         # m
 time:
-  dt: 0.02867         # s (100 steps per period; Courant c dt / dx = 1.0)
+  dt: 0.02857         # s (100 steps per period; Courant c dt / dx = 1.0)
   end: 70.0           # s: the window of the measured series, its last 4 periods (58.5-69.9 s)
   integrator: abm4
 gauges:

@@ -124,3 +124,7 @@ add_dependencies(test_absorber_validation nwt)
 nwt_add_test(test_wave_report_validation SOURCES apps/test_wave_report_validation.cpp LIBS nlohmann_json::nlohmann_json LABELS validation)
 target_compile_definitions(test_wave_report_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_wave_report_validation nwt)
+# The bar case against its measured series (one 70 s run; docs/validation.md, B3).
+add_test(NAME bar_validation COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_bar_validation.py)
+set_tests_properties(bar_validation PROPERTIES LABELS validation ENVIRONMENT "NWT_EXE=$<TARGET_FILE:nwt>")

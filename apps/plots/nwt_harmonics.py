@@ -6,13 +6,21 @@ Fits eta(t) ~ m + sum_{n=1..N} [a_n cos(n w t) + b_n sin(n w t)] by least square
 A_n = hypot(a_n, b_n) [mm] of every gauge, and their ratio computed / measured.
 
     nwt_harmonics.py RUN/gauges.csv --measured data/bar_tank_measured.csv \
-        --frequency 0.3488 --window 40 --periods 4
+        --frequency 0.35 --window 40 --periods 4
 
 The measured file: '#' comment lines, then a header `time,<gauge>...` whose gauge
 columns pair with the run's gauge columns in order. Its window is its last
 `--periods` periods; the run's ends at `--window` [s] (default: its end). The
-frequency of the measured record is fitted (the one of most fitted variance at its
-first gauge, within 2% of --frequency); the run's is --frequency.
+frequency of the measured record is fitted by least squares at its first gauge (the
+f within 2% of --frequency whose mean and first three harmonics leave the smallest
+residual); the run's is --frequency.
+
+    nwt_harmonics.py --period data/bar_tank_measured.csv --frequency 0.35 --periods 4
+
+prints, for every gauge of a measured file, that least-squares frequency over its last
+`--periods` periods and over the whole record, and the mean zero up-crossing period
+(crossings of the record's mean, interpolated linearly; meaningful where the first
+harmonic dominates, so that each period crosses once).
 
 With `--separate X1 X2 --depth H` the first harmonic at the first two gauges (at x = X1
 and X2 [m], both in water of depth H [m], the bottom flat between them) is also split
@@ -80,20 +88,65 @@ def window(t, periods, f, end=None):
     return (t > end - periods / f - 1e-9) & (t <= end + 1e-9)
 
 
+def residual(t, eta, f, n=3):
+    """Sum of squares [unit of eta ^ 2] left by the fit of the mean and n harmonics of f."""
+    w = 2 * np.pi * f
+    cols = [np.ones_like(t)]
+    for k in range(1, n + 1):
+        cols += [np.cos(k * w * t), np.sin(k * w * t)]
+    a = np.column_stack(cols)
+    c, *_ = np.linalg.lstsq(a, eta, rcond=None)
+    return float(np.sum((a @ c - eta) ** 2))
+
+
 def fit_frequency(t, eta, f):
-    """The frequency within 2% of f whose harmonics explain the most variance."""
-    best, pick = -1.0, f
-    for g in np.linspace(0.98 * f, 1.02 * f, 401):
-        e = np.sum(harmonics(t, eta, g, 3) ** 2)
-        if e > best:
-            best, pick = e, g
-    return pick
+    """The frequency [Hz] within 2% of f whose mean and first three harmonics fit eta by
+    least squares with the smallest residual: the best of 401 on the grid, then refined by
+    golden-section search between its neighbours to 1e-9 f. (Until 2026-12 this picked the
+    largest sum of the squared amplitudes instead, which is not the least-squares fit on a
+    window of a non-integer number of periods: 0.3488 Hz where the fit gives 0.3500 Hz.)"""
+    grid = np.linspace(0.98 * f, 1.02 * f, 401)
+    r = [residual(t, eta, g) for g in grid]
+    i = int(np.argmin(r))
+    a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+    q = (np.sqrt(5) - 1) / 2
+    c, d = b - q * (b - a), a + q * (b - a)
+    while b - a > 1e-9 * f:
+        if residual(t, eta, c) < residual(t, eta, d):
+            b, d = d, c
+            c = b - q * (b - a)
+        else:
+            a, c = c, d
+            d = a + q * (b - a)
+    return 0.5 * (a + b)
+
+
+def zero_crossing_period(t, eta):
+    """Mean zero up-crossing period [s] of eta about its mean, the crossing times
+    interpolated linearly: (last - first) / (count - 1); and the count."""
+    e = eta - np.mean(eta)
+    i = np.where((e[:-1] < 0) & (e[1:] >= 0))[0]
+    tc = t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i])
+    return (tc[-1] - tc[0]) / (len(tc) - 1), len(tc)
+
+
+def print_periods(path, f, periods):
+    """The --period report of a measured file."""
+    t, e, names = read(path)
+    w = window(t, periods, f)
+    print(f"{path}: t = {t[0]:.2f}-{t[-1]:.2f} s; least squares (mean + 3 harmonics) and zero up-crossings")
+    for g, name in enumerate(names):
+        f_win, f_all = fit_frequency(t[w], e[g][w], f), fit_frequency(t, e[g], f)
+        tz, n = zero_crossing_period(t, e[g])
+        print(f"{name:>6}: last {periods} periods ({t[w][0]:.2f}-{t[w][-1]:.2f} s) {f_win:.5f} Hz, "
+              f"whole record {f_all:.5f} Hz; zero up-crossings {tz:.4f} s = {1 / tz:.5f} Hz ({n} crossings)")
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("gauges", help="a run's gauges.csv")
-    p.add_argument("--measured", required=True, help="measured series (see above)")
+    p.add_argument("gauges", nargs="?", help="a run's gauges.csv")
+    p.add_argument("--measured", help="measured series (see above)")
+    p.add_argument("--period", metavar="MEASURED", help="only print the periods of a measured file (see above)")
     p.add_argument("--frequency", type=float, required=True, help="wave frequency [Hz]")
     p.add_argument("--periods", type=int, default=4, help="whole periods in each window")
     p.add_argument("--window", type=float, default=None, help="end of the run's window [s]")
@@ -102,6 +155,13 @@ def main():
                    help="x [m] of the first two gauges: split their first harmonic into incident and reflected")
     p.add_argument("--depth", type=float, default=None, help="water depth [m] at the two gauges (with --separate)")
     a = p.parse_args()
+    if a.period is not None:
+        if a.frequency <= 0 or a.periods < 1:
+            p.error("--frequency and --periods must be positive")
+        print_periods(a.period, a.frequency, a.periods)
+        return
+    if a.gauges is None or a.measured is None:
+        p.error("give a run's gauges.csv and --measured (or --period MEASURED)")
     if a.separate is not None and (a.depth is None or a.depth <= 0):
         p.error("--separate needs --depth H > 0 [m]")
     if a.periods < 1 or a.harmonics < 1 or a.frequency <= 0:

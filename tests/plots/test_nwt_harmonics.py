@@ -49,3 +49,26 @@ def test_separation_refuses_gauges_half_a_wavelength_apart():
     t = np.arange(0.0, 10.0, 0.05)
     with pytest.raises(SystemExit):
         nh.separate(t, np.cos(t), np.cos(t), f, 1.0, 1.0 + half, h)
+
+
+def test_fit_frequency_is_the_least_squares_frequency():
+    # A record of 0.3503 Hz with a mean and three harmonics over a window that is not a
+    # whole number of its periods (the bar's 58.5-69.9 s, 0.1 s samples): the least-squares
+    # frequency comes back to 1e-7 of it, and its residual is round-off.
+    f0 = 0.3503
+    t = np.arange(58.5, 69.9 + 1e-9, 0.1)
+    w = 2 * np.pi * f0
+    eta = 0.8 + 0.021 * np.cos(w * t - 0.7) + 0.004 * np.cos(2 * w * t + 0.2) + 0.001 * np.sin(3 * w * t)
+    f = nh.fit_frequency(t, eta, 0.35)
+    assert f == pytest.approx(f0, rel=1e-7)
+    assert nh.residual(t, eta, f) < 1e-12
+
+
+def test_zero_crossing_period_of_a_sine():
+    # 2.857 s sampled every 0.05 s over 10-70 s: 21 up-crossings about the mean, the period
+    # to the linear interpolation's error (1e-4 s here).
+    T = 2.857
+    t = np.arange(10.0, 70.0, 0.05)
+    tz, n = nh.zero_crossing_period(t, 0.8 + 0.02 * np.sin(2 * np.pi * t / T + 0.3))
+    assert n == 21
+    assert tz == pytest.approx(T, abs=1e-4)
