@@ -18,6 +18,7 @@ add_library(nwt_bem
   src/wave_spectrum.cpp
   src/wave_signal.cpp
   src/wave_absorber.cpp
+  src/active_absorber.cpp
   src/incident_wave.cpp
   src/second_order_paddle.cpp
   src/csv_table.cpp
@@ -34,6 +35,7 @@ add_library(nwt_bem
   src/analytic/harmonic_fit.cpp
   src/analytic/shoaling.cpp
   src/analytic/reflection.cpp
+  src/analytic/active_absorption.cpp
   src/analytic/second_order.cpp
 )
 add_library(nwt::bem ALIAS nwt_bem)

@@ -10,6 +10,7 @@ tank:
   depth: 1.0           # m
 wavemaker:
   type: flap
+  absorption: zone     # no active absorption: the seed's tank (the default with bodies is active; docs/waves.md)
   hinge_height: 0.0    # m
   frequency: 1.0       # Hz (the seed: 0.6 - 1.2 Hz)
   amplitude: 0         # m: from wave_height

@@ -16,6 +16,7 @@ tank:
   depth: 1.0           # m
 wavemaker:
   type: flap
+  absorption: zone     # the absorbing zone alone (the default with a zone and bodies is both; docs/waves.md)
   hinge_height: 0.0    # m
   frequency: 0.7142857142857143  # Hz = 1 / tp: the beach's damping scale
   amplitude: 0         # m (regular signal only)
@@ -39,6 +40,7 @@ beach:
 absorber:              # generating-absorbing zone (docs/waves.md): relaxes the surface towards the
   start: 1.0           # m   paddle's linear wave, so the hulls' reflection is absorbed, not re-reflected
   length: 3.0          # m   one peak wavelength (2.97 m)
+  strength: 1.0        # -   the strength of these cases (the default was 1 until 2026-12, now 0.3)
 mesh:
   free_surface_spacing: 0.065  # m (24 nodes per wavelength at 1 Hz)
   body_spacing: 0.02           # m at the hulls' waterlines, like their waterline elements (docs/validation.md, check 2)

@@ -13,6 +13,7 @@ tank:
   depth: 1.0          # m
 wavemaker:
   type: flap
+  absorption: zone    # the absorbing zone alone (the default with a zone and bodies is both; docs/waves.md)
   hinge_height: 0.0   # m above the bottom
   frequency: 1.25     # Hz = 1 / tp: the beach's damping scale
   amplitude: 0        # m (regular signal only)
@@ -36,6 +37,7 @@ beach:
 absorber:             # generating-absorbing zone (docs/waves.md): the cylinder's reflection is absorbed
   start: 0.8          # m   in front of the flap, not re-reflected by it
   length: 1.5         # m   1.5 peak wavelengths (1.0 m)
+  strength: 1.0       # -   the strength of these cases (the default was 1 until 2026-12, now 0.3)
 mesh:
   free_surface_spacing: 0.025  # m (16 nodes per wavelength at f_max)
   wall_spacing: 0.05           # m

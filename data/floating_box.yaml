@@ -6,6 +6,7 @@ tank:
   depth: 1.0
 wavemaker:
   type: flap
+  absorption: zone   # no active absorption (the default with bodies is active; docs/waves.md)
   hinge_height: 0.0
   frequency: 1.0
   amplitude: 0

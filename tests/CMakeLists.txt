@@ -35,7 +35,7 @@ if(NWT_HAS_LIBMVEC_AVX2)
   target_compile_definitions(test_bem PRIVATE NWT_BEM_LIBMVEC)
   target_link_libraries(test_bem PRIVATE mvec)
 endif()
-nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp bem/analytic/test_reflection.cpp LIBS nwt::bem)
+nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp bem/analytic/test_reflection.cpp bem/analytic/test_active_absorption.cpp LIBS nwt::bem)
 nwt_add_test(test_tank SOURCES bem/test_tank.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_reevaluate SOURCES bem/test_tank_reevaluate.cpp LIBS nwt::bem)
 nwt_add_test(test_option_checks SOURCES bem/test_option_checks.cpp LIBS nwt::bem)
@@ -77,6 +77,7 @@ add_test(NAME nwt_harmonics_py COMMAND /usr/bin/python3 -m pytest -q -p no:cache
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
 nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_absorber SOURCES bem/test_wave_absorber.cpp LIBS nwt::bem)
+nwt_add_test(test_active_absorber SOURCES bem/test_active_absorber.cpp LIBS nwt::bem)
 nwt_add_test(test_incident_wave SOURCES bem/test_incident_wave.cpp LIBS nwt::bem)
 
 # --- coupling (Simbody force element, synthetic hydro model) ---
@@ -131,3 +132,6 @@ add_dependencies(test_wave_report_validation nwt)
 add_test(NAME bar_validation COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider
          ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_bar_validation.py)
 set_tests_properties(bar_validation PROPERTIES LABELS validation ENVIRONMENT "NWT_EXE=$<TARGET_FILE:nwt>")
+nwt_add_test(test_active_absorption_validation SOURCES apps/test_active_absorption_validation.cpp LIBS nwt::bem LABELS validation)
+target_compile_definitions(test_active_absorption_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_active_absorption_validation nwt)

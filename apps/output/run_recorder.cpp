@@ -314,14 +314,10 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
                         m.wavemakerForce.y(), m.wavemakerMoment});
   }
   if (paddleCsv_) {  // every step, whatever output_every: a replayable signal/file
-    double X, Xd, Xdd, th, thd, thdd;
-    tank_.getWavemaker().displacement(t, X, Xd, Xdd);
-    if (o.wavemaker.type == bem::WavemakerType::Flap) {
-      tank_.getWavemaker().angle(t, th, thd, thdd);
-      paddleCsv_->writeRow({t, X, th});
-    } else {
-      paddleCsv_->writeRow({t, X});
-    }
+    double X, th;  // the prescribed stroke, and an active absorber's correction
+    tank_.calcPaddle(t, s, X, th);
+    if (o.wavemaker.type == bem::WavemakerType::Flap) paddleCsv_->writeRow({t, X, th});
+    else paddleCsv_->writeRow({t, X});
   }
   if (snapEvery_ > 0 && step % snapEvery_ == 0) writeSnapshot(sys, fmt::format("snapshots/tank_{:06d}.vtp", snapCount_++));
 }

@@ -149,7 +149,8 @@ nlohmann::json incidentWave(const bem::TankOptions& o, const std::vector<std::st
     const bool reflects = std::isfinite(xR);
     const double t0 = w->ramp + w->T + std::max(xmax, reflects ? 2.0 * xR - xmin : xmax) / w->cg;
     double t1 = std::min(t.empty() ? 0.0 : t.back(), w->stop + xmin / w->cg);
-    if (reflects && !o.absorber.enabled()) t1 = std::min(t1, (2.0 * xR + xmin) / w->cg);
+    const bool absorbs = o.absorber.enabled() || o.wavemaker.absorption != bem::Absorption::Zone;
+    if (reflects && !absorbs) t1 = std::min(t1, (2.0 * xR + xmin) / w->cg);
     if (xR < o.tank.length && !o.beach.enabled) t1 = std::min(t1, (2.0 * o.tank.length - xmax) / w->cg);
     const int n = static_cast<int>(std::floor((t1 - t0) / w->T + 1e-9));
     if (n >= 2) {

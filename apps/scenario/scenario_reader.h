@@ -76,6 +76,8 @@ inline const std::vector<std::pair<std::string, bem::WaveSignal>> kSignals = {
     {"regular", bem::WaveSignal::Regular}, {"irregular", bem::WaveSignal::Irregular},
     {"focused", bem::WaveSignal::Focused}, {"file", bem::WaveSignal::File},
     {"bichromatic", bem::WaveSignal::Bichromatic}};
+inline const std::vector<std::pair<std::string, bem::Absorption>> kAbsorptions = {
+    {"zone", bem::Absorption::Zone}, {"active", bem::Absorption::Active}, {"both", bem::Absorption::Both}};
 inline const std::vector<std::pair<std::string, bem::SpectrumType>> kSpectra = {
     {"jonswap", bem::SpectrumType::Jonswap}, {"pierson_moskowitz", bem::SpectrumType::PiersonMoskowitz},
     {"file", bem::SpectrumType::Table}};

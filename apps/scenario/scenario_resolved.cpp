@@ -70,6 +70,10 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["wavemaker"]["stop"] = scalar(w.stop);
   addSignalKeys(r["wavemaker"], s);
   if (w.order != 1) r["wavemaker"]["order"] = w.order;  // order 1 trees stay as before
+  // Written where it is not zone, or where its default depends on the bodies (then a
+  // reloaded tree, a checkpoint's, gets the same); trees without bodies stay as before.
+  if (w.absorption != bem::Absorption::Zone || (bodies.IsSequence() && bodies.size() > 0))
+    r["wavemaker"]["absorption"] = nameOf(kAbsorptions, w.absorption);
   r["beach"]["enabled"] = o.beach.enabled;
   r["beach"]["length"] = scalar(o.beach.length);
   r["beach"]["strength"] = scalar(o.beach.strength);

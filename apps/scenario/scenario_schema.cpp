@@ -45,6 +45,7 @@ const std::vector<KeyInfo> kKeys = {
     {"wavemaker.frequencies", "Hz", "bichromatic: list of the components' frequencies"},
     {"wavemaker.amplitudes", "m", "bichromatic: list of their linear wave amplitudes"},
     {"wavemaker.order", "-", "1 | 2: second-order stroke correction (Schaeffer 1996; piston or flap)"},
+    {"wavemaker.absorption", "", "zone | active | both: the absorbing zone (absorber.*), the paddle's active absorption, or both"},
     {"beach.enabled", "", ""},
     {"beach.length", "m", ""},
     {"beach.strength", "-", "nu_max / omega"},

@@ -3,6 +3,9 @@
 // componentBand, Tank), run when parse builds the Tank or here through r.library.
 #include <algorithm>
 
+#include <cmath>
+
+#include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/csv_table.h"
 #include "nwt/bem/wave_spectrum.h"
 #include "nwt/bem/wavemaker.h"
@@ -168,14 +171,36 @@ void readBeach(const Reader& r, const YAML::Node& beach, bem::BeachOptions& b) {
   b.left_length = r.number(beach, "beach.left_length", def.left_length).v;
 }
 
-/// absorber.*: start and length required when the section is given.
-void readAbsorber(const Reader& r, const YAML::Node& n, bem::AbsorberOptions& a) {
+/// absorber.*: when the section is given, the zone starts a depth from the paddle and is
+/// kZoneWavelengths wavelengths of wavemaker.frequency long unless its keys say otherwise.
+void readAbsorber(const Reader& r, const YAML::Node& n, bem::TankOptions& o) {
   if (!n.IsDefined() || n.IsNull()) return;
+  bem::AbsorberOptions& a = o.absorber;
   const bem::AbsorberOptions def;
-  a.start = r.number(n, "absorber.start", std::nullopt).v;
-  a.length = r.number(n, "absorber.length", std::nullopt).v;
+  const double f = o.wavemaker.frequency;
+  std::optional<double> length;
+  if (f > 0.0 && o.tank.depth > 0.0)
+    length = bem::kZoneWavelengths * 2.0 * M_PI / bem::analytic::waveNumber(2.0 * M_PI * f, o.tank.depth, o.fluid.gravity);
+  a.start = r.number(n, "absorber.start", o.tank.depth).v;
+  a.length = r.number(n, "absorber.length", length).v;
   a.strength = r.number(n, "absorber.strength", def.strength).v;
   a.on = r.number(n, "absorber.on", def.on).v;
+}
+
+/// wavemaker.absorption: by default, where bodies float in the waves of a paddle with a
+/// linear target (flap or piston, a signal other than file), the paddle absorbs actively
+/// (with the zone too, `both`, when an absorber section is given), so that a body placed in
+/// a data file sees a clean steady state; otherwise `zone` (nothing, without a zone).
+void readAbsorption(const Reader& r, const YAML::Node& wm, const YAML::Node& root, bem::TankOptions& o) {
+  const auto& w = o.wavemaker;
+  const YAML::Node bodies = Reader::get(root, "bodies");
+  const bool hasBodies = bodies.IsSequence() && bodies.size() > 0;
+  const bool target = w.type != bem::WavemakerType::None && w.signal != WaveSignal::File && bem::wavemakerMoves(w) &&
+                      w.frequency > 0.0;
+  const bem::Absorption def = !(hasBodies && target) ? bem::Absorption::Zone
+                              : o.absorber.enabled() ? bem::Absorption::Both
+                                                     : bem::Absorption::Active;
+  o.wavemaker.absorption = r.choice(wm, "wavemaker.absorption", kAbsorptions, def);
 }
 
 }  // namespace
@@ -185,7 +210,8 @@ void readWaves(const Reader& r, const YAML::Node& root, Scenario& s) {
   readWavemaker(r, wm, s, s.path);
   readBeach(r, Reader::get(root, "beach"), s.tank.beach);
   readFrequency(r, wm, s.tank);
-  readAbsorber(r, Reader::get(root, "absorber"), s.tank.absorber);
+  readAbsorber(r, Reader::get(root, "absorber"), s.tank);
+  readAbsorption(r, wm, root, s.tank);
 }
 
 }  // namespace nwt::app::detail

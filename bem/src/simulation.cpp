@@ -1,5 +1,6 @@
 #include "nwt/bem/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -107,11 +108,12 @@ void TankSimulation::step() {
   }
   for (int i = 0; i < y_.size(); ++i)
     if (!std::isfinite(y_(i))) {
-      const int n = static_cast<int>(y_.size() / 3);
-      const char* what[] = {"x", "y", "phi"};
-      const std::string msg = "non-finite free-surface " + std::string(what[i / n]) + " at node " +
-                              std::to_string(i % n);
-      const double x = y0(i % n);  // where the node was at the last good step
+      int n = 0;
+      for (int c : segments_) n += c;
+      const char* what[] = {"x", "y", "phi", "active absorber state"};
+      const std::string msg = "non-finite free-surface " + std::string(what[std::min(i / n, 3)]) + " at node " +
+                              std::to_string(i < 3 * n ? i % n : 0);
+      const double x = y0(i < 3 * n ? i % n : 0);  // where the node was at the last good step
       y_ = y0;
       t_ = t0;
       throw RunError(t0 + tank_.getOptions().time.dt, x, msg + " (x = " + detail::cat(x) + " m at the last good step)");

@@ -20,18 +20,25 @@ int FreeSurfaceState::segmentStart(int g) const {
 }
 
 Eigen::VectorXd FreeSurfaceState::pack() const {
-  Eigen::VectorXd v(3 * size());
-  v << x, y, phi;
+  Eigen::VectorXd v(3 * size() + paddle.size());
+  if (paddle.size() == 0) v << x, y, phi;
+  else v << x, y, phi, paddle;
   return v;
 }
 
 FreeSurfaceState FreeSurfaceState::unpack(const Eigen::VectorXd& v, const std::vector<int>& segments) {
-  NWT_ASSERT(v.size() % 3 == 0, "free-surface state size");
-  const int n = static_cast<int>(v.size() / 3);
+  int n = 0;
+  for (int c : segments) n += c;
+  if (segments.empty()) {
+    NWT_ASSERT(v.size() % 3 == 0, "free-surface state size");
+    n = static_cast<int>(v.size() / 3);
+  }
+  NWT_ASSERT(v.size() >= 3 * n, "free-surface state size");
   FreeSurfaceState s;
   s.x = v.segment(0, n);
   s.y = v.segment(n, n);
   s.phi = v.segment(2 * n, n);
+  s.paddle = v.tail(v.size() - 3 * n);
   s.segments = segments.empty() ? std::vector<int>{n} : segments;
   return s;
 }
@@ -127,6 +134,7 @@ FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const 
   s.x = Eigen::Map<Eigen::VectorXd>(xs.data(), n);
   s.y.setZero(n);
   s.phi.setZero(n);
+  s.paddle.setZero(active_.numStates());
   if (ini.type == InitialSurface::StandingWave) {
     const double k = ini.mode * M_PI / L;
     const auto sw = analytic::tadjbakhshKeller(ini.amplitude, k, h, g);

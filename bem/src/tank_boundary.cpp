@@ -107,18 +107,37 @@ void Tank::appendBodyPieces(int k, const BodyState& b, const Eigen::Vector2d& ri
   }
 }
 
+void Tank::paddleStroke(double t, const FreeSurfaceState& s, double& X, double& Xd, double& Xdd) const {
+  wm_.displacement(t, X, Xd, Xdd);
+  if (!active_.enabled()) return;
+  NWT_ASSERT(s.paddle.size() == ActiveAbsorber::kStates, "the active absorber's states");
+  double Xc, Vc;
+  active_.correction(t, s.y(0), s.paddle, Xc, Vc);
+  X += Xc;
+  Xd += Vc;
+}
+
+void Tank::calcPaddle(double t, const FreeSurfaceState& s, double& X, double& theta) const {
+  double Xd, Xdd, thd, thdd;
+  paddleStroke(t, s, X, Xd, Xdd);
+  theta = 0.0;
+  if (o_.wavemaker.type == WavemakerType::Flap) wm_.angleOf(X, Xd, Xdd, theta, thd, thdd);
+}
+
 std::vector<Piece> Tank::buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const {
   const double L = o_.tank.length, h = o_.tank.depth;  // h: the depth at the wavemaker
   const int n = s.size(), ng = s.numSegments();
   NWT_ASSERT(ng == getNumBodies() + 1, "one free-surface segment more than bodies");
-  ev.wavemaker = wm_.motion(t);
+  double X, Xd, Xdd;
+  paddleStroke(t, s, X, Xd, Xdd);
+  ev.wavemaker = wm_.motionOf(X, Xd, Xdd);
   const RigidMotion& wm = ev.wavemaker;
   const auto type = o_.wavemaker.type;
   // Left end of the free surface on the wavemaker, right end on the far wall.
   Eigen::Vector2d left(s.x(0), s.y(0)), bottomLeft(0.0, -h), wmLow(0.0, -h);
   if (type == WavemakerType::Flap) {
     double th, thd, thdd;
-    wm_.angle(t, th, thd, thdd);
+    wm_.angleOf(X, Xd, Xdd, th, thd, thdd);
     const Eigen::Vector2d H = wm_.hinge(), d(std::sin(th), std::cos(th));
     left = H + (left - H).dot(d) * d;
     wmLow = H;

@@ -180,7 +180,7 @@ std::vector<Eigen::Vector2d> bottomCorners(const TankGeometryOptions& tank) {
 
 Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
     : o_(checkSections(o)), hulls_(std::move(hulls)), wm_(o.wavemaker, o.tank.depth, o.fluid.gravity), absorber_(o, wm_),
-      incident_(o, wm_) {
+      active_(o, wm_), incident_(o, wm_) {
   o_.wavemaker = wm_.options();  // the amplitude derived from wave_height
   checkHulls(hulls_);
   bed_ = nwt::bem::bottomCorners(o.tank);

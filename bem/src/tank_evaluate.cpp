@@ -129,7 +129,7 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
   const Eigen::VectorXd& phis = ev.phis;
   ev.u_fs.resize(n, 2);
   const double g = o_.fluid.gravity;
-  ev.dstate.resize(3 * n);
+  ev.dstate.resize(3 * n + s.paddle.size());
   for (int seg = 0; seg < s.numSegments(); ++seg) {
     const int piece = ev.fsPieces[seg], cnt = s.segments[seg], o = s.segmentStart(seg);
     for (int j = 0; j < cnt; ++j) {
@@ -158,6 +158,14 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
         ev.dstate(2 * n + js) -= mu * (s.phi(js) - phiI);
       }
     }
+  }
+  if (active_.enabled()) {
+    // The absorber's states and the correction's acceleration, from d eta_p / dt of the
+    // surface's first node (active_absorber.h): the paddle's motion with its acceleration.
+    const double Vdot = active_.rates(ev.t, s.y(0), ev.dstate(n), s.paddle, ev.dstate.tail(ActiveAbsorber::kStates));
+    double X, Xd, Xdd;
+    paddleStroke(ev.t, s, X, Xd, Xdd);
+    ev.wavemaker = wm_.motionOf(X, Xd, Xdd + Vdot);
   }
 }
 

@@ -87,9 +87,8 @@ Wavemaker::Wavemaker(const WavemakerOptions& o, double depth, double gravity)
     requireMovingFrequency(o_.frequency);
 }
 
-void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {
+void wavemakerRamp(double t, double Tr, double stop, double& r, double& rd, double& rdd) {
   // r = r_up(t) * r_down(t - t_stop): each factor is a quintic smoothstep of duration T_r.
-  const double Tr = o_.ramp;
   auto half = [Tr](double tau, double& f, double& fd, double& fdd) {  // 0 -> 1 over [0, Tr]
     f = 1.0, fd = 0.0, fdd = 0.0;
     if (tau <= 0.0) f = 0.0;
@@ -102,13 +101,17 @@ void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {
   };
   double u, ud, udd, d = 1.0, dd = 0.0, ddd = 0.0;
   half(t, u, ud, udd);
-  if (std::isfinite(o_.stop)) {
-    half(t - o_.stop, d, dd, ddd);
+  if (std::isfinite(stop)) {
+    half(t - stop, d, dd, ddd);
     d = 1.0 - d, dd = -dd, ddd = -ddd;
   }
   r = u * d;
   rd = ud * d + u * dd;
   rdd = udd * d + 2.0 * ud * dd + u * ddd;
+}
+
+void Wavemaker::ramp(double t, double& r, double& rd, double& rdd) const {
+  wavemakerRamp(t, o_.ramp, o_.stop, r, rd, rdd);
 }
 
 void Wavemaker::displacement(double t, double& X, double& Xd, double& Xdd) const {
@@ -149,6 +152,10 @@ void Wavemaker::linearDisplacement(double t, double& X, double& Xd, double& Xdd)
 void Wavemaker::angle(double t, double& th, double& thd, double& thdd) const {
   double X, Xd, Xdd;
   displacement(t, X, Xd, Xdd);
+  angleOf(X, Xd, Xdd, th, thd, thdd);
+}
+
+void Wavemaker::angleOf(double X, double Xd, double Xdd, double& th, double& thd, double& thdd) const {
   const double arm = depth_ - o_.hinge_height;
   const double u = X / arm, ud = Xd / arm, udd = Xdd / arm, q = 1.0 + u * u;
   th = std::atan(u);
@@ -157,16 +164,20 @@ void Wavemaker::angle(double t, double& th, double& thd, double& thdd) const {
 }
 
 RigidMotion Wavemaker::motion(double t) const {
+  double X, Xd, Xdd;
+  displacement(t, X, Xd, Xdd);
+  return motionOf(X, Xd, Xdd);
+}
+
+RigidMotion Wavemaker::motionOf(double X, double Xd, double Xdd) const {
   RigidMotion m;
   if (o_.type == WavemakerType::Flap) {
     double th, thd, thdd;
-    angle(t, th, thd, thdd);
+    angleOf(X, Xd, Xdd, th, thd, thdd);
     m.p_ref = hinge();
     m.omega = -thd;  // positive theta turns the flap clockwise (top towards +x)
     m.alpha = -thdd;
   } else if (o_.type == WavemakerType::Piston) {
-    double X, Xd, Xdd;
-    displacement(t, X, Xd, Xdd);
     m.p_ref = {X, -depth_};
     m.v = {Xd, 0.0};
     m.a = {Xdd, 0.0};

@@ -626,6 +626,37 @@ TEST(Scenario, WavemakerOrder) {
   EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml").tank.wavemaker.order, 1);
 }
 
+// wavemaker.absorption (issue 31): zone | active | both; the default is active with bodies
+// in the waves of a paddle with a linear target (both with an absorber section), else zone;
+// a bad value, no target, a zone with active or none with both: exit 2 at the line.
+TEST(Scenario, WavemakerAbsorption) {
+  using nwt::bem::Absorption;
+  const std::string body = "bodies: [{shape: polygon, vertices: [[-0.2, -0.1], [0.2, -0.1], [0.2, 0.1], [-0.2, 0.1]], "
+                           "mass: 40, inertia: 0.67, position: [5.0, 0.0]}]\n";
+  auto absorption = [](const std::string& text) { return loadScenarioFromString(text, "t.yaml").tank.wavemaker.absorption; };
+  EXPECT_EQ(absorption(kBase), Absorption::Zone);
+  EXPECT_EQ(absorption(kBase + body), Absorption::Active);
+  EXPECT_EQ(absorption(kBase + body + "absorber: {}\n"), Absorption::Both);
+  EXPECT_EQ(absorption(with("amplitude: 0.02", "amplitude: 0") + body), Absorption::Zone);  // the paddle does not move
+  EXPECT_EQ(absorption(with("stop: .inf", "stop: .inf\n  absorption: zone") + body), Absorption::Zone);
+  EXPECT_EQ(absorption(with("stop: .inf", "stop: .inf\n  absorption: active")), Absorption::Active);
+  // the zone's defaults with a section: from one depth, 3 wavelengths of 1 Hz in 1 m, strength 0.3
+  const auto zone = loadScenarioFromString(kBase + "absorber: {}\n", "t.yaml").tank.absorber;
+  EXPECT_EQ(zone.start, 1.0);
+  EXPECT_NEAR(zone.length, 3 * 2 * M_PI / nwt::bem::analytic::waveNumber(2 * M_PI, 1.0, 9.81), 1e-12);
+  EXPECT_EQ(zone.strength, 0.3);
+  const Scenario both = loadScenarioFromString(kBase + body + "absorber: {}\n", "t.yaml");
+  EXPECT_EQ(loadScenarioFromString(nwt::app::resolvedYaml(both), "r.yaml").tank.wavemaker.absorption, Absorption::Both);
+  expectError(with("stop: .inf", "stop: .inf\n  absorption: activ"), "wavemaker.absorption",
+              {"t.yaml:13:", "one of zone, active, both", "did you mean `active`?"});
+  expectError(with("stop: .inf", "stop: .inf\n  absorption: both"), "wavemaker.absorption",
+              {"t.yaml:13:", "needs an absorbing zone"});
+  expectError(with("stop: .inf", "stop: .inf\n  absorption: active") + "absorber: {start: 1, length: 2}\n",
+              "wavemaker.absorption", {"t.yaml:13:", "use `both`"});
+  expectError(with("type: flap", "type: none", with("stop: .inf", "stop: .inf\n  absorption: active")),
+              "wavemaker.absorption", {"t.yaml:", "has none"});
+}
+
 // signal: bichromatic (issue 15): two lists of the same length; its keys only with it.
 TEST(Scenario, Bichromatic) {
   const std::string bi = with("stop: .inf", "stop: .inf\n  signal: bichromatic\n  frequencies: [0.5, 0.8]\n  amplitudes: [0.01, 0.02]",

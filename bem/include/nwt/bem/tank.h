@@ -12,6 +12,7 @@
 #include "nwt/bem/detail/isa_check.h"
 #include <vector>
 
+#include "nwt/bem/active_absorber.h"
 #include "nwt/bem/bem_solver.h"
 #include "nwt/bem/body.h"
 #include "nwt/bem/boundary.h"
@@ -31,12 +32,15 @@ class CornerSingularities;
 struct FreeSurfaceState {
   Eigen::VectorXd x, y, phi;  ///< [m], [m], [m^2/s]
   std::vector<int> segments;  ///< node count of each segment, left to right (sum = size())
+  /// The paddle's active absorber states (ActiveAbsorber: [m, m s, m]); empty without it.
+  Eigen::VectorXd paddle;
   int size() const { return static_cast<int>(x.size()); }
   int numSegments() const { return static_cast<int>(segments.size()); }
   int segmentStart(int g) const;
-  /// Flat vector [x; y; phi] for the time integrators.
+  /// Flat vector [x; y; phi; paddle] for the time integrators.
   Eigen::VectorXd pack() const;
-  /// Inverse of pack(); `segments` empty = one segment.
+  /// Inverse of pack(); `segments` empty = one segment and no paddle states; else the
+  /// values after the 3 sum(segments) node values are the paddle states.
   static FreeSurfaceState unpack(const Eigen::VectorXd& v, const std::vector<int>& segments = {});
 };
 
@@ -161,6 +165,11 @@ class Tank {
   double calcGauge(const FreeSurfaceState& s, int g, double t) const;
   /// The paddle's linear incident wave (empty without a wavemaker or with signal file).
   const IncidentWave& getIncidentWave() const { return incident_; }
+  /// The paddle's active absorber (off unless wavemaker.absorption is active or both).
+  const ActiveAbsorber& getActiveAbsorber() const { return active_; }
+  /// The paddle's stroke X [m] at the still-water level and (flap) angle theta [rad] at
+  /// time t [s] in state s: the prescribed one, plus the active absorber's correction.
+  void calcPaddle(double t, const FreeSurfaceState& s, double& X, double& theta) const;
 
   /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi (interior nodes).
   static void smooth(FreeSurfaceState& s);
@@ -186,6 +195,9 @@ class Tank {
   void checkState(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies) const;
   void solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyState>& bodies, TankEvaluation& ev) const;
   std::vector<Piece> buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const;
+  /// The paddle's stroke and its first rate at (t, s), the active absorber's correction
+  /// included; the acceleration is the prescribed one (solveOnBoundary adds the correction's).
+  void paddleStroke(double t, const FreeSurfaceState& s, double& X, double& Xd, double& Xdd) const;
   /// Initial free-surface nodes x [m] from a to b (ends included): spacing
   /// mesh.free_surface_spacing, refined toward the ends at bodies to mesh.body_spacing
   /// (gradedNodes of bem/regrid.h, the law a regrid restores).
@@ -212,6 +224,7 @@ class Tank {
   std::vector<HullSection> hulls_;
   Wavemaker wm_;
   WaveAbsorber absorber_;  ///< the zone in front of the paddle (absorber.*), after wm_
+  ActiveAbsorber active_;  ///< the paddle's active absorption (wavemaker.absorption), after wm_
   IncidentWave incident_;  ///< the paddle's linear wave (incident gauges), after wm_
   double stillPotential_ = 0, stillVolume_ = 0;
   std::vector<Eigen::Vector2d> bed_;  ///< getBottomCorners()

@@ -51,6 +51,11 @@ struct TankGeometryOptions {
 /// (docs/waves.md): a sine, a sum of linear components drawn from a spectrum, a
 /// focused (NewWave) group, or a table replayed from a file.
 enum class WaveSignal { Regular, Irregular, Focused, File, Bichromatic };
+/// How the paddle side absorbs the waves that come back to it (docs/waves.md): Zone, the
+/// generating-absorbing zone of TankOptions::absorber only (nothing when its length is 0);
+/// Active, the paddle's stroke corrected from the elevation measured at it
+/// (active_absorber.h), without a zone; Both.
+enum class Absorption { Zone, Active, Both };
 /// A wave spectrum S(f) [m^2/Hz] (bem/include/nwt/bem/wave_spectrum.h).
 enum class SpectrumType { Jonswap, PiersonMoskowitz, Table };
 
@@ -111,6 +116,11 @@ struct WavemakerOptions {
   /// flap; every signal but File; second_order_paddle.h). Wavemaker throws InputError
   /// (wavemaker.order) for other values or a File signal.
   int order = 1;
+  /// The paddle side's absorption (Zone: as before active absorption existed). Active and
+  /// Both need a wavemaker with linear components (not None, not File) and frequency > 0
+  /// (the filter's design frequency); Active no absorber zone, Both one (ActiveAbsorber
+  /// throws InputError("wavemaker.absorption") otherwise).
+  Absorption absorption = Absorption::Zone;
 };
 
 /// Absorbing beach: a damping zone on the free surface ending at the far wall
@@ -130,10 +140,16 @@ struct BeachOptions {
 /// surface in [start, start + length] the elevation and the potential relax towards the
 /// linear wave the paddle is asked to make, so waves reflected by the bodies are absorbed
 /// there instead of re-reflecting from the paddle. length = 0: off.
+/// The scenario loader's defaults when an `absorber` section is given: start = tank.depth,
+/// length = kZoneWavelengths wavelengths of wavemaker.frequency; strength = 0.3. Measured
+/// in a 1 m deep flap tank at 1 Hz (docs/waves.md): the wave coming back leaves it again
+/// with 0.43 % of its amplitude (3 wavelengths, strength 0.3), 11 % with 1.6 wavelengths
+/// at strength 1 (the default until 2026-12).
+constexpr double kZoneWavelengths = 3.0;
 struct AbsorberOptions {
   double start = 0.0;     ///< x_a [m] of the zone's paddle-side end (> 0, past the paddle's evanescent near field)
   double length = 0.0;    ///< L [m] of the zone; 0 = no zone
-  double strength = 1.0;  ///< [-] nu_max / omega, omega = 2 pi wavemaker.frequency
+  double strength = 0.3;  ///< [-] nu_max / omega, omega = 2 pi wavemaker.frequency (1 until 2026-12)
   /// [s] time at which the zone switches on (over one period 1 / wavemaker.frequency);
   /// NaN = after the ramp and the slowest component's front has crossed the zone.
   double on = std::numeric_limits<double>::quiet_NaN();

@@ -46,6 +46,10 @@ struct RigidMotion {
 /// is not > 0.
 double regularAmplitude(const WavemakerOptions& o, double depth, double gravity);
 
+/// The wavemaker's ramp r(t) = S(t / T_r) (1 - S((t - t_stop) / T_r)) (header) and its
+/// first two rates [-, 1/s, 1/s^2]; T_r [s] >= 0 (0: a step), t_stop [s] (+inf: never).
+void wavemakerRamp(double t, double ramp, double stop, double& r, double& rd, double& rdd);
+
 /// Whether the paddle moves at all: a wavemaker (type not None) with a regular
 /// amplitude or wave height > 0, or any other signal.
 bool wavemakerMoves(const WavemakerOptions& o);
@@ -65,8 +69,13 @@ class Wavemaker {
   void linearDisplacement(double t, double& X, double& Xd, double& Xdd) const;
   /// Flap angle theta [rad] and its rates (flap only).
   void angle(double t, double& th, double& thd, double& thdd) const;
+  /// The same for a given stroke X [m] and its rates [m/s, m/s^2] at the still-water level
+  /// (the prescribed one plus an active absorber's correction): theta = atan(X / (h - l)).
+  void angleOf(double X, double Xd, double Xdd, double& th, double& thd, double& thdd) const;
   /// Kinematics of the moving part at time t.
   RigidMotion motion(double t) const;
+  /// Kinematics of the moving part at the stroke X [m] and its rates [m/s, m/s^2].
+  RigidMotion motionOf(double X, double Xd, double Xdd) const;
   /// Hinge point (flap) [m].
   Eigen::Vector2d hinge() const { return {0.0, -depth_ + o_.hinge_height}; }
   /// The options, with `amplitude` derived from `wave_height` (regularAmplitude).

@@ -29,7 +29,7 @@ class TankHydro : public HydroModel {
   TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial);
 
   int getNumBodies() const override { return tank_.getNumBodies(); }
-  int getFluidStateSize() const override { return 3 * initial_.size(); }
+  int getFluidStateSize() const override { return 3 * initial_.size() + static_cast<int>(initial_.paddle.size()); }
   Eigen::VectorXd getInitialFluidState() const override { return initial_.pack(); }
   void evaluate(double t, const Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
                 Eigen::VectorXd& zdot, bem::BodyLoads& loads) override;

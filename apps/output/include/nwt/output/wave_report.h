@@ -37,7 +37,7 @@ nlohmann::json gaugeHeight(const bem::TankOptions& o, int g, double bodyX, const
 /// depth in front of the first reflector; with two or more of them, over the window
 ///   t0 = T_r + T + max(x_max / cg, (2 x_R - x_min) / cg)   (incident and reflected steady),
 ///   t1 = min(end, stop + x_min / cg, (2 x_R + x_min) / cg  (the paddle re-reflects; not
-///        with an absorbing zone), (2 L - x_max) / cg         (the far wall's return
+///        with an absorbing zone or active absorption), (2 L - x_max) / cg (the far wall's return
 ///        through the bodies, no beach)),
 /// cut to whole periods (at least 2), their first harmonics are split into the incident
 /// and the reflected wave: Goda & Suzuki (1976) for two gauges, Mansard & Funke (1980)
