@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <vector>
 
 #include "nwt/bem/active_absorber.h"
 #include "nwt/bem/analytic/linear_waves.h"
@@ -160,4 +162,36 @@ TEST(ActiveAbsorber, StillTankStaysStillAndBadInputs) {
   EXPECT_EQ(bad(both), "wavemaker.absorption");
   zone.wavemaker.absorption = nb::Absorption::Both;
   EXPECT_EQ(bad(zone), "no error");
+}
+
+// The table of docs/waves.md ("Its reflection coefficient against frequency"): R(f / f0)
+// of ActiveAbsorber::reflection for the four paddles, to the table's 3 decimals (the docs
+// follow the code: a change to the filter must change both). Printed with -V.
+TEST(ActiveAbsorber, ReflectionTableOfTheDocs) {
+  struct Row {
+    nb::WavemakerType type;
+    double depth, hinge, f0;
+    std::vector<double> R;
+  };
+  const std::vector<double> ratios = {0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.5, 2.0};
+  const std::vector<Row> rows = {
+      {nb::WavemakerType::Flap, 1.0, 0.0, 1.0, {0.137, 0.131, 0.111, 0.079, 0.040, 0, 0.040, 0.079, 0.116, 0.186, 0.331}},
+      {nb::WavemakerType::Flap, 1.0, 0.4, 1.0, {0.221, 0.182, 0.136, 0.087, 0.041, 0, 0.037, 0.070, 0.101, 0.156, 0.267}},
+      {nb::WavemakerType::Flap, 1.0, 0.0, 0.6, {0.142, 0.117, 0.091, 0.062, 0.032, 0, 0.032, 0.062, 0.091, 0.140, 0.225}},
+      {nb::WavemakerType::Piston, 0.8, 0.0, 0.35, {0.016, 0.011, 0.008, 0.006, 0.003, 0, 0.005, 0.010, 0.017, 0.035, 0.097}}};
+  for (const Row& row : rows) {
+    nb::TankOptions o = flapTank();
+    o.tank.depth = row.depth;
+    o.wavemaker.type = row.type;
+    o.wavemaker.hinge_height = row.hinge;
+    o.wavemaker.frequency = row.f0;
+    const nb::ActiveAbsorber a(o, nb::Wavemaker(o.wavemaker, row.depth, o.fluid.gravity));
+    std::printf("f0 = %.2f Hz, h = %.1f m, hinge %.1f m:", row.f0, row.depth, row.hinge);
+    for (size_t i = 0; i < ratios.size(); ++i) {
+      const double R = a.reflection(2 * M_PI * row.f0 * ratios[i]);
+      std::printf(" %.3f", R);
+      EXPECT_NEAR(R, row.R[i], 5e-4 + 1e-12) << row.f0 << " " << row.hinge << " " << ratios[i];
+    }
+    std::printf("\n");
+  }
 }
