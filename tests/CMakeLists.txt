@@ -40,6 +40,7 @@ nwt_add_test(test_tank_reevaluate SOURCES bem/test_tank_reevaluate.cpp LIBS nwt:
 nwt_add_test(test_option_checks SOURCES bem/test_option_checks.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_bottom SOURCES bem/test_tank_bottom.cpp LIBS nwt::bem)
 nwt_add_test(test_regrid SOURCES bem/test_regrid.cpp LIBS nwt::bem)
+nwt_add_test(test_breaking SOURCES bem/test_breaking.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_signal SOURCES bem/test_wave_signal.cpp LIBS nwt::bem)
 nwt_add_test(test_second_order SOURCES bem/test_second_order.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt::bem LABELS validation)

@@ -409,6 +409,11 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   if (sim.statics()) extra["statics"] = staticsJson(*sim.statics());
   if (resume) extra["restarted_from"] = resumePath.string();
   if (initial) extra["initial_state"] = initialPath.string();
+  // The events of a step that stopped the run (waves.breaking: stop), and those still under
+  // way (a crest still breaking: the energy it removed so far); after the last checkpoint,
+  // so that a restart, which cuts events.csv back to it, reports them when they end.
+  for (const bem::Event& e : driver.takeEvents()) rec.addEvent(e);
+  for (const bem::Event& e : driver.getUnfinishedEvents()) rec.addEvent(e);
   const nlohmann::json j = rec.finish(status, code, driver.getNumSteps(), driver.getNumEvaluations(), view.time(), extra);
 
   // The plots last: in a background process unless asked to wait (docs/benchmarks.md).

@@ -352,6 +352,10 @@ void RunRecorder::writeEvents(RecordedSystem& sys) {
   bem::EventList now = sys.takeEvents();
   now.insert(now.end(), pending_.begin(), pending_.end());
   pending_.clear();
+  writeEventRows(now);
+}
+
+void RunRecorder::writeEventRows(const bem::EventList& now) {
   for (const bem::Event& e : now) {
     eventsCsv_->writeCells({eventCell(e.t), bem::eventKindName(e.kind), eventCell(e.x), nameAt(opt_.bodies, e.body),
                             e.side < 0 ? "left" : e.side > 0 ? "right" : "", nameAt(opt_.beams, e.beam),
@@ -438,6 +442,10 @@ nlohmann::json RunRecorder::eventsJson() const {
 
 nlohmann::json RunRecorder::finish(const std::string& status, int exitCode, long steps, long evaluations,
                                    double time, const nlohmann::json& extra) {
+  if (eventsCsv_ && !pending_.empty()) {  // addEvent's since the last record() (a run's end)
+    writeEventRows(pending_);
+    pending_.clear();
+  }
   close();
   nlohmann::json j = summary();
   j["status"] = status;

@@ -89,6 +89,8 @@ inline const std::vector<std::pair<std::string, bem::BodyLoadsMethod>> kBodyLoad
 inline const std::vector<std::pair<std::string, bem::DphiDtMethod>> kDphiDt = {
     {"bvp", bem::DphiDtMethod::BoundaryValueProblem},
     {"backward_difference", bem::DphiDtMethod::BackwardDifference}};
+inline const std::vector<std::pair<std::string, bem::BreakingMode>> kBreaking = {
+    {"model", bem::BreakingMode::Model}, {"stop", bem::BreakingMode::Stop}};
 inline const std::vector<std::pair<std::string, bem::InitialSurface>> kInitial = {
     {"still", bem::InitialSurface::Still},
     {"standing_wave", bem::InitialSurface::StandingWave},

@@ -74,6 +74,8 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["beach"]["length"] = scalar(o.beach.length);
   r["beach"]["strength"] = scalar(o.beach.strength);
   r["beach"]["left_length"] = scalar(o.beach.left_length);
+  if (o.breaking.mode != bem::BreakingMode::Model)  // the default's trees stay as before
+    r["waves"]["breaking"] = nameOf(kBreaking, o.breaking.mode);
   if (o.absorber.enabled()) {
     r["absorber"]["start"] = scalar(o.absorber.start);
     r["absorber"]["length"] = scalar(o.absorber.length);

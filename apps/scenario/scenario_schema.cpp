@@ -53,6 +53,7 @@ const std::vector<KeyInfo> kKeys = {
     {"absorber.length", "m", "length of the zone; 0 = none"},
     {"absorber.strength", "-", "nu_max / omega"},
     {"absorber.on", "s", "when the zone switches on; default after the ramp and the slowest front"},
+    {"waves.breaking", "", "model | stop: a crest with B = u/c >= 0.85 is damped (Tian et al. eddy viscosity) or stops the run"},
     {"mesh.free_surface_spacing", "m", ""},
     {"mesh.body_spacing", "m", "initial free-surface spacing at the bodies' waterline points; 0 = off"},
     {"mesh.body_transition", "m", "distance over which body_spacing grows to free_surface_spacing"},

@@ -1,5 +1,5 @@
 // The wave sections of a scenario: wavemaker.* (its signal, spectrum and band),
-// beach.* and absorber.*. The values' rules are bem's (Wavemaker, WaveSpectrum,
+// beach.*, absorber.* and waves.breaking. The values' rules are bem's (Wavemaker, WaveSpectrum,
 // componentBand, Tank), run when parse builds the Tank or here through r.library.
 #include <algorithm>
 
@@ -178,6 +178,11 @@ void readAbsorber(const Reader& r, const YAML::Node& n, bem::AbsorberOptions& a)
   a.on = r.number(n, "absorber.on", def.on).v;
 }
 
+/// waves.breaking: what a breaking crest in open water does (bem/breaking.h).
+void readBreaking(const Reader& r, const YAML::Node& n, bem::BreakingOptions& b) {
+  b.mode = r.choice(n, "waves.breaking", kBreaking, bem::BreakingOptions{}.mode);
+}
+
 }  // namespace
 
 void readWaves(const Reader& r, const YAML::Node& root, Scenario& s) {
@@ -186,6 +191,7 @@ void readWaves(const Reader& r, const YAML::Node& root, Scenario& s) {
   readBeach(r, Reader::get(root, "beach"), s.tank.beach);
   readFrequency(r, wm, s.tank);
   readAbsorber(r, Reader::get(root, "absorber"), s.tank.absorber);
+  readBreaking(r, Reader::get(root, "waves"), s.tank.breaking);
 }
 
 }  // namespace nwt::app::detail

@@ -12,7 +12,7 @@ namespace nwt::bem {
 TankSimulation::TankSimulation(const Tank& tank) : TankSimulation(tank, tank.initialState(), 0.0) {}
 
 TankSimulation::TankSimulation(const Tank& tank, FreeSurfaceState initial, double t0)
-    : tank_(tank), stepper_(tank.getOptions().time.integrator, tank.getOptions().time.dt), t_(t0) {
+    : tank_(tank), stepper_(tank.getOptions().time.integrator, tank.getOptions().time.dt), t_(t0), breaking_(tank) {
   y_ = initial.pack();
   segments_ = initial.segments;
   ev_[0] = std::make_unique<TankEvaluation>();
@@ -49,6 +49,7 @@ void TankSimulation::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy
   const bool reuse = reuseNext_ && last_ >= 0 && ev_[last_]->t == t;
   reuseNext_ = false;
   const int slot = reuse ? last_ : (last_ == 0 ? 1 : 0);
+  ev_[slot]->breaking = breaking_.zones();
   if (reuse) tank_.reevaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[slot]);
   else tank_.evaluate(t, FreeSurfaceState::unpack(y, segments_), bodies, *ev_[slot]);
   last_ = slot;
@@ -78,6 +79,9 @@ const TankEvaluation& TankSimulation::current(bool pressure) {
 }
 
 void TankSimulation::step() {
+  // The breaking crests of the step's start (the evaluation the step begins with: no
+  // evaluation more, and a new zone is zero at its onset, so that evaluation stands).
+  breaking_.update(t_, getSurface(), current(false), events_);
   const bool bd = tank_.getOptions().time.dphidt == DphiDtMethod::BackwardDifference;
   if (bd) {  // keep the evaluation at the step's start for the next backward difference
     *prevEv_ = current(false);
@@ -139,21 +143,22 @@ SteppingState TankSimulation::getSteppingState() const {
   s.segments = segments_;
   if (stepper_.hasCurrent())
     for (int k = 0; k < stepper_.getHistorySize(); ++k) s.history.push_back(stepper_.getHistory(k));
+  s.model = breaking_.pack();
   return s;
 }
 
 void TankSimulation::setSteppingState(const SteppingState& s) {
   if (s.kind != getKind())
     throw InputError("restart", "the checkpoint's state is of a `" + s.kind + "` run, this is a `tank` run");
-  if (s.model.size() != 0)
-    throw InputError("restart", "the checkpoint's state has a fluid-model memory of " +
-                                    std::to_string(s.model.size()) + " values; the tank alone has none");
   if (s.y.size() != y_.size() || s.segments != segments_) {
     throw InputError("restart", "the checkpoint's free surface has " + std::to_string(s.y.size() / 3) +
                                     " nodes in segments [" + detail::joined(s.segments) + "], this tank has " +
                                     std::to_string(y_.size() / 3) + " in [" + detail::joined(segments_) + "]");
   }
+  BreakingTracker breaking(tank_);
+  breaking.unpack(s.model);  // checks it before anything changes
   stepper_.restore(s.history, s.evaluations, y_.size());
+  breaking_ = breaking;
   t_ = s.t;
   steps_ = s.steps;
   regrids_ = s.regrids;

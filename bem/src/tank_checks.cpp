@@ -208,6 +208,9 @@ Tank::Tank(const TankOptions& o, std::vector<HullSection> hulls)
             detail::cat("the depth there, ", calcDepth(x), " m, is below the mesh's element length max(mesh.free_surface_spacing, "
                         "mesh.bottom_spacing) = ", minDepth, " m: the mesh cannot resolve it"));
   }
+  const BreakingOptions& br = o.breaking;  // breaking.h (C++ only besides waves.breaking)
+  require(br.threshold > 0.0 && br.threshold <= 2.0, "breaking.threshold", br.threshold, "", "must be in (0, 2]");
+  require(br.alpha >= 0.0 && std::isfinite(br.alpha), "breaking.alpha", br.alpha, "", "must be >= 0 and finite");
   for (size_t i = 0; i + 1 < bed_.size(); ++i) {
     const double dx = bed_[i + 1].x() - bed_[i].x(), d0 = -bed_[i].y(), d1 = -bed_[i + 1].y();
     stillVolume_ += dx * (d0 + d1) / 2.0;

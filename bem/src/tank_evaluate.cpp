@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nwt/bem/breaking.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/detail/str.h"
 
@@ -159,6 +160,8 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
       }
     }
   }
+  if (!ev.breaking.empty()) addBreakingDamping(s, ev, o_.mesh.free_surface_spacing);  // breaking.h
+  else ev.breakingPhit.resize(0);
 }
 
 }  // namespace nwt::bem

@@ -21,6 +21,7 @@ Eigen::VectorXd Tank::calcSurfacePhit(const TankEvaluation& ev, const Eigen::Vec
       phit(i) -= mu * (ev.phi(i) - phiI);
     }
   }
+  if (ev.breakingPhit.size() == phit.size()) phit += ev.breakingPhit;  // breaking.h: -2 nu phi_zz
   return phit;
 }
 

@@ -52,7 +52,10 @@ Cx calcOscillatorAmplification(Integrator method, double x) {
 
 double calcOscillatorGrowth(Integrator method, double x) {
   checkX(x);
-  const Cx z(0.0, x);
+  return calcAmplificationGrowth(method, Cx(0.0, x));
+}
+
+double calcAmplificationGrowth(Integrator method, Cx z) {
   if (method == Integrator::RK4) return std::abs(rk4(z));
   return abm4Map(z).eigenvalues().cwiseAbs().maxCoeff();
 }

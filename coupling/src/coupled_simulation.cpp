@@ -174,6 +174,10 @@ bem::Profile CoupledSimulation::getProfile() const { return hydro_ ? hydro_->get
 
 bem::EventList CoupledSimulation::takeEvents() { return hydro_ ? hydro_->updModel().takeEvents() : bem::EventList{}; }
 
+bem::EventList CoupledSimulation::getUnfinishedEvents() const {
+  return hydro_ ? hydro_->getModel().getUnfinishedEvents() : bem::EventList{};
+}
+
 void CoupledSimulation::setNumThreads(int n) {
   if (hydro_) hydro_->updModel().setNumThreads(n);
   else bem::checkNumThreads(n);
@@ -284,6 +288,7 @@ void CoupledSimulation::step() {
     }
     ++steps_;
     if (remapFluid()) realizeCurrent();  // f and the loads at the new nodes start the new history
+    endStep();
     return;
   }
   auto f = [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); };
@@ -311,6 +316,11 @@ void CoupledSimulation::step() {
     rhs(t, y_, d);
     stepper_.provideCurrent(d);
   }
+  endStep();
+}
+
+void CoupledSimulation::endStep() {
+  if (hydro_) hydro_->updModel().endStep(getTime(), y_.segment(z0_, nz_));
 }
 
 bool CoupledSimulation::remapFluid() {

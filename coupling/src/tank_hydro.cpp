@@ -10,10 +10,10 @@
 namespace nwt::coupling {
 
 TankHydro::TankHydro(const bem::Tank& tank, const std::vector<bem::BodyState>& initialBodies)
-    : tank_(tank), initial_(tank.initialState(initialBodies)) {}
+    : tank_(tank), initial_(tank.initialState(initialBodies)), breaking_(tank) {}
 
 TankHydro::TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial)
-    : tank_(tank), initial_(std::move(initial)) {
+    : tank_(tank), initial_(std::move(initial)), breaking_(tank) {
   NWT_ASSERT(initial_.numSegments() == tank.getNumBodies() + 1, "one free-surface segment more than bodies");
 }
 
@@ -21,6 +21,7 @@ void TankHydro::evaluate(double t, const Eigen::VectorXd& z, const std::vector<b
                          Eigen::VectorXd& zdot, bem::BodyLoads& loads) {
   const bool reuse = reuse_ && coupling_ == Coupling::Exact && ev_.t == t && !ev_.segments.empty();
   reuse_ = false;
+  ev_.breaking = breaking_.zones();
   if (reuse) tank_.reevaluate(t, calcSurface(z), bodies, ev_);
   else tank_.evaluate(t, calcSurface(z), bodies, ev_);
   if (coupling_ == Coupling::SeedBackwardDifference) {
@@ -65,6 +66,11 @@ void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
   ev_.hasPressure = false;
 }
 
+void TankHydro::endStep(double t, const Eigen::VectorXd& z) {
+  NWT_ASSERT(ev_.t == t && !ev_.segments.empty(), "TankHydro::endStep: the last evaluation is not at the step's end");
+  breaking_.update(t, calcSurface(z), ev_, events_);
+}
+
 bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
   const bem::MeshOptions& mesh = tank_.getOptions().mesh;
   if (!bem::regridEnabled(mesh)) return false;
@@ -89,6 +95,8 @@ Eigen::VectorXd TankHydro::getMemory() const {
       }
     }
   }
+  const Eigen::VectorXd b = breaking_.pack();  // [3, ...] or nothing
+  m.insert(m.end(), b.data(), b.data() + b.size());
   return Eigen::Map<const Eigen::VectorXd>(m.data(), Eigen::Index(m.size()));
 }
 
@@ -109,11 +117,12 @@ void TankHydro::setMemory(const Eigen::VectorXd& memory) {
   };
   std::vector<bem::BodySurfacePhi> history;
   Eigen::VectorXd accelPrev;
-  if (n > 0) {
+  const int n3 = 3 * getNumBodies();
+  if (n > 0 && memory[0] != bem::BreakingTracker::kTag) {  // the coupling's block first
     const int tag = count();
-    if (tag == 1 && coupling_ == Coupling::Explicit && n == 1 + 3 * getNumBodies()) {
-      accelPrev = memory.tail(n - 1);
-      i = n;
+    if (tag == 1 && coupling_ == Coupling::Explicit && n >= 1 + n3) {
+      accelPrev = memory.segment(1, n3);
+      i = 1 + n3;
     } else if (tag == 2 && coupling_ == Coupling::SeedBackwardDifference) {
       for (int r = count(); r > 0; --r) {
         bem::BodySurfacePhi h;
@@ -129,10 +138,15 @@ void TankHydro::setMemory(const Eigen::VectorXd& memory) {
     } else {
       throw bad("is of another coupling or number of bodies");
     }
-    if (i != n) throw bad("has values left over");
+  }
+  bem::BreakingTracker breaking(tank_);  // then the breaking zones, to the end
+  if (i < n) {
+    if (memory[i] != bem::BreakingTracker::kTag) throw bad("has values left over");
+    breaking.unpack(memory.tail(n - i));
   }
   accelPrev_ = std::move(accelPrev);
   history_ = std::move(history);
+  breaking_ = breaking;
 }
 
 const bem::TankEvaluation& TankHydro::getLastEvaluation() {

@@ -701,3 +701,23 @@ TEST(Scenario, AutoTimeStep) {
   expectError(kBase, "time.dt_phase_error", {"time.dt_phase_error = 0 rad"}, {"time.dt=auto", "time.dt_phase_error=0"});
   expectError(kBase, "time.dt", {"time.dt = fast"}, {"time.dt=fast"});
 }
+
+// waves.breaking (issue 30): model (the default, not in the resolved tree) or stop; a bad
+// value names the key, the value, its line and the choices.
+TEST(Scenario, WavesBreaking) {
+  EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml").tank.breaking.mode, nwt::bem::BreakingMode::Model);
+  EXPECT_FALSE(loadScenarioFromString(kBase, "t.yaml").resolved["waves"].IsDefined());
+  const std::string stop = kBase + "waves:\n  breaking: stop\n";
+  const Scenario s = loadScenarioFromString(stop, "t.yaml");
+  EXPECT_EQ(s.tank.breaking.mode, nwt::bem::BreakingMode::Stop);
+  const std::string yaml = nwt::app::resolvedYaml(s);
+  EXPECT_NE(yaml.find("breaking: stop"), std::string::npos) << yaml;
+  EXPECT_EQ(loadScenarioFromString(yaml, "r.yaml").tank.breaking.mode, nwt::bem::BreakingMode::Stop);
+  EXPECT_EQ(loadScenarioFromString(kBase + "waves:\n  breaking: model\n", "t.yaml").tank.breaking.mode,
+            nwt::bem::BreakingMode::Model);
+  expectError(kBase + "waves:\n  breaking: stopp\n", "waves.breaking",
+              {"t.yaml:20:13", "stopp", "one of model, stop", "did you mean `stop`?"});
+  expectError(kBase + "waves:\n  breaking: [model]\n", "waves.breaking", {"t.yaml:20:13", "one of model, stop"});
+  expectError(kBase + "waves:\n  breaking_model: stop\n", "waves.breaking_model", {"t.yaml:20:3", "unknown key"});
+  expectError(stop, "waves.breaking", {"--set waves.breaking=off", "one of model, stop"}, {"waves.breaking=off"});
+}

@@ -57,6 +57,15 @@ double linearOmega(double k, double depth, double gravity) {
   return std::sqrt(gravity * k * std::tanh(k * depth));
 }
 
+double viscousDecay(double nu, double k, double t) {
+  requireFinite(k, "wavenumber", "1/m", true);
+  requireFinite(nu, "viscosity", "m^2/s", false);
+  requireFinite(t, "time", "s", false);
+  if (nu < 0.0) throw InputError("viscosity", "viscosity < 0 m^2/s: expected >= 0");
+  if (t < 0.0) throw InputError("time", "time < 0 s: expected >= 0");
+  return std::exp(-2.0 * nu * k * k * t);
+}
+
 StandingWave tadjbakhshKeller(double a, double k, double h, double g) {
   requireFinite(a, "amplitude", "m", false);
   StandingWave w;

@@ -28,9 +28,9 @@ struct SteppingState {
   Eigen::VectorXd y;
   std::vector<int> segments;             ///< node count of each free-surface segment
   std::vector<Eigen::VectorXd> history;  ///< integrator history, newest first (opaque; empty when none is known)
-  /// The fluid model's memory between evaluations (coupling::HydroModel::getMemory:
-  /// the lagging comparison couplings of TankHydro); empty for the tank alone and for
-  /// the exact coupling.
+  /// The fluid model's memory between evaluations and steps (coupling::HydroModel::
+  /// getMemory: the lagging comparison couplings of TankHydro; the breaking crests being
+  /// damped, bem::BreakingTracker::pack, for the tank alone too); empty when it has none.
   Eigen::VectorXd model;
 };
 
@@ -61,6 +61,10 @@ class Driver {
   /// happened, and forgets them. A recorder calls it after every step, so none is
   /// pending when a checkpoint is written; the default has none.
   virtual EventList takeEvents() { return {}; }
+  /// The events still under way (a crest still breaking, with the energy it removed so
+  /// far: breaking.h), which a run that ends now reports; the driver keeps them. The
+  /// default has none.
+  virtual EventList getUnfinishedEvents() const { return {}; }
   /// The stepping state, for a checkpoint.
   virtual SteppingState getSteppingState() const = 0;
   /// Restores a state from getSteppingState() of a driver of the same system and

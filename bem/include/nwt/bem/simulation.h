@@ -7,6 +7,7 @@
 
 #include <utility>
 
+#include "nwt/bem/breaking.h"
 #include "nwt/bem/driver.h"
 #include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank.h"
@@ -51,21 +52,30 @@ class TankSimulation : public Driver {
 
   /// One step of dt, then the smoothing and the regrid (regridIfDue) that are due
   /// after it; either restarts the integrator's history (ABM4 starts up again with
-  /// RK4 steps, as at t = 0). Throws RunError (state left at the last good step).
+  /// RK4 steps, as at t = 0). Before the step, the breaking crests of the current
+  /// state (BreakingTracker::update on current(), the evaluation the step starts
+  /// from): their zones damp this step and the next ones. Throws RunError (state left
+  /// at the last good step; with waves.breaking: stop, at a breaking crest).
   void step() override;
   /// The events (events.h) of the steps since the last call.
   EventList takeEvents() override { return std::exchange(events_, {}); }
+  /// The breaking crests still being damped (BreakingTracker::unfinishedEvents).
+  EventList getUnfinishedEvents() const override { return breaking_.unfinishedEvents(); }
+  /// The breaking events' state (its zones: part of the stepping state, `model`).
+  const BreakingTracker& getBreaking() const { return breaking_; }
+  BreakingTracker& updBreaking() { return breaking_; }
 
   /// Advances to time `t_end` [s] in whole steps (a run: RunSettings::end).
   void runTo(double t_end);
 
-  /// The stepping state (time, free surface, integrator history, counters).
+  /// The stepping state (time, free surface, integrator history, counters, and in
+  /// `model` the breaking zones open, BreakingTracker::pack, empty when none).
   SteppingState getSteppingState() const override;
   /// Restores a state from getSteppingState() of a simulation of the same tank and
   /// options. The backward-difference pressure (time.dphidt) needs no more: the
   /// next step keeps the evaluation at its start, as the uninterrupted run does.
   /// Throws InputError (key "restart") when the kind is not "tank", or the node
-  /// count, the segments, the history or a model memory do not fit this tank.
+  /// count, the segments, the history or the breaking state do not fit this tank.
   void setSteppingState(const SteppingState& s) override;
 
  private:
@@ -77,6 +87,7 @@ class TankSimulation : public Driver {
   long steps_ = 0;
   long regrids_ = 0;
   EventList events_;  // since the last takeEvents()
+  BreakingTracker breaking_;
   Eigen::VectorXd y_;
   std::vector<int> segments_;
   std::unique_ptr<TankEvaluation> ev_[2];

@@ -15,6 +15,7 @@
 #include "nwt/bem/bem_solver.h"
 #include "nwt/bem/body.h"
 #include "nwt/bem/boundary.h"
+#include "nwt/bem/breaking_zone.h"
 #include "nwt/bem/tank_options.h"
 #include "nwt/bem/incident_wave.h"
 #include "nwt/bem/wave_absorber.h"
@@ -54,6 +55,12 @@ struct TankEvaluation {
   std::vector<int> segments;        ///< the state's segmentation
   RigidMotion wavemaker;
   std::vector<BodyState> bodies;    ///< body states of this evaluation
+  /// Set by the driver before evaluate(): the breaking crests being damped
+  /// (breaking.h); empty: none (evaluate() leaves it as it is).
+  std::vector<BreakingZone> breaking;
+  /// -2 nu phi_zz [m^2/s^2] per node, the eddy viscosity's part of the surface Phi_t
+  /// (addBreakingDamping); empty without zones.
+  Eigen::VectorXd breakingPhit;
   // Filled by calcBodyLoads():
   bool hasBodyLoads = false;
   BodyLoads loads;

@@ -218,6 +218,19 @@ struct InitialOptions {
   double x0 = 0.0;         ///< [m] solitary-wave crest position at t = 0
 };
 
+/// What a breaking crest in open water does (breaking.h, docs/waves.md "Breaking crests").
+enum class BreakingMode {
+  Model,  ///< the crest is damped by Tian et al.'s eddy viscosity and the run goes on
+  Stop,   ///< the run stops (RunError, exit 3) naming the crest
+};
+struct BreakingOptions {
+  BreakingMode mode = BreakingMode::Model;  ///< scenario key waves.breaking
+  /// [-] B_th: a crest breaks when B = u / c >= threshold (Barthelemy et al. 2018: 0.85), in (0, 2].
+  double threshold = 0.85;
+  /// [-] alpha of the eddy viscosity nu = alpha H_b L_b / T_b (Tian, Perlin & Choi 2010, 2012: 0.02), >= 0.
+  double alpha = 0.02;
+};
+
 /// A wave gauge; its name (the gauges.csv column) is the run's (RunSettings::gauge_names).
 struct GaugeOptions {
   double x = 0.0;    ///< [m] position along the tank
@@ -239,6 +252,7 @@ struct TankOptions {
   TimeOptions time;
   InitialOptions initial;
   std::vector<GaugeOptions> gauges;
+  BreakingOptions breaking;
 };
 
 }  // namespace nwt::bem

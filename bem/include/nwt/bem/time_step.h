@@ -20,6 +20,9 @@ std::complex<double> calcOscillatorAmplification(Integrator method, double x);
 /// The spectral radius of that map at x [-], its parasitic roots included: the growth
 /// of the fastest-growing mode per step. > 1 is unstable.
 double calcOscillatorGrowth(Integrator method, double x);
+/// The same at any z = lambda dt of y' = lambda y (a damped mode: Re z < 0; breaking.h's
+/// eddy viscosity): |R(z)| for RK4, the largest root of ABM4 PECE's step map.
+double calcAmplificationGrowth(Integrator method, std::complex<double> z);
 
 /// The phase error per period of an oscillation resolved with x = omega dt:
 /// |arg r(x) - x| 2 pi / x [rad]. To leading order 2 pi |C| x^4 with C the local error

@@ -85,12 +85,15 @@ class CoupledSimulation : public bem::Driver {
 
   /// One step of dt, then the model's fluid remap (HydroModel::remapFluidState: the
   /// free-surface regrid); after a remap the integrator history restarts (RK4
-  /// start-up steps as at t = 0). Throws RunError from the tank (the state stays at
-  /// the last good step).
+  /// start-up steps as at t = 0), and the model's end of step with the state realised
+  /// at its end (HydroModel::endStep: the breaking crests). Throws RunError from the
+  /// tank (the state stays at the last good step; from endStep, at the step's end).
   void step() override;
   /// The events of the HydroForce's model (HydroModel::takeEvents) since the last call;
   /// none without a HydroForce given to the constructor.
   bem::EventList takeEvents() override;
+  /// The model's events still under way (HydroModel::getUnfinishedEvents).
+  bem::EventList getUnfinishedEvents() const override;
   /// Steps until t_end [s] (whole steps), calling `observer` after each.
   void runTo(double t_end, const Observer& observer = {});
   /// Makes the state realised to Acceleration at the current time (for outputs).
@@ -107,6 +110,8 @@ class CoupledSimulation : public bem::Driver {
   void stepMultirate();
   // After a step: the model's remap of z; restarts the history when it changed z.
   bool remapFluid();
+  // After a step, the state realised at its end: HydroModel::endStep.
+  void endStep();
   HydroForce* hydro_ = nullptr;
   int m_ = 1;
   int z0_ = 0, nz_ = 0;  // the fluid's range in Y

@@ -56,6 +56,17 @@ class HydroModel {
   /// The events (bem/events.h) of the model since the last call, which it forgets
   /// (CoupledSimulation::takeEvents); none by default.
   virtual bem::EventList takeEvents() { return {}; }
+  /// The events still under way (bem::Driver::getUnfinishedEvents); none by default.
+  virtual bem::EventList getUnfinishedEvents() const { return {}; }
+  /// Called by CoupledSimulation at the end of every step, with the state realised at
+  /// the step's end: time t [s] and fluid state z, the model's last evaluate() being at
+  /// them. The model may update its memory between steps (getMemory: TankHydro's breaking
+  /// crests) and throw RunError (a breaking crest with waves.breaking: stop). Default:
+  /// nothing.
+  virtual void endStep(double t, const Eigen::VectorXd& z) {
+    (void)t;
+    (void)z;
+  }
   /// The model's memory between evaluations, packed: what evaluate() keeps from one
   /// call to the next besides caches that it recomputes (a lagging scheme's previous
   /// accelerations, ...). It belongs to the stepping state (bem::SteppingState::model,

@@ -6,6 +6,7 @@
 
 #include <utility>
 
+#include "nwt/bem/breaking.h"
 #include "nwt/bem/tank.h"
 #include "nwt/coupling/hydro_model.h"
 
@@ -42,13 +43,20 @@ class TankHydro : public HydroModel {
   bool remapFluidState(long step, Eigen::VectorXd& z) override;
   std::vector<int> getFluidSegments() const override { return initial_.segments; }
   bem::EventList takeEvents() override { return std::exchange(events_, {}); }
-  /// The lagging couplings' memory: Explicit, the previous evaluation's
+  bem::EventList getUnfinishedEvents() const override { return breaking_.unfinishedEvents(); }
+  /// The breaking crests of the step's end state (bem::BreakingTracker::update on the
+  /// last evaluation, which must be at (t, z)): their zones damp the next steps.
+  void endStep(double t, const Eigen::VectorXd& z) override;
+  /// The memory: the lagging couplings' (Explicit, the previous evaluation's
   /// accelerations (3 nb); SeedBackwardDifference, the hull Phi at the two latest
-  /// distinct times; Exact, none (empty). Packed as [1, a] or [2, records, then per
-  /// record t, bodies, per body n, (s, Phi) n times].
+  /// distinct times; Exact, none), packed as [1, a] or [2, records, then per record t,
+  /// bodies, per body n, (s, Phi) n times], then the breaking zones open
+  /// (bem::BreakingTracker::pack, [3, ...]) when there are any; empty when neither.
   Eigen::VectorXd getMemory() const override;
   /// Throws InputError (key "restart") for a memory of another coupling or size.
   void setMemory(const Eigen::VectorXd& memory) override;
+  const bem::BreakingTracker& getBreaking() const { return breaking_; }
+  bem::BreakingTracker& updBreaking() { return breaking_; }
 
   /// The profile of the solver of its evaluation (every evaluate() and getLastEvaluation()).
   bem::Profile getProfile() const override { return ev_.solver.getProfile(); }
@@ -69,6 +77,7 @@ class TankHydro : public HydroModel {
   bem::FreeSurfaceState initial_;
   bem::TankEvaluation ev_;
   bem::EventList events_;  // since the last takeEvents()
+  bem::BreakingTracker breaking_;  // the breaking crests being damped (part of the memory)
   Eigen::VectorXd accel_;  // of the last evaluation, for its pressure (a cache)
   // The memory of the lagging couplings (getMemory: part of the stepping state).
   Eigen::VectorXd accelPrev_;                 // Explicit: a of the previous evaluation

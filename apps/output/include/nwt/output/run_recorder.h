@@ -92,8 +92,9 @@ class RunRecorder {
   /// (RecordedSystem::takeEvents, and addEvent's) as rows of events.csv, CSV rows every
   /// output_every and a snapshot every snapshot_every.
   void record(long step, RecordedSystem& system);
-  /// An event found outside the driver (by an output, e.g. a wet-deck contact): written
-  /// to events.csv with the next record(), counted in summary.json.
+  /// An event found outside the driver (by an output, e.g. a wet-deck contact), or one
+  /// a run reports at its end (bem::Driver::getUnfinishedEvents): written to events.csv
+  /// with the next record() or by finish(), counted in summary.json.
   void addEvent(const bem::Event& e) { pending_.push_back(e); }
   /// The events recorded so far (those of the run before a restart included).
   const bem::EventList& events() const { return events_; }
@@ -113,7 +114,8 @@ class RunRecorder {
   /// `list`, the first kMaxListedEvents events (`listed` says how many; events.csv has all).
   nlohmann::json eventsJson() const;
   static constexpr size_t kMaxListedEvents = 1000;
-  /// Closes the files and writes out/summary.json atomically: summary(), `status`
+  /// Writes the events added since the last record(), closes the files and writes
+  /// out/summary.json atomically: summary(), `status`
   /// ("completed", "failed", "interrupted"), `exit_code`, `steps`, `evaluations`,
   /// `simulated_time_s` [s], and the fields of `extra` (an object). Returns what it wrote.
   nlohmann::json finish(const std::string& status, int exitCode, long steps, long evaluations, double time,
@@ -128,6 +130,7 @@ class RunRecorder {
  private:
   void writeSnapshot(RecordedSystem& system, const std::string& file);
   void writeEvents(RecordedSystem& system);
+  void writeEventRows(const bem::EventList& events);
   const bem::Tank& tank_;
   std::filesystem::path out_;
   RecorderOptions opt_;
