@@ -109,7 +109,7 @@ int runBench(Scenario sc, int threads) {
              unknowns, unknowns,
              1e3 * lu);
   fmt::print("\n| per step | ms | / LU |\n|---|---|---|\n");
-  for (const char* k : {"assembly", "factorisation", "solves", "structure_substeps", "output", "other"})
+  for (const char* k : {"assembly", "factorisation", "solves", "structure_substeps", "output", "breaking", "other"})
     fmt::print("| {} | {:.3f} | {:.2f} |\n", k, ms(k), ms(k) / (1e3 * lu));
   fmt::print("| total (the time loop) | {:.3f} | {:.2f} |\n", total, total / (1e3 * lu));
   const double whole = 1e3 * process / steps, plot = 1e3 * plotSeconds / steps;

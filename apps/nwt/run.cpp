@@ -396,11 +396,12 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   }
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
     const bem::Profile p = driver.getProfile();
-    const double sub = sim.substepTime(), other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime;
+    const double sub = sim.substepTime(),
+                 other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime - p.breaking;
     extra["timing_s"] = {{"assembly", p.assembly},   {"factorisation", p.factorisation},
                          {"solves", p.solves},       {"structure_substeps", sub},
-                         {"output", outputTime},     {"other", other},
-                         {"assemblies", p.assemblies}};
+                         {"output", outputTime},     {"breaking", p.breaking},
+                         {"other", other},           {"assemblies", p.assemblies}};
     extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
                               {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements},
                               {"reused_matrices", p.reuses}};

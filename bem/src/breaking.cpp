@@ -255,6 +255,7 @@ void BreakingTracker::checkStability(double t, const BreakingZone& z, const Free
 
 void BreakingTracker::update(double t, const FreeSurfaceState& s, const TankEvaluation& ev, EventList& events) {
   NWT_ASSERT(ev.t == t, "BreakingTracker::update: the evaluation is not at this time");
+  const ScopedTimer timer(time_);
   for (BreakingZone& z : zones_) {
     const double P = calcBreakingPower(*tank_, s, ev, z);
     if (std::isfinite(z.last_time)) z.energy += 0.5 * (t - z.last_time) * (z.last_power + P);

@@ -33,6 +33,7 @@ TankSimulation::TankSimulation(const Tank& tank, PrescribedBodies motion, double
 Profile TankSimulation::getProfile() const {
   Profile p = ev_[0]->solver.getProfile();
   p += ev_[1]->solver.getProfile();  // prevEv_ holds a copy of one of them: not counted
+  p.breaking += breaking_.getTime();
   return p;
 }
 

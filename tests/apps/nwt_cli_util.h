@@ -41,6 +41,19 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
+/// A validation run: `nwt run SCENARIO ARGS --out work/TAG` (exit code 0 expected), or, with
+/// NWT_VALIDATION_REUSE set, the folder work/TAG as it is when its run completed
+/// (summary.json), to analyse it again without running it.
+inline std::filesystem::path runValidation(const std::filesystem::path& work, const std::string& scenario,
+                                           const std::string& args, const std::string& tag) {
+  const std::filesystem::path out = work / tag;
+  if (std::getenv("NWT_VALIDATION_REUSE") && slurp(out / "summary.json").find("\"completed\"") != std::string::npos)
+    return out;
+  std::filesystem::remove_all(out);
+  EXPECT_EQ(runNwt(work, "run " + scenario + args + " --out " + out.string()), 0) << slurp(errPath(work));
+  return out;
+}
+
 /// The columns of a CSV file by header name.
 inline std::map<std::string, std::vector<double>> readColumns(const std::filesystem::path& p) {
   std::istringstream in(slurp(p));

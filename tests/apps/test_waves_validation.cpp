@@ -24,16 +24,9 @@ const std::string kData = std::string(NWT_SOURCE_DIR) + "/data/";
 const std::string kQuiet = " --set output.plots=false --set output.snapshot_every=0 --quiet";
 
 
-/// Runs the scenario into build/test_waves_validation/TAG. With NWT_VALIDATION_REUSE set,
-/// a folder whose run completed (summary.json) is analysed again without re-running it.
+/// Runs the scenario into build/test_waves_validation/TAG (nwt_test::runValidation).
 fs::path run(const std::string& scenario, const std::string& sets, const std::string& tag) {
-  const fs::path out = kWork / tag;
-  if (std::getenv("NWT_VALIDATION_REUSE") && nwt_test::slurp(out / "summary.json").find("\"completed\"") != std::string::npos)
-    return out;
-  fs::remove_all(out);
-  EXPECT_EQ(nwt_test::runNwt(kWork, "run " + kData + scenario + sets + kQuiet + " --out " + out.string()), 0)
-      << nwt_test::slurp(nwt_test::errPath(kWork));
-  return out;
+  return nwt_test::runValidation(kWork, kData + scenario, sets + kQuiet, tag);
 }
 }  // namespace
 

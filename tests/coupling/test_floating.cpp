@@ -294,11 +294,12 @@ namespace {
 // Y of a heaving box (released 1 cm high) after `steps` steps of 0.01 s with
 // `coupling`, continued from `from` when given (restored into this fresh model).
 std::vector<double> pontoonY(coupling::TankHydro::Coupling coupling, int steps, bem::SteppingState* save = nullptr,
-                             const bem::SteppingState* from = nullptr) {
+                             const bem::SteppingState* from = nullptr, const bem::BreakingZone* zone = nullptr) {
   HullSpec s = box(0.2, 0.2, 2.0);  // its mass above its heave added mass: the lagging schemes run
   s.p_WB = {2.0, 0.01};
   FloatingModel M(stillTank(4.0, 1.0, 0.05, 0.01), {s});
   M.hydro->setCoupling(coupling);
+  if (zone && !from) M.hydro->updBreaking().addZone(*zone);
   coupling::CoupledSimulation sim(M.system, M.state, 0.01, bem::Integrator::ABM4, *M.force, 1);
   if (from) sim.setSteppingState(*from);
   for (int i = 0; i < steps; ++i) sim.step();
@@ -331,6 +332,35 @@ TEST(Floating, LaggingCouplingsRestartBitForBit) {
   bem::SteppingState exact;
   pontoonY(coupling::TankHydro::Coupling::Exact, 2, &exact);
   EXPECT_EQ(exact.model.size(), 0);  // the exact coupling keeps none
+}
+
+// A breaking zone open in a coupled run (bem/breaking.h: here an eddy viscosity of
+// 1e-3 m^2/s over x = 0.5-1.5 m beside the box, for the whole run) is part of TankHydro's
+// memory after the coupling's own ([3, ...] after [1, a] with Explicit; alone with Exact):
+// restored, the run continues bit for bit; without it, it does not.
+TEST(Floating, BreakingZonesRestartBitForBit) {
+  bem::BreakingZone z;
+  z.x0 = 0.5;
+  z.x1 = 1.5;
+  z.taper = 0.2;
+  z.nu = 1e-3;
+  for (auto c : {coupling::TankHydro::Coupling::Exact, coupling::TankHydro::Coupling::Explicit}) {
+    bem::SteppingState mid;
+    pontoonY(c, 6, &mid, nullptr, &z);
+    const Eigen::Index n = mid.model.size(), nz = 2 + bem::BreakingTracker::kZoneValues;
+    ASSERT_GE(n, nz);
+    EXPECT_EQ(mid.model(n - nz), bem::BreakingTracker::kTag);
+    EXPECT_EQ(mid.model(n - nz + 1), 1.0);  // one zone
+    const std::vector<double> whole = pontoonY(c, 12, nullptr, nullptr, &z);
+    EXPECT_EQ(pontoonY(c, 6, nullptr, &mid), whole);
+    EXPECT_NE(pontoonY(c, 12), whole);  // the zone damps
+    bem::SteppingState forgot = mid;
+    forgot.model.conservativeResize(n - nz);
+    EXPECT_NE(pontoonY(c, 6, nullptr, &forgot), whole);
+    bem::SteppingState bad = mid;
+    bad.model.conservativeResize(n - 1);
+    EXPECT_THROW(pontoonY(c, 0, nullptr, &bad), InputError);
+  }
 }
 
 // The profile and the thread count are the model's solver's, not the process's: a

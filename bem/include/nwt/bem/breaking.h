@@ -155,12 +155,15 @@ class BreakingTracker {
   void unpack(const Eigen::VectorXd& v);
   static constexpr double kTag = 3.0;  ///< the first value of pack()
   static constexpr int kZoneValues = 18;
+  /// The wall time spent in update() so far [s] (Profile::breaking; not stepping state).
+  double getTime() const { return time_; }
 
  private:
   BreakingZone openZone(double t, const Crest& c, const FreeSurfaceState& s) const;
   void checkStability(double t, const BreakingZone& z, const FreeSurfaceState& s) const;
   const Tank* tank_;
   std::vector<BreakingZone> zones_;
+  double time_ = 0.0;
 };
 
 }  // namespace nwt::bem

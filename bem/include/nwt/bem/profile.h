@@ -19,6 +19,9 @@ struct Profile {
   long gmresIterations = 0;    ///< their GMRES iterations (matrix-vector products)
   long refinements = 0;        ///< block refinement steps on a stale LU (residuals computed)
   long reuses = 0;             ///< evaluations on an earlier evaluation's matrices (Tank::reevaluate)
+  /// [s] the breaking crests' detection and bookkeeping (BreakingTracker::update, once a
+  /// step; the eddy viscosity's terms inside the evaluations are not in it)
+  double breaking = 0.0;
 
   /// Adds the times and counts of `other` (the solvers of one simulation).
   Profile& operator+=(const Profile& other) {
@@ -31,6 +34,7 @@ struct Profile {
     gmresIterations += other.gmresIterations;
     refinements += other.refinements;
     reuses += other.reuses;
+    breaking += other.breaking;
     return *this;
   }
 };

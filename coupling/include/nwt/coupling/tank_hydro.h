@@ -59,7 +59,11 @@ class TankHydro : public HydroModel {
   bem::BreakingTracker& updBreaking() { return breaking_; }
 
   /// The profile of the solver of its evaluation (every evaluate() and getLastEvaluation()).
-  bem::Profile getProfile() const override { return ev_.solver.getProfile(); }
+  bem::Profile getProfile() const override {
+    bem::Profile p = ev_.solver.getProfile();
+    p.breaking += breaking_.getTime();
+    return p;
+  }
   void setNumThreads(int n) override { ev_.solver.setNumThreads(n); }
 
   const bem::Tank& getTank() const { return tank_; }
