@@ -107,7 +107,7 @@ TEST(BreakingValidation, RappMelvillePacketsLoseTheirFluxAsMeasured) {
     const fs::path out = run("rapp_melville_group.yaml", " --set wavemaker.crest=" + crest, "rm_S" + std::to_string(S));
     EXPECT_EQ(summary(out)["status"], "completed") << S;
     const FluxLoss r = fluxLoss(out, 2.0, 17.0, 10.0, 26.0, 0.3, 3.0, h);
-    std::printf("S = %.2f: F(2 m) = %.3f J/m, F(10 m) = %.3f J/m, loss %.4f; %d events removed %.3f J/m (%.4f of F(2 m))\n",
+    std::printf("S = %.3f: F(2 m) = %.3f J/m, F(10 m) = %.3f J/m, loss %.4f; %d events removed %.3f J/m (%.4f of F(2 m))\n",
                 S, r.up, r.down, r.loss, r.events, r.removed, r.removed / r.up);
     RecordProperty("loss_S" + std::to_string(S), std::to_string(r.loss));
     if (S < 0.29) {

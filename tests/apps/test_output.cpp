@@ -500,3 +500,24 @@ TEST(RunRecorder, EventsGoToEventsCsvAndTheSummaryAndSurviveARestart) {
   EXPECT_EQ(j["list"][0]["side"], "right");
   EXPECT_EQ(j["list"][2]["beam"], "deck");
 }
+
+// An event added after the last record() (a run's end: a breaking still under way,
+// bem::Driver::getUnfinishedEvents) is written by finish(), and summary.json counts it.
+TEST(RunRecorder, EventsAddedAtTheEndAreWrittenByFinish) {
+  using nwt::bem::Event;
+  using nwt::bem::EventKind;
+  const fs::path dir = testDir();
+  const nwt::bem::Tank tank(stillTank());
+  ScriptedEvents sys(tank);
+  RunRecorder rec(tank, dir, RecorderOptions{});
+  rec.record(0, sys);
+  Event br{EventKind::Breaking, 0.0, 3.25};
+  br.energy = 0.5;
+  rec.addEvent(br);
+  const nlohmann::json j = rec.finish("completed", 0, 0, 1, 0.0);
+  const std::vector<std::string> l = lines(slurp(dir / "events.csv"));
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[1], "0,breaking,3.25,,,,0.5,,,,");
+  EXPECT_EQ(j["events"]["total"], 1);
+  EXPECT_DOUBLE_EQ(j["events"]["energy_removed_J_per_m"].get<double>(), 0.5);
+}
