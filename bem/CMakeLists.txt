@@ -29,6 +29,7 @@ add_library(nwt_bem
   src/regrid.cpp
   src/events.cpp
   src/air_gap.cpp
+  src/breaking.cpp
   src/analytic/linear_waves.cpp
   src/analytic/standing_wave.cpp
   src/analytic/solitary_wave.cpp

@@ -407,11 +407,12 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   }
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
     const bem::Profile p = driver.getProfile();
-    const double sub = sim.substepTime(), other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime;
+    const double sub = sim.substepTime(),
+                 other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime - p.breaking;
     extra["timing_s"] = {{"assembly", p.assembly},   {"factorisation", p.factorisation},
                          {"solves", p.solves},       {"structure_substeps", sub},
-                         {"output", outputTime},     {"other", other},
-                         {"assemblies", p.assemblies}};
+                         {"output", outputTime},     {"breaking", p.breaking},
+                         {"other", other},           {"assemblies", p.assemblies}};
     extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
                               {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements},
                               {"reused_matrices", p.reuses}};
@@ -425,6 +426,11 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     airGap->finish(rec);
     extra["air_gap"] = airGap->summary();
   }
+  // The events of a step that stopped the run (waves.breaking: stop), and those still under
+  // way (a crest still breaking: the energy it removed so far); after the last checkpoint,
+  // so that a restart, which cuts events.csv back to it, reports them when they end.
+  for (const bem::Event& e : driver.takeEvents()) rec.addEvent(e);
+  for (const bem::Event& e : driver.getUnfinishedEvents()) rec.addEvent(e);
   const nlohmann::json j = rec.finish(status, code, driver.getNumSteps(), driver.getNumEvaluations(), view.time(), extra);
 
   // The plots last: in a background process unless asked to wait (docs/benchmarks.md).
