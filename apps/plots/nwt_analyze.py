@@ -3,6 +3,8 @@
 "What nwt analyze computes").
 
 usage: nwt_analyze.py RUN [--from T] [--reference NAME] [--segment S] [--scenario FILE]
+       nwt_analyze.py RUN --decay {sway,heave,roll} [--body NAME] [--stiffness C] [--from T] ...
+       (the decay of one body dof instead: nwt_decay.py)
 
 Signals: every gauge of gauges.csv [m], every body dof of bodies.csv (<body>.x, .y [m],
 .roll [rad]) and every joint moment of joints.csv (<joint>.moment [N m]), over
@@ -18,7 +20,10 @@ Signals: every gauge of gauges.csv [m], every body dof of bodies.csv (<body>.x, 
                  the mean of the highest third of the peaks above the mean otherwise), the
                  number of zero up-crossings about the mean and their mean period [s];
   analysis.json  the window, the segment, the reference and how --from was chosen;
-  plots/spectra.png, plots/transfer.png.
+  plots/spectra.png, plots/transfer.png;
+  with airgap.csv (a run with beams, nwt_airgap.py): airgap_minima.csv (the least air gap of
+                 every wave and P(least <= it)), a <beam>.clearance row of extremes.csv,
+                 analysis.json's air_gap, plots/airgap_exceedance.png.
 Defaults: --from = ramp + x_max / c_g(f_p), the end of the ramp plus the travel time at
 the linear group speed of the peak frequency (1/tp, or wavemaker.frequency) from the paddle
 at x = 0 to the farthest gauge or body; --segment = the record / 4.5 (8 half-overlapping
@@ -41,8 +46,10 @@ import yaml
 from scipy import integrate, signal
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import nwt_decay  # noqa: E402
 from nwt_phase import group_speed  # noqa: E402
 from nwt_plot import read_csv  # noqa: E402
+import nwt_airgap  # noqa: E402
 
 G = 9.81  # [m/s^2] when the scenario does not say
 
@@ -434,7 +441,22 @@ def parse(argv):
     ap.add_argument("--reference", metavar="NAME", help="the gauge of the transfer functions (default: the first)")
     ap.add_argument("--segment", type=float, metavar="S", help="Welch segment length [s] (default: record / 4.5, at most 32 / f_p)")
     ap.add_argument("--scenario", metavar="FILE", help="the run's scenario (default: its checkpoint's)")
+    d = ap.add_argument_group("decay tests (nwt_decay.py; docs/waves.md, \"Decay tests\")")
+    d.add_argument("--decay", choices=sorted(nwt_decay.DOFS), help="fit w0, zeta, B1 and B2 of a free decay of this dof")
+    d.add_argument("--body", metavar="NAME", help="the body of the decay (default: the first)")
+    d.add_argument("--stiffness", type=float, metavar="C", help="its restoring stiffness [N/m^2 or N m/rad per metre]")
+    d.add_argument("--stiffness-source", help=argparse.SUPPRESS)
+    d.add_argument("--mass", type=float, metavar="M", help="the body's own mass or inertia of the dof (for the added part)")
+    d.add_argument("--equilibrium", type=float, metavar="X", help="the level it decays about (default: estimated)")
+    d.add_argument("--min-amplitude", type=float, default=0.05, metavar="F",
+                   help="half cycles used while above F times the first (default 0.05)")
+    d.add_argument("--skip", type=int, default=4, metavar="N", help="half cycles left out at the start (default 4)")
     a = ap.parse_args(argv)
+    for name, v in (("--stiffness", a.stiffness), ("--mass", a.mass), ("--min-amplitude", a.min_amplitude)):
+        if v is not None and not (math.isfinite(v) and v > 0):
+            ap.error(f"{name} {v}: must be a finite number > 0")
+    if a.skip < 0:
+        ap.error(f"--skip {a.skip}: must be >= 0")
     for name, v in (("--from", a.t_from), ("--segment", a.segment)):
         if v is not None and not math.isfinite(v):
             ap.error(f"{name} {v}: give a finite number of seconds")
@@ -462,6 +484,8 @@ def window(ap, a, t, sc):
 
 def main(argv):
     ap, a = parse(argv)
+    if a.decay:
+        return nwt_decay.run_decay(ap, a, read_csv)
     try:
         t, sig, gauges, responses = load_signals(a.run)
         sc, base = load_scenario(a.run, a.scenario)
@@ -492,7 +516,14 @@ def main(argv):
                  spectrum_target(sc, base), fp, fmax, note)
     if transfer:
         plot_transfer(plt, os.path.join(a.run, "plots", "transfer.png"), f, transfer, ref, spectra[ref], fmax)
-    for name in ("spectra.csv", "transfer.csv", "extremes.csv", "analysis.json"):
+    names = ["spectra.csv", "transfer.csv", "extremes.csv", "analysis.json"]
+    gaps = nwt_airgap.analyse(a.run, t0)  # the wet decks' air gap over the same window
+    if gaps:
+        nwt_airgap.write_extremes(a.run, gaps)
+        nwt_airgap.plot_exceedance(plt, os.path.join(a.run, "plots", "airgap_exceedance.png"), gaps,
+                                   f"record {t0:g} to {t[-1]:g} s (from: {how})")
+        names.append("airgap_minima.csv")
+    for name in names:
         print(os.path.join(a.run, name))
     return 0
 

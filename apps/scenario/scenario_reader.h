@@ -91,6 +91,8 @@ inline const std::vector<std::pair<std::string, bem::BodyLoadsMethod>> kBodyLoad
 inline const std::vector<std::pair<std::string, bem::DphiDtMethod>> kDphiDt = {
     {"bvp", bem::DphiDtMethod::BoundaryValueProblem},
     {"backward_difference", bem::DphiDtMethod::BackwardDifference}};
+inline const std::vector<std::pair<std::string, bem::BreakingMode>> kBreaking = {
+    {"model", bem::BreakingMode::Model}, {"stop", bem::BreakingMode::Stop}};
 inline const std::vector<std::pair<std::string, bem::InitialSurface>> kInitial = {
     {"still", bem::InitialSurface::Still},
     {"standing_wave", bem::InitialSurface::StandingWave},
@@ -271,6 +273,15 @@ class Reader {
 void readWaves(const Reader& r, const YAML::Node& root, Scenario& s);
 /// bodies.* and initial.statics (scenario_bodies.cpp), after the tank's checks.
 void readBodies(const Reader& r, const YAML::Node& root, Scenario& s);
+/// bodies.N.motion.dofs, axis, rig_mass (scenario_rig.cpp) into `m`, whose type is read.
+void readRig(const Reader& r, const YAML::Node& motion, const std::string& path, BodyMotionOptions& m);
+/// The rules of a body on a rig (scenario_rig.cpp): no release offset on a held motion,
+/// the axis point in the tank at rest.
+void checkRigBody(const Reader& r, const YAML::Node& item, const std::string& path, const BodyOptions& b,
+                  const bem::TankGeometryOptions& tank);
+/// bodies.N.damping of body `b` read at `item` (scenario_damping.cpp), after its other keys.
+void readDamping(const Reader& r, const YAML::Node& item, const std::string& path, BodyOptions& b,
+                 const bem::FluidOptions& fluid);
 /// beams.* (scenario_bodies.cpp), after readBodies.
 void readBeams(const Reader& r, const YAML::Node& root, Scenario& s);
 /// The full tree with defaults filled in (scenario_resolved.cpp).

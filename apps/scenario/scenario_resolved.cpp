@@ -78,6 +78,8 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["beach"]["length"] = scalar(o.beach.length);
   r["beach"]["strength"] = scalar(o.beach.strength);
   r["beach"]["left_length"] = scalar(o.beach.left_length);
+  if (o.breaking.mode != bem::BreakingMode::Model)  // the default's trees stay as before
+    r["waves"]["breaking"] = nameOf(kBreaking, o.breaking.mode);
   if (o.absorber.enabled()) {
     r["absorber"]["start"] = scalar(o.absorber.start);
     r["absorber"]["length"] = scalar(o.absorber.length);
@@ -119,6 +121,7 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["output"]["snapshot_every"] = scalar(s.output.snapshot_every);
   r["output"]["output_every"] = scalar(s.output.output_every);
   r["output"]["plots"] = s.output.plots;
+  r["output"]["animation"] = s.output.animation;
   if (bodies.IsDefined()) r["bodies"] = YAML::Clone(bodies);
   if (beams.IsDefined()) r["beams"] = YAML::Clone(beams);
   return r;

@@ -1,5 +1,5 @@
 // The wave sections of a scenario: wavemaker.* (its signal, spectrum and band),
-// beach.* and absorber.*. The values' rules are bem's (Wavemaker, WaveSpectrum,
+// beach.*, absorber.* and waves.breaking. The values' rules are bem's (Wavemaker, WaveSpectrum,
 // componentBand, Tank), run when parse builds the Tank or here through r.library.
 #include <algorithm>
 
@@ -203,6 +203,11 @@ void readAbsorption(const Reader& r, const YAML::Node& wm, const YAML::Node& roo
   o.wavemaker.absorption = r.choice(wm, "wavemaker.absorption", kAbsorptions, def);
 }
 
+/// waves.breaking: what a breaking crest in open water does (bem/breaking.h).
+void readBreaking(const Reader& r, const YAML::Node& n, bem::BreakingOptions& b) {
+  b.mode = r.choice(n, "waves.breaking", kBreaking, bem::BreakingOptions{}.mode);
+}
+
 }  // namespace
 
 void readWaves(const Reader& r, const YAML::Node& root, Scenario& s) {
@@ -212,6 +217,7 @@ void readWaves(const Reader& r, const YAML::Node& root, Scenario& s) {
   readFrequency(r, wm, s.tank);
   readAbsorber(r, Reader::get(root, "absorber"), s.tank);
   readAbsorption(r, wm, root, s.tank);
+  readBreaking(r, Reader::get(root, "waves"), s.tank.breaking);
 }
 
 }  // namespace nwt::app::detail

@@ -10,11 +10,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "nwt/bem/body.h"
+#include "nwt/bem/roll_damping.h"
 #include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank_options.h"
 #include "nwt/bem/time_step.h"
@@ -25,6 +27,7 @@ struct OutputOptions {
   double snapshot_every = 0.5;  ///< [s] interval of free-surface snapshots; 0 = off
   double output_every = 0.0;    ///< [s] row interval of the CSV files; 0 = every step
   bool plots = true;            ///< run the plot script after the run
+  bool animation = false;       ///< make RUN/plots/tank.mp4 after the run (nwt animate), in the background
 };
 
 /// Motion of a body: free (Simbody integrates it), fixed, or a prescribed sine
@@ -36,6 +39,19 @@ struct BodyMotionOptions {
   double amplitude = 0.0;  ///< [m] (heave, sway) or [rad] (roll)
   double frequency = 1.0;  ///< [Hz]
   double ramp = 2.0;       ///< [s]
+  /// A free body on a model-test rig (keys motion.dofs, motion.axis, motion.rig_mass;
+  /// bodies/rig.h): the free motions, the axis point A in the body frame [m] (empty: the
+  /// centre of mass) and the mass [kg/m] moving with the body in sway only.
+  struct Rig {
+    bool sway = true, heave = true, roll = true;
+    std::optional<Eigen::Vector2d> axis_B;
+    double sway_mass = 0.0;
+  } rig;
+  /// A free body held in some motion, or carrying a sway rig mass: built on a rig
+  /// (bodies::addRigHull) and reported in joints.csv as `<body>.rig`.
+  bool onRig() const {
+    return type == Type::Free && !(rig.sway && rig.heave && rig.roll && rig.sway_mass == 0.0);
+  }
 };
 
 /// A rigid body of the scenario (key `bodies`). The tank is 2D: mass and inertia
@@ -58,8 +74,32 @@ struct BodyOptions {
     Eigen::Vector2d point_B{0, 0};   ///< [m] in the body frame B
     bool enabled() const { return stiffness > 0.0 || damping > 0.0; }
   } mooring;
+  /// Key `damping`: linear and quadratic viscous damping on the velocity of the centre of mass
+  /// and on the roll rate (bodies/viscous_damping.h), per metre of width; with `roll: ikeda`
+  /// the roll terms computed from the section (bem/roll_damping.h) are added to the given ones.
+  struct Damping {
+    Eigen::Vector3d linear{0, 0, 0};     ///< given [b_sway N s/m^2, b_heave N s/m^2, b_roll N m s/rad]
+    Eigen::Vector3d quadratic{0, 0, 0};  ///< given [N s^2/m^3, N s^2/m^3, N m s^2/rad^2]
+    /// `roll: ikeda`: Ikeda's eddy making and Kato's friction of the section about the centre of
+    /// mass (computed by the loader, with the options it was computed with); empty: `none`.
+    std::optional<bem::IkedaRollDamping> ikeda;
+    bem::IkedaRollDampingOptions ikeda_options;  ///< its inputs (frequency in rad/s)
+    bool enabled() const { return ikeda || linear != Eigen::Vector3d::Zero() || quadratic != Eigen::Vector3d::Zero(); }
+    /// The coefficients applied: the given ones plus Ikeda's roll terms.
+    Eigen::Vector3d totalLinear() const { return linear + Eigen::Vector3d(0, 0, ikeda ? ikeda->B1() : 0.0); }
+    Eigen::Vector3d totalQuadratic() const { return quadratic + Eigen::Vector3d(0, 0, ikeda ? ikeda->B2() : 0.0); }
+  } damping;
   /// The pose at t = 0 without statics: the rest pose plus the release offsets (velocities zero).
-  bem::BodyState initialState() const { return restState(release); }
+  /// On a rig (motion.onRig()) droll turns the body about the rig's axis point A, as the
+  /// rig's Pin does (bodies::addRigOffsets), so A is at its rest place plus (dx, dy).
+  bem::BodyState initialState() const {
+    bem::BodyState s = restState(release);
+    if (motion.onRig() && release(2) != 0.0) {
+      const Eigen::Vector2d a = motion.rig.axis_B.value_or(com_B);
+      s.p_WB += Eigen::Rotation2Dd(roll) * a - Eigen::Rotation2Dd(s.theta) * a;
+    }
+    return s;
+  }
   /// The given rest pose (position, roll) plus `offset` [dx m, dy m, droll rad].
   bem::BodyState restState(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) const {
     bem::BodyState s;
@@ -84,6 +124,13 @@ struct BeamSpec {
   double stiffness = 67.71;              ///< c [N m/rad]
   double damping = 0.1;                  ///< d [N m s]
   bool rigid = false;                    ///< weld every joint
+  /// Key `wet_deck`: the underside of the cross-structure, `offset` [m] below each link's
+  /// axis (0: the links themselves), whose air gap goes to airgap.csv; a contact (clearance
+  /// <= 0) is an event, and with `stop_on_contact` (on_contact: stop) it ends the run (exit 3).
+  struct WetDeck {
+    double offset = 0.0;           ///< [m] >= 0
+    bool stop_on_contact = false;  ///< on_contact: stop (default report)
+  } wet_deck;
 };
 
 struct Scenario {
