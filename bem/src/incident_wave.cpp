@@ -6,6 +6,7 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/wavemaker.h"
 #include "smoothstep.h"
+#include "vector_math.h"
 
 namespace nwt::bem {
 
@@ -32,6 +33,16 @@ IncidentWave::IncidentWave(const TankOptions& o, const Wavemaker& wm)
   if (o.wavemaker.signal == WaveSignal::Regular && !(o.wavemaker.frequency > 0.0)) return;
   c_ = paddleComponents(o, wm);
   for (const auto& c : c_) cg_.push_back(analytic::groupSpeed(c.omega, depth_, g_));
+  const size_t padded = (c_.size() + 7) / 8 * 8;
+  for (auto* v : {&k_, &w_, &ph_, &a_, &pa_, &e2_, &d_, &icg_}) v->assign(padded, 0.0);
+  for (size_t i = 0; i < c_.size(); ++i) {
+    const WaveComponent& c = c_[i];
+    k_[i] = c.k, w_[i] = c.omega, ph_[i] = c.phase, a_[i] = c.a, pa_[i] = g_ * c.a / c.omega;
+    e2_[i] = std::exp(-2.0 * c.k * depth_);
+    d_[i] = 1.0 / (1.0 + e2_[i]);
+    icg_[i] = 1.0 / cg_[i];
+    icgMax_ = std::max(icgMax_, icg_[i]);
+  }
 }
 
 double IncidentWave::ramp(double t) const {
@@ -52,6 +63,30 @@ void IncidentWave::calc(double x, double y, double t, double& eta, double& phi) 
     const double depthFactor = std::exp(c.k * y) * (1.0 + std::exp(-2.0 * c.k * (y + depth_))) /
                                (1.0 + std::exp(-2.0 * c.k * depth_));
     phi += r * (g_ * c.a / c.omega) * depthFactor * std::sin(th);
+  }
+}
+
+void IncidentWave::calcMany(const double* x, const double* y, int n, double t, double* eta, double* phi) const {
+  using detail::Block8;
+  const size_t nc = k_.size();
+  std::vector<double> r(nc, 0.0);
+  for (int j = 0; j < n; ++j) {
+    // Every component's ramp r(t - x / cg_i) is 1 once the slowest one has ramped up.
+    const bool ramped = !std::isfinite(stop_) && t - x[j] * icgMax_ >= ramp_;
+    for (size_t i = 0; i < c_.size(); ++i) r[i] = ramped ? 1.0 : ramp(t - x[j] * icg_[i]);
+    Block8 se = Block8::Zero(), sp = Block8::Zero();
+    for (size_t i = 0; i < nc; i += 8) {
+      const Eigen::Map<const Block8> k(&k_[i]), w(&w_[i]), ph(&ph_[i]), a(&a_[i]), pa(&pa_[i]), e2(&e2_[i]),
+          d(&d_[i]), ri(&r[i]);
+      const Block8 th = k * x[j] - w * t + ph;
+      const Block8 e = detail::expBlock(k * y[j]);
+      se += ri * a * detail::cosBlock(th);
+      sp += ri * pa * (e + e2 / e) * d * detail::sinBlock(th);
+    }
+    // The lanes summed in order (Eigen's sum() of an AVX-512 packet draws a false
+    // -Wmaybe-uninitialized from GCC 12).
+    eta[j] = phi[j] = 0.0;
+    for (int l = 0; l < 8; ++l) eta[j] += se[l], phi[j] += sp[l];
   }
 }
 

@@ -129,6 +129,7 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
   const Eigen::VectorXd& phis = ev.phis;
   ev.u_fs.resize(n, 2);
   const double g = o_.fluid.gravity;
+  calcAbsorberTargets(ev);
   ev.dstate.resize(3 * n);
   for (int seg = 0; seg < s.numSegments(); ++seg) {
     const int piece = ev.fsPieces[seg], cnt = s.segments[seg], o = s.segmentStart(seg);
@@ -151,14 +152,33 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
       ev.dstate(js) = u.x();
       ev.dstate(n + js) = u.y() - nu * p.y();
       ev.dstate(2 * n + js) = -g * p.y() + 0.5 * u.squaredNorm() - nu * s.phi(js);
-      if (const double mu = absorber_.damping(p.x(), ev.t); mu > 0.0) {  // wave_absorber.h
-        double eta, phiI;
-        absorber_.target(p.x(), p.y(), ev.t, eta, phiI);
-        ev.dstate(n + js) -= mu * (p.y() - eta);
-        ev.dstate(2 * n + js) -= mu * (s.phi(js) - phiI);
+      if (ev.zoneNu.size() > 0 && ev.zoneNu(i) > 0.0) {  // wave_absorber.h
+        ev.dstate(n + js) -= ev.zoneNu(i) * (p.y() - ev.zoneEta(i));
+        ev.dstate(2 * n + js) -= ev.zoneNu(i) * (s.phi(js) - ev.zonePhi(i));
       }
     }
   }
+}
+
+void Tank::calcAbsorberTargets(TankEvaluation& ev) const {
+  const BoundaryMesh& m = ev.mesh;
+  if (!absorber_.enabled()) {
+    ev.zoneNu.resize(0), ev.zoneEta.resize(0), ev.zonePhi.resize(0);
+    return;
+  }
+  const int N = m.numNodes();
+  ev.zoneNu.setZero(N), ev.zoneEta.setZero(N), ev.zonePhi.setZero(N);
+  std::vector<int> in;
+  std::vector<double> x, y;
+  for (int piece : ev.fsPieces)
+    for (int j = 0; j < m.pieceSize(piece); ++j) {
+      const int i = m.node(piece, j);
+      const Eigen::Vector2d& p = m.position(i);
+      if ((ev.zoneNu(i) = absorber_.damping(p.x(), ev.t)) > 0.0) in.push_back(i), x.push_back(p.x()), y.push_back(p.y());
+    }
+  std::vector<double> eta(in.size()), phi(in.size());
+  absorber_.targets(x.data(), y.data(), static_cast<int>(in.size()), ev.t, eta.data(), phi.data());
+  for (size_t k = 0; k < in.size(); ++k) ev.zoneEta(in[k]) = eta[k], ev.zonePhi(in[k]) = phi[k];
 }
 
 }  // namespace nwt::bem

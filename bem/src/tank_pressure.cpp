@@ -15,11 +15,8 @@ Eigen::VectorXd Tank::calcSurfacePhit(const TankEvaluation& ev, const Eigen::Vec
     const Eigen::Vector2d& p = m.position(i);
     const Eigen::Vector2d u = phis(i) * m.tangent(i) + ev.phin(i) * m.normal(i);
     phit(i) = -g * p.y() - 0.5 * u.squaredNorm() - calcBeachDamping(p.x()) * ev.phi(i);
-    if (const double mu = absorber_.damping(p.x(), ev.t); mu > 0.0) {  // wave_absorber.h
-      double eta, phiI;
-      absorber_.target(p.x(), p.y(), ev.t, eta, phiI);
-      phit(i) -= mu * (ev.phi(i) - phiI);
-    }
+    if (ev.zoneNu.size() > 0 && ev.zoneNu(i) > 0.0)  // wave_absorber.h, Tank::calcAbsorberTargets
+      phit(i) -= ev.zoneNu(i) * (ev.phi(i) - ev.zonePhi(i));
   }
   return phit;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
@@ -76,4 +77,43 @@ TEST(IncidentWave, TankIncidentGauge) {
   } catch (const nwt::InputError& e) {
     EXPECT_EQ(e.key(), "gauges.1.incident");
   }
+}
+
+// The batch (calcMany: lane by lane over the components, libmvec's sin, cos and exp where
+// the build has them) against the scalar sums, point by point: a 650-component sea, at
+// points in the ramp of some components (t - x / cg below the ramp for the slow ones),
+// after every ramp, above and below the still water, and with a stop time (the ramp's
+// shortcut off). Brute force: the difference is round-off, at most 1e-13 of the
+// components' summed amplitude (eta) and of their summed g a / omega (phi).
+TEST(IncidentWave, CalcManyIsCalcPointByPoint) {
+  for (double stop : {double(INFINITY), 30.0}) {
+    nb::TankOptions o = flapTank();
+    auto& w = o.wavemaker;
+    w.signal = nb::WaveSignal::Irregular;
+    w.spectrum.hs = 0.05, w.spectrum.tp = 1.4, w.components = 650, w.seed = 1, w.stop = stop;
+    const nb::Wavemaker wm(w, 1.0, o.fluid.gravity);
+    const nb::IncidentWave inc(o, wm);
+    double sumA = 0.0, sumP = 0.0;
+    for (const auto& c : wm.components()) sumA += std::abs(c.a), sumP += o.fluid.gravity * std::abs(c.a) / c.omega;
+    std::vector<double> x, y;
+    for (int j = 0; j < 23; ++j) x.push_back(0.3 + 0.41 * j), y.push_back(0.03 * std::sin(1.7 * j));
+    for (double t : {1.1, 7.0, 25.0, 31.0, 598.3}) {
+      std::vector<double> eta(x.size()), phi(x.size());
+      inc.calcMany(x.data(), y.data(), static_cast<int>(x.size()), t, eta.data(), phi.data());
+      for (size_t j = 0; j < x.size(); ++j) {
+        double e, p;
+        inc.calc(x[j], y[j], t, e, p);
+        EXPECT_NEAR(eta[j], e, 1e-13 * sumA) << "t = " << t << ", x = " << x[j];
+        EXPECT_NEAR(phi[j], p, 1e-13 * sumP) << "t = " << t << ", x = " << x[j];
+      }
+    }
+  }
+  // No components: zeros.
+  nb::TankOptions o = flapTank();
+  o.wavemaker.type = nb::WavemakerType::None;
+  const nb::IncidentWave none(o, nb::Wavemaker(o.wavemaker, 1.0, o.fluid.gravity));
+  double x = 1.0, y = 0.0, eta = 1.0, phi = 1.0;
+  none.calcMany(&x, &y, 1, 2.0, &eta, &phi);
+  EXPECT_EQ(eta, 0.0);
+  EXPECT_EQ(phi, 0.0);
 }

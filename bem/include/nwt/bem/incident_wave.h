@@ -30,6 +30,14 @@ class IncidentWave {
   bool empty() const { return c_.empty(); }
   /// eta_I [m] at x [m] and Phi_I [m^2/s] at (x, y) [m], time t [s]; 0 when empty.
   void calc(double x, double y, double t, double& eta, double& phi) const;
+  /// eta_I [m] and Phi_I [m^2/s] at n points (x_j, y_j) [m], time t [s], into eta[j],
+  /// phi[j]: calc's sums lane by lane over the components (sin, cos, exp by libmvec where
+  /// the build has it, bem/src/vector_math.h; within round-off of calc, about 1e-15 of
+  /// the sum of the amplitudes, tests/bem/test_incident_wave.cpp), with the depth
+  /// factor as (e^{k y} + e^{-2kh} e^{-k y}) / (1 + e^{-2kh}) and the ramp skipped
+  /// where every component's delayed ramp is 1. The generating-absorbing zone's target
+  /// (Tank::calcAbsorberTargets). 0 when empty.
+  void calcMany(const double* x, const double* y, int n, double t, double* eta, double* phi) const;
   /// eta_I [m] at x [m], time t [s].
   double calcElevation(double x, double t) const;
   /// The slowest group speed of the components [m/s] (infinite when empty).
@@ -39,6 +47,10 @@ class IncidentWave {
   double depth_ = 1, g_ = 9.81;
   std::vector<WaveComponent> c_;
   std::vector<double> cg_;
+  /// calcMany's per-component columns, padded with zero amplitudes to a multiple of 8:
+  /// k, omega, phase, a, g a / omega, e^{-2kh}, 1 / (1 + e^{-2kh}), 1 / cg.
+  std::vector<double> k_, w_, ph_, a_, pa_, e2_, d_, icg_;
+  double icgMax_ = 0;  ///< 1 / the slowest group speed [s/m]
   double ramp_ = 0, stop_ = 0;  ///< the wavemaker's ramp T_r and stop time [s]
   /// The wavemaker's ramp r(t) [-] (wavemaker.h), at the paddle.
   double ramp(double t) const;

@@ -49,6 +49,11 @@ struct TankEvaluation {
   Eigen::VectorXd phis, phiss;   ///< Phi_s [m/s], Phi_ss [1/s] per mesh node (BoundaryMesh::tangentialDerivatives of phi)
   Eigen::MatrixX2d u_fs;         ///< fluid velocity at the free-surface state nodes [m/s]
   Eigen::VectorXd dstate;        ///< time derivative of FreeSurfaceState::pack()
+  /// The generating-absorbing zone at this evaluation (wave_absorber.h), per mesh node:
+  /// nu [1/s] (0 outside the zone and off the free surface), and where nu > 0 the
+  /// target eta_I [m], Phi_I [m^2/s]; empty without a zone. The state derivative and
+  /// the dPhi/dt problem both read it (Tank::calcAbsorberTargets).
+  Eigen::VectorXd zoneNu, zoneEta, zonePhi;
   int fsPiece = -1, wmPiece = -1;  ///< the last free-surface piece (segment 0) and the wavemaker
   std::vector<int> fsPieces;        ///< mesh piece of each free-surface segment
   std::vector<int> segments;        ///< the state's segmentation
@@ -185,6 +190,9 @@ class Tank {
  private:
   void checkState(double t, const FreeSurfaceState& s, const std::vector<BodyState>& bodies) const;
   void solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyState>& bodies, TankEvaluation& ev) const;
+  /// ev.zoneNu, zoneEta, zonePhi on ev.mesh at ev.t: the zone's damping and, in one
+  /// batch (WaveAbsorber::targets), its target at the free-surface nodes inside it.
+  void calcAbsorberTargets(TankEvaluation& ev) const;
   std::vector<Piece> buildPieces(double t, const FreeSurfaceState& s, TankEvaluation& ev) const;
   /// Initial free-surface nodes x [m] from a to b (ends included): spacing
   /// mesh.free_surface_spacing, refined toward the ends at bodies to mesh.body_spacing

@@ -41,6 +41,10 @@ class WaveAbsorber {
   double damping(double x, double t) const;
   /// eta_I [m] at x and Phi_I [m^2/s] at (x, y) [m], time t [s].
   void target(double x, double y, double t, double& eta, double& phi) const;
+  /// The same at n points (IncidentWave::calcMany: one pass over the components, lane by lane).
+  void targets(const double* x, const double* y, int n, double t, double* eta, double* phi) const {
+    incident_.calcMany(x, y, n, t, eta, phi);
+  }
   /// t_on [s].
   double onTime() const { return on_; }
 
