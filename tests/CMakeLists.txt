@@ -19,6 +19,7 @@ endfunction()
 
 # --- apps/output ---
 nwt_add_test(test_output SOURCES apps/test_output.cpp LIBS nwt_output)
+nwt_add_test(test_output_schedule SOURCES apps/test_output_schedule.cpp LIBS nwt_output)
 
 # --- apps/scenario and the nwt CLI ---
 nwt_add_test(test_scenario SOURCES apps/test_scenario.cpp LIBS nwt_scenario)

@@ -24,6 +24,7 @@
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/regrid.h"
+#include "nwt/bem/run_settings.h"
 #include "nwt/bem/simulation.h"
 #include "nwt/bem/wavemaker.h"
 #include "nwt/bodies/hull_builder.h"
@@ -293,7 +294,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   fs::create_directories(ckptDir);
 
   const double dt = o.time.dt;
-  const long nsteps = std::lround(sc.run.end / dt);
+  const long nsteps = bem::calcNumSteps(sc.run.end, dt);
   const double ckEverySeconds = ro.checkpoint_every_set || !resume ? ro.checkpoint_every
                                                                    : resume->getDouble("run.checkpoint_every");
   const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
@@ -392,7 +393,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},
                         {"courant_s", limit(a.dt_courant)},     {"omega_nyquist_rad_s", a.omega_nyquist},
-                        {"phase_error_rad", a.phase_error}, {"divisions", a.divisions}};
+                        {"phase_error_rad", a.phase_error}};
   }
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
     const bem::Profile p = driver.getProfile();

@@ -216,6 +216,10 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   const double dt = o.time.dt;
   outEvery_ = std::max(1L, std::lround(opt_.output_every / dt));
   snapEvery_ = opt_.snapshot_every > 0 ? std::max(1L, std::lround(opt_.snapshot_every / dt)) : 0;
+  if (opt_.output_every > 0 && !isWholeSteps(opt_.output_every, dt))
+    rows_ = std::make_unique<RowSampler>(opt_.output_every, dt);
+  if (opt_.snapshot_every > 0 && !isWholeSteps(opt_.snapshot_every, dt))
+    snaps_ = std::make_unique<SnapshotSchedule>(opt_.snapshot_every, dt);
   const bool moving = bem::wavemakerMoves(o.wavemaker);
   tQuiet_ = moving ? o.wavemaker.stop + o.wavemaker.ramp : 0.0;
   if (opt_.gauges.size() != o.gauges.size())
@@ -269,6 +273,8 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   V0_ = b[0], maxVolErr_ = b[1], lastVolErr_ = b[2], work_ = b[3], lastPower_ = b[4], maxE_ = b[5];
   maxBalanceErr_ = b[6], E0_ = b[7], Estop_ = b[8], maxStopDrift_ = b[9];
   snapCount_ = static_cast<long>(b[10]);
+  if (rows_ && c.has("rec.rows")) rows_->restore(c.getDoubles("rec.rows"));
+  if (snaps_ && c.has("rec.next_snapshot")) snaps_->setNext(static_cast<long>(c.getInt("rec.next_snapshot")));
 }
 
 void RunRecorder::save(CheckpointFile& c) const {
@@ -294,6 +300,8 @@ void RunRecorder::save(CheckpointFile& c) const {
   for (size_t g = 0; g < etaRec_.size(); ++g) c.putDoubles(fmt::format("rec.eta.{}", g), etaRec_[g]);
   c.putDoubles("rec.book", {V0_, maxVolErr_, lastVolErr_, work_, lastPower_, maxE_, maxBalanceErr_, E0_, Estop_,
                             maxStopDrift_, static_cast<double>(snapCount_)});
+  if (rows_) c.putDoubles("rec.rows", rows_->save());
+  if (snaps_) c.putInt("rec.next_snapshot", snaps_->next());
 }
 
 void RunRecorder::record(long step, RecordedSystem& sys) {
@@ -317,23 +325,11 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
     if (std::isnan(Estop_)) Estop_ = E;
     maxStopDrift_ = std::max(maxStopDrift_, std::abs(E - Estop_));
   }
-  if (step % outEvery_ == 0) {
-    std::vector<double> row{t};
-    for (size_t g = 0; g < o.gauges.size(); ++g) {
-      const double eta = tank_.calcGauge(s, static_cast<int>(g), t);
-      row.push_back(eta);
-      etaRec_[g].push_back(eta);
-    }
-    tRec_.push_back(t);
-    gauges_->writeRow(row);
-    auto withTime = [t](std::vector<double> v) {
-      v.insert(v.begin(), t);
-      return v;
-    };
-    if (bodiesCsv_) bodiesCsv_->writeRow(withTime(sys.bodyRow()));
-    if (jointsCsv_) jointsCsv_->writeRow(withTime(sys.jointRow()));
-    tankCsv_->writeRow({t, m.volume, volErr, m.kinetic, m.potential, E, work_, s.x(0), m.wavemakerForce.x(),
-                        m.wavemakerForce.y(), m.wavemakerMoment});
+  if (rows_) {  // dense output: every step's row to the sampler, the rows at k output_every out
+    rows_->offer(t, makeRow(sys, m, s, t, volErr, E), ready_);
+    writeReadyRows();
+  } else if (step % outEvery_ == 0) {
+    writeRows(t, makeRow(sys, m, s, t, volErr, E));
   }
   if (paddleCsv_) {  // every step, whatever output_every: a replayable signal/file
     double X, Xd, Xdd, th, thd, thdd;
@@ -345,7 +341,48 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
       paddleCsv_->writeRow({t, X});
     }
   }
-  if (snapEvery_ > 0 && step % snapEvery_ == 0) writeSnapshot(sys, fmt::format("snapshots/tank_{:06d}.vtp", snapCount_++));
+  if (snaps_ ? snaps_->due(t) : snapEvery_ > 0 && step % snapEvery_ == 0)
+    writeSnapshot(sys, fmt::format("snapshots/tank_{:06d}.vtp", snapCount_++));
+}
+
+std::vector<double> RunRecorder::makeRow(RecordedSystem& sys, const bem::TankMeasurements& m,
+                                         const bem::FreeSurfaceState& s, double t, double volErr, double E) {
+  const bem::TankOptions& o = tank_.getOptions();
+  std::vector<double> row;
+  for (size_t g = 0; g < o.gauges.size(); ++g) row.push_back(tank_.calcGauge(s, static_cast<int>(g), t));
+  if (bodiesCsv_) {
+    const std::vector<double> b = sys.bodyRow();
+    row.insert(row.end(), b.begin(), b.end());
+  }
+  if (jointsCsv_) {
+    const std::vector<double> j = sys.jointRow();
+    row.insert(row.end(), j.begin(), j.end());
+  }
+  row.insert(row.end(), {m.volume, volErr, m.kinetic, m.potential, E, work_, s.x(0), m.wavemakerForce.x(),
+                         m.wavemakerForce.y(), m.wavemakerMoment});
+  return row;
+}
+
+void RunRecorder::writeRows(double t, const std::vector<double>& row) {
+  const size_t ng = tank_.getOptions().gauges.size(), nb = bodiesCsv_ ? 6 * opt_.bodies.size() : 0;
+  const size_t nj = jointsCsv_ ? 5 * opt_.joints.size() : 0;
+  NWT_ASSERT(row.size() == ng + nb + nj + 10, "a row of the CSV records");
+  auto part = [&](size_t from, size_t n) {
+    std::vector<double> v{t};
+    v.insert(v.end(), row.begin() + static_cast<long>(from), row.begin() + static_cast<long>(from + n));
+    return v;
+  };
+  for (size_t g = 0; g < ng; ++g) etaRec_[g].push_back(row[g]);
+  tRec_.push_back(t);
+  gauges_->writeRow(part(0, ng));
+  if (bodiesCsv_) bodiesCsv_->writeRow(part(ng, nb));
+  if (jointsCsv_) jointsCsv_->writeRow(part(ng + nb, nj));
+  tankCsv_->writeRow(part(ng + nb + nj, 10));
+}
+
+void RunRecorder::writeReadyRows() {
+  for (const auto& [T, row] : ready_) writeRows(T, row);
+  ready_.clear();
 }
 
 void RunRecorder::writeEvents(RecordedSystem& sys) {
@@ -372,6 +409,11 @@ void RunRecorder::recordLastGood(RecordedSystem& sys) {
 }
 
 void RunRecorder::close() {
+  if (rows_ && !closed_) {
+    rows_->flush(ready_);
+    writeReadyRows();
+  }
+  closed_ = true;
   for (auto* w : {&gauges_, &tankCsv_, &paddleCsv_, &bodiesCsv_, &jointsCsv_, &eventsCsv_})
     if (*w) (*w)->close();
 }

@@ -185,10 +185,10 @@ CourantScale courantScale(const bem::TankOptions& o, bool hasBodies) {
 }
 
 /// Key time.dt: a step [s], or `auto`: bem::calcAutoTimeStep on the free surface's
-/// smallest spacing, the wavemaker's highest frequency with time.dt_phase_error [rad]
-/// per period (default 1e-4), the Courant-type limit and the output interval
-/// (output_every, else snapshot_every) that the step must divide. After readNumerics,
-/// readOutput and readTimeAndGauges (the integrator).
+/// smallest spacing and the wavemaker's highest frequency with time.dt_phase_error
+/// [rad] per period (default 1e-4), apart from the outputs (their rows are
+/// interpolated between the steps); the Courant-type time is reported. After
+/// readNumerics and readTimeAndGauges (the integrator).
 void readTimeStep(const Reader& r, const YAML::Node& root, Scenario& s) {
   const YAML::Node time = Reader::get(root, "time"), dtNode = Reader::get(time, "dt");
   const bool autoDt = dtNode.IsScalar() && dtNode.Scalar() == "auto";
@@ -206,7 +206,6 @@ void readTimeStep(const Reader& r, const YAML::Node& root, Scenario& s) {
   in.dx_min = cs.dx;
   in.wave_speed = cs.c;
   in.phase_error = pe.v;
-  in.base = s.output.output_every > 0.0 ? s.output.output_every : s.output.snapshot_every;
   s.auto_dt = r.library([&] {
     in.f_top = bem::calcTopWaveFrequency(s.tank.wavemaker);
     return bem::calcAutoTimeStep(in);
@@ -246,8 +245,10 @@ void advise(Scenario& s) {
       adviseResolution(s, 2 * kPi / kmax, ", at wavemaker.f_max");
     }
     // Courant-type limit of the free surface: the wave crosses one node spacing per step at most.
+    // Not with time.dt: auto, which states the Courant number and keeps the step within
+    // the measured limits (the Courant number does not set the stability, docs/scenario.md).
     const double courant = cs.c * o.time.dt / cs.dx;
-    if (courant > 1.0)
+    if (courant > 1.0 && !s.auto_dt)
       s.warnings.push_back(fmt::format(
           "time.dt = {} s: Courant number c dt / dx = {:.3g} > 1 (c = {:.3g} m/s, dx = {} m); a smaller step is advised",
           str(o.time.dt), courant, cs.c, str(cs.dx)));
@@ -301,11 +302,12 @@ std::string describeAutoTimeStep(const Scenario& s) {
   const bem::AutoTimeStep& a = *s.auto_dt;
   auto limit = [](double v) { return std::isfinite(v) ? fmt::format("{:.4g} s", v) : std::string("none"); };
   return fmt::format(
-      "time.dt: auto = {} s{}: the least of stability {} (omega dt <= {} for the mesh's shortest wave, omega = {:.4g} "
-      "rad/s), accuracy {} (phase error {} rad per period at the wavemaker's highest frequency) and Courant {}",
-      str(a.dt), a.base > 0.0 ? fmt::format(" ({} s / {})", str(a.base), a.divisions) : std::string(),
-      limit(a.dt_stability), str(bem::getOscillatorStepBound(s.tank.time.integrator)), a.omega_nyquist,
-      limit(a.dt_accuracy), str(a.phase_error), limit(a.dt_courant));
+      "time.dt: auto = {} s: the lesser of stability {} (omega dt <= {} for the mesh's shortest wave, omega = {:.4g} "
+      "rad/s) and accuracy {} (phase error {} rad per period at the wavemaker's highest frequency), to 3 digits; "
+      "Courant number c dt / dx = {}",
+      str(a.dt), limit(a.dt_stability), str(bem::getOscillatorStepBound(s.tank.time.integrator)), a.omega_nyquist,
+      limit(a.dt_accuracy), str(a.phase_error),
+      std::isfinite(a.dt_courant) ? fmt::format("{:.3g}", a.dt / a.dt_courant) : std::string("none"));
 }
 
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& origin,

@@ -2,6 +2,7 @@
 // the structure's sub-steps, the gauges' names).
 #include "nwt/bem/run_settings.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "nwt/bem/detail/str.h"
@@ -25,5 +26,7 @@ void checkRunSettings(const RunSettings& run, const TankOptions& tank) {
     throw InputError("gauges", detail::cat("gauges: ", run.gauge_names.size(), " names (RunSettings::gauge_names) for ",
                                            tank.gauges.size(), " gauges: give one name per gauge"));
 }
+
+long calcNumSteps(double t, double dt) { return std::max(0L, static_cast<long>(std::ceil(t / dt - 1e-9))); }
 
 }  // namespace nwt::bem

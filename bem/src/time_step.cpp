@@ -89,7 +89,6 @@ AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in) {
   AutoTimeStep a;
   const double xs = getOscillatorStepBound(in.method);
   a.omega_nyquist = calcShortestWaveFrequency(in.gravity, in.dx_min);
-  a.base = in.base;
   a.phase_error = in.phase_error;
   a.dt_stability = xs / a.omega_nyquist;
   if (in.f_top > 0.0 && calcPhaseErrorPerPeriod(in.method, xs) > in.phase_error) {
@@ -101,15 +100,16 @@ AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in) {
     }
     a.dt_accuracy = lo / (2.0 * kPi * in.f_top);
   }
-  if (in.wave_speed > 0.0) a.dt_courant = in.dx_min / in.wave_speed;
-  const double dtMax = std::min({a.dt_stability, a.dt_accuracy, a.dt_courant});
+  if (in.wave_speed > 0.0) a.dt_courant = in.dx_min / in.wave_speed;  // reported, not a limit
+  const double dtMax = std::min(a.dt_stability, a.dt_accuracy);
   NWT_ASSERT(dtMax > 0.0 && std::isfinite(dtMax), "calcAutoTimeStep: no positive step");
-  if (in.base > 0.0) {
-    a.divisions = std::max(1L, static_cast<long>(std::ceil(in.base / dtMax * (1.0 - 1e-12))));
-    a.dt = in.base / static_cast<double>(a.divisions);
-  } else {
-    a.dt = dtMax;
-  }
+  // Rounded down to three significant digits: n / 10^m, the double nearest that decimal,
+  // which the resolved scenario writes and reads back as it is.
+  const int m = 2 - static_cast<int>(std::floor(std::log10(dtMax)));
+  const double p = std::pow(10.0, std::abs(m));  // exact for |m| <= 22
+  auto decimal = [&](double n) { return m >= 0 ? n / p : n * p; };
+  const double n = std::floor(m >= 0 ? dtMax * p : dtMax / p);
+  a.dt = decimal(n) <= dtMax ? decimal(n) : decimal(n - 1.0);
   return a;
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "bindings.h"
+#include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank.h"
 #include "nwt/runner.h"
 
@@ -28,9 +29,9 @@ class Simulation {
     const py::gil_scoped_release nogil;
     for (long i = 0; i < n; ++i) runner_->driver().step();
   }
-  /// Steps until the step count reaches round(t / dt) (as `nwt run` to time.end = t).
+  /// Steps until the step count reaches bem::calcNumSteps(t, dt) (as `nwt run` to time.end = t).
   void advanceTo(double t) {
-    const long target = std::lround(t / sc_.tank.time.dt);
+    const long target = bem::calcNumSteps(t, sc_.tank.time.dt);
     if (target > steps()) step(target - steps());
   }
   double time() { return runner_->view().time(); }

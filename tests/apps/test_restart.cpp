@@ -95,6 +95,17 @@ TEST(Restart, TankRunRestartedIsByteForByteTheSame) {
                          0.175, 14, "tank_abm4");
 }
 
+// Rows between the steps (output_every 0.05 s, dt 0.0174 s: each row interpolated from
+// the four steps around it, written two steps late) and snapshots at the nearest steps
+// (0.12 s): the checkpoint at step 22 holds the sampler's buffered steps and the next
+// snapshot's index, and the restart writes the same files byte for byte.
+TEST(Restart, DenseOutputRunRestartedIsByteForByteTheSame) {
+  checkRestartFromMiddle(kFlap + kSmall +
+                             " --set time.end=0.5 --set time.integrator=abm4 --set time.dt=0.0174"
+                             " --set output.output_every=0.05 --set output.snapshot_every=0.12",
+                         0.2, 22, "tank_dense");
+}
+
 // Check 6 of issue 15: an irregular sea (200 components of a JONSWAP spectrum, seed 3)
 // restarted mid-way writes the same files byte for byte, paddle.csv included.
 TEST(Restart, IrregularRunRestartedIsByteForByteTheSame) {

@@ -58,17 +58,52 @@ TEST(Run, AutoTimeStepIsInTheSummary) {
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   const double dt = j["dt_s"].get<double>();
   const auto& a = j["dt_auto"];
-  EXPECT_NEAR(dt * a["divisions"].get<long>(), 0.25, 1e-12);  // divides output.snapshot_every
   EXPECT_LE(dt, a["stability_s"].get<double>());
   EXPECT_LE(dt, a["accuracy_s"].get<double>());
-  EXPECT_LE(dt, a["courant_s"].get<double>());
+  EXPECT_GT(a["courant_s"].get<double>(), 0.0);  // reported, not a limit
   EXPECT_EQ(a["phase_error_rad"].get<double>(), 1e-4);
-  EXPECT_EQ(j["steps"].get<long>(), std::lround(0.5 / dt));
+  EXPECT_EQ(j["steps"].get<long>(), std::lround(std::ceil(0.5 / dt - 1e-9)));  // to time.end at least
   fs::remove_all(out);
   ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort), 0) << slurp(nwt_test::errPath(kWork));
   const auto k = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(k["dt_s"].get<double>(), 0.025);
   EXPECT_FALSE(k.contains("dt_auto"));
+}
+
+// The outputs do not change the run: with time.dt: auto, rows every 0.05 s or 0.1 s
+// (neither a whole number of steps) take the same step, the same paddle.csv (every
+// step) bit for bit, and the same rows at their common times (each interpolated from
+// the same four steps); the rows are at k output_every.
+TEST(Run, OutputIntervalDoesNotChangeTheRun) {
+  fs::create_directories(kWork);
+  auto run = [&](const std::string& every) {
+    const fs::path out = kWork / ("every_" + every);
+    fs::remove_all(out);
+    EXPECT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort + " --set time.dt=auto --set output.output_every=" +
+                  every),
+              0)
+        << slurp(nwt_test::errPath(kWork));
+    return out;
+  };
+  const fs::path a = run("0.05"), b = run("0.1");
+  const auto ja = nlohmann::json::parse(slurp(a / "summary.json")), jb = nlohmann::json::parse(slurp(b / "summary.json"));
+  EXPECT_EQ(ja["dt_s"], jb["dt_s"]);
+  const double dt = ja["dt_s"].get<double>();
+  EXPECT_GT(std::abs(0.05 / dt - std::round(0.05 / dt)), 0.01) << "the test needs outputs between the steps";
+  EXPECT_EQ(slurp(a / "paddle.csv"), slurp(b / "paddle.csv"));
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> v;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) v.push_back(l);
+    return v;
+  };
+  for (const char* f : {"gauges.csv", "tank.csv"}) {
+    const auto la = lines(slurp(a / f)), lb = lines(slurp(b / f));
+    ASSERT_EQ(la.size(), 1u + 11u) << f;  // header + t = 0, 0.05, ..., 0.5
+    ASSERT_EQ(lb.size(), 1u + 6u) << f;
+    for (size_t k = 0; k < lb.size(); ++k) EXPECT_EQ(lb[k], la[k == 0 ? 0 : 2 * k - 1]) << f << " row " << k;
+    EXPECT_EQ(la[3].substr(0, la[3].find(',')), "0.1") << f;
+  }
 }
 
 TEST(Run, RunThatGoesBadExitsThreeAndKeepsRows) {

@@ -673,20 +673,20 @@ TEST(Scenario, TheLibrarysRulesAtTheirLine) {
   expectError(kBase + "initial: {type: solitary_wave}\n", "initial.amplitude", {"t.yaml:19:10", "initial.amplitude = 0 m"});
 }
 
-// time.dt: auto: the least of the three limits (bem/time_step.h) rounded to divide the
-// output interval, stated once in the resolved tree (a number: the same run again),
-// and its tolerance only with it.
+// time.dt: auto: the lesser of the two limits (bem/time_step.h) to three digits, the
+// same whatever the outputs, stated once in the resolved tree (a number: the same run
+// again), and its tolerance only with it.
 TEST(Scenario, AutoTimeStep) {
   const Scenario s = loadScenarioFromString(kBase, "t.yaml", {"time.dt=auto", "output.output_every=0.1"});
   ASSERT_TRUE(s.auto_dt.has_value());
   const nwt::bem::AutoTimeStep& a = *s.auto_dt;
   EXPECT_EQ(s.tank.time.dt, a.dt);
-  EXPECT_NEAR(a.dt * a.divisions, 0.1, 1e-15);
-  const double least = std::min({a.dt_stability, a.dt_accuracy, a.dt_courant});
+  const double least = std::min(a.dt_stability, a.dt_accuracy);
   EXPECT_LE(a.dt, least);
-  ASSERT_GT(a.divisions, 1);
-  EXPECT_GT(0.1 / (a.divisions - 1), least) << "not the largest base / n";
+  EXPECT_GT(a.dt * 1.01, least) << "not the limit to three digits";
   EXPECT_TRUE(std::isfinite(a.dt_accuracy) && std::isfinite(a.dt_courant));  // 1 Hz flap
+  for (const char* out : {"output.output_every=0.03", "output.snapshot_every=0.07", "output.output_every=0"})
+    EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml", {"time.dt=auto", out}).tank.time.dt, a.dt) << out;
   EXPECT_NE(describeAutoTimeStep(s).find("time.dt: auto = "), std::string::npos) << describeAutoTimeStep(s);
   EXPECT_EQ(describeAutoTimeStep(loadScenarioFromString(kBase, "t.yaml")), "");
   const Scenario again = loadScenarioFromString(resolvedYaml(s), "resolved.yaml");

@@ -77,8 +77,9 @@ TEST(TimeStep, Abm4GrowthJumpsBeyondItsBound) {
 }
 
 // Hand: dx = 0.02 m, g = 9.81: omega_N = sqrt(9.81 pi / 0.02) = 39.254 rad/s, the
-// stability limit 0.8 / 39.254 = 0.020380 s; the Courant limit 0.02 / 1.5 = 0.013333 s;
-// base 0.1 s: n = ceil(0.1 / 0.013333) = 8, dt = 0.0125 s.
+// stability limit 0.8 / 39.254 = 0.020380 s; at 1 Hz the accuracy limit is longer
+// (0.027 s), so dt = 0.0203 s, the stability limit to three digits. The Courant-type
+// time 0.02 / 1.5 = 0.013333 s is reported but does not limit the step.
 TEST(TimeStep, AutoStepByHand) {
   AutoTimeStepInputs in;
   in.method = Integrator::ABM4;
@@ -86,28 +87,31 @@ TEST(TimeStep, AutoStepByHand) {
   in.dx_min = 0.02;
   in.f_top = 1.0;
   in.phase_error = 1e-4;
-  in.base = 0.1;
   in.wave_speed = 1.5;
   const AutoTimeStep a = calcAutoTimeStep(in);
   EXPECT_NEAR(a.omega_nyquist, std::sqrt(9.81 * kPi / 0.02), 1e-12);
   EXPECT_NEAR(a.dt_stability, 0.8 / std::sqrt(9.81 * kPi / 0.02), 1e-15);
   EXPECT_NEAR(a.dt_courant, 0.02 / 1.5, 1e-15);
-  EXPECT_EQ(a.divisions, 8);
-  EXPECT_NEAR(a.dt, 0.0125, 1e-15);
+  EXPECT_GT(a.dt_accuracy, a.dt_stability);
+  EXPECT_EQ(a.dt, 0.0203);  // the double of the decimal, as the resolved file writes it
   // The accuracy limit meets its tolerance, and a step 1 % longer does not.
   const double x = 2 * kPi * in.f_top * a.dt_accuracy;
   EXPECT_NEAR(calcPhaseErrorPerPeriod(Integrator::ABM4, x), 1e-4, 1e-9);
   EXPECT_GT(calcPhaseErrorPerPeriod(Integrator::ABM4, 1.01 * x), 1e-4);
-  // Without the Courant speed and the base the accuracy limit is the step at 2 Hz.
-  in.wave_speed = 0.0;
-  in.base = 0.0;
+  // At 2 Hz the accuracy limit halves and is the lesser: dt is it to three digits.
   in.f_top = 2.0;
   const AutoTimeStep b = calcAutoTimeStep(in);
-  EXPECT_EQ(b.dt, std::min(b.dt_stability, b.dt_accuracy));
   EXPECT_NEAR(b.dt_accuracy, a.dt_accuracy / 2, 1e-9);
-  // No frequency: stability alone.
+  EXPECT_LE(b.dt, b.dt_accuracy);
+  EXPECT_GT(b.dt + 1e-4 * (1 + 1e-9), b.dt_accuracy);
+  EXPECT_EQ(b.dt, std::floor(b.dt_accuracy * 1e4) / 1e4);
+  // No frequency: stability alone; a coarse mesh (dx = 2 m, 0.204 s) and a fine one (0.2 mm).
   in.f_top = 0.0;
-  EXPECT_EQ(calcAutoTimeStep(in).dt, calcAutoTimeStep(in).dt_stability);
+  EXPECT_EQ(calcAutoTimeStep(in).dt, 0.0203);
+  in.dx_min = 2.0;
+  EXPECT_EQ(calcAutoTimeStep(in).dt, 0.203);
+  in.dx_min = 0.0002;
+  EXPECT_EQ(calcAutoTimeStep(in).dt, 0.00203);
 }
 
 TEST(TimeStep, AutoStepBadInputs) {

@@ -27,4 +27,9 @@ struct RunSettings {
 /// time.end, time.dt, time.structure_substeps or gauges.
 void checkRunSettings(const RunSettings& run, const TankOptions& tank);
 
+/// The steps of `dt` [s] that a run to time `t` [s] from 0 takes: the fewest that reach
+/// t (to 1e-9 of a step), ceil(t / dt - 1e-9), so the last output time t is inside the
+/// run (`nwt run` to time.end, the Python module's advance_to).
+long calcNumSteps(double t, double dt);
+
 }  // namespace nwt::bem

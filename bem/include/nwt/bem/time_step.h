@@ -50,28 +50,29 @@ struct AutoTimeStepInputs {
   double dx_min = 0.0;        ///< [m] the free surface's smallest node spacing, > 0
   double f_top = 0.0;         ///< [Hz] highest wave frequency to keep accurate; 0 = none (stability only)
   double phase_error = 1e-4;  ///< [rad] allowed phase error per period at f_top, > 0
-  double base = 0.0;          ///< [s] an interval dt must divide (the output interval); 0 = none
-  double wave_speed = 0.0;    ///< [m/s] c of the Courant-type limit c dt / dx_min <= 1; 0 = none
+  double wave_speed = 0.0;    ///< [m/s] c of the Courant-type advice c dt / dx_min <= 1 (reported only); 0 = none
 };
 
 /// The step chosen and what chose it.
 struct AutoTimeStep {
-  double dt = 0.0;              ///< [s] the step: base / n, or the least of the three limits without a base
+  double dt = 0.0;              ///< [s] the step: the lesser of the two limits, rounded down to 3 significant digits
   double dt_stability = 0.0;    ///< [s] getOscillatorStepBound / omega_N
   double dt_accuracy = std::numeric_limits<double>::infinity();  ///< [s] phase_error met at f_top
-  double dt_courant = std::numeric_limits<double>::infinity();   ///< [s] dx_min / wave_speed
+  /// [s] dx_min / wave_speed, the Courant-type advice: reported (and warned of), not a
+  /// limit of the step; the seed catamaran runs at c dt / dx = 1.56 (docs/scenario.md)
+  double dt_courant = std::numeric_limits<double>::infinity();
   double omega_nyquist = 0.0;   ///< [rad/s] the mesh's shortest wave: sqrt(g pi / dx_min) (deep water)
-  long divisions = 1;           ///< [-] n = ceil(base / min(...)) when base > 0
-  double base = 0.0;            ///< [s] the interval divided (AutoTimeStepInputs::base)
   double phase_error = 0.0;     ///< [rad] the tolerance met at f_top (AutoTimeStepInputs::phase_error)
 };
 
 /// dt for `time.dt: auto`: the largest step with omega_N dt <= getOscillatorStepBound
 /// (omega_N = sqrt(g k), k = pi / dx_min, the two-node wave: Dommermuth & Yue's
-/// dt^2 <= 8 dx / (pi g) for RK4), with calcPhaseErrorPerPeriod(2 pi f_top dt) <=
-/// phase_error and with c dt / dx_min <= 1 (the scenario's Courant-type advice),
-/// rounded down to base / n. Throws InputError (keys time.dt_phase_error,
-/// mesh.free_surface_spacing) for a tolerance or spacing that is not positive.
+/// dt^2 <= 8 dx / (pi g) for RK4) and calcPhaseErrorPerPeriod(2 pi f_top dt) <=
+/// phase_error, the two measured limits, rounded down to three significant digits (e.g.
+/// 0.0174 s). It does not depend on the outputs: rows between steps are interpolated
+/// (nwt/output/output_schedule.h). The Courant-type time dx_min / wave_speed is only
+/// reported. Throws InputError (keys time.dt_phase_error, mesh.free_surface_spacing)
+/// for a tolerance or spacing that is not positive.
 AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in);
 
 }  // namespace nwt::bem

@@ -17,6 +17,7 @@
 #include "nwt/bem/tank.h"
 #include "nwt/output/checkpoint_file.h"
 #include "nwt/output/csv_writer.h"
+#include "nwt/output/output_schedule.h"
 #include "nwt/output/vtk_writer.h"
 
 namespace nwt::app {
@@ -90,7 +91,12 @@ class RunRecorder {
   /// Records step `step` (0 = the initial state): the energy and volume bookkeeping
   /// every step (the wavemaker work by the trapezoid rule), the events of the step
   /// (RecordedSystem::takeEvents, and addEvent's) as rows of events.csv, CSV rows every
-  /// output_every and a snapshot every snapshot_every.
+  /// output_every and a snapshot every snapshot_every. When output_every is a whole
+  /// number of steps (isWholeSteps), the rows are those of every n-th step; otherwise
+  /// they are at the times k output_every, interpolated from the steps around them
+  /// (RowSampler; each row is written two steps after its time, the last ones by
+  /// close()). Snapshots: every n-th step when snapshot_every is n steps, else at the
+  /// step nearest each k snapshot_every (SnapshotSchedule).
   void record(long step, RecordedSystem& system);
   /// An event found outside the driver (by an output, e.g. a wet-deck contact): written
   /// to events.csv with the next record(), counted in summary.json.
@@ -101,7 +107,8 @@ class RunRecorder {
   void recordLastGood(RecordedSystem& system);
   /// Stores the bookkeeping and the size of every CSV file in `ckpt` (records "rec.*").
   void save(CheckpointFile& ckpt) const;
-  /// Closes the CSV files (idempotent). Throws std::runtime_error if closing fails.
+  /// Writes the rows still waiting for the steps after them (RowSampler::flush), then
+  /// closes the CSV files (idempotent). Throws std::runtime_error if closing fails.
   void close();
 
   /// summary.json's fields from the bookkeeping: scenario, volume and energy errors,
@@ -127,11 +134,21 @@ class RunRecorder {
 
  private:
   void writeSnapshot(RecordedSystem& system, const std::string& file);
+  /// One row of every CSV record but paddle.csv, without t: the gauges, the bodies, the
+  /// joints, then tank.csv's columns; written by writeRows.
+  std::vector<double> makeRow(RecordedSystem& system, const bem::TankMeasurements& m,
+                              const bem::FreeSurfaceState& s, double t, double volErr, double E);
+  void writeRows(double t, const std::vector<double>& row);
+  void writeReadyRows();
   void writeEvents(RecordedSystem& system);
   const bem::Tank& tank_;
   std::filesystem::path out_;
   RecorderOptions opt_;
   long outEvery_ = 1, snapEvery_ = 0;
+  std::unique_ptr<RowSampler> rows_;       ///< output_every not a whole number of steps
+  std::unique_ptr<SnapshotSchedule> snaps_;  ///< snapshot_every not a whole number of steps
+  std::vector<std::pair<double, std::vector<double>>> ready_;
+  bool closed_ = false;
   double tQuiet_ = 0.0;
   std::unique_ptr<CsvWriter> gauges_, tankCsv_, paddleCsv_, bodiesCsv_, jointsCsv_, eventsCsv_;
   std::unique_ptr<PvdIndex> pvd_;

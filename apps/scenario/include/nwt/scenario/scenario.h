@@ -131,7 +131,7 @@ struct Scenario {
 };
 
 /// One line on the step `time.dt: auto` chose and the limits that chose it, e.g.
-/// "time.dt: auto = 0.0125 s (0.1 s / 8): the least of stability 0.0204 s, ...";
+/// "time.dt: auto = 0.0203 s: the lesser of stability 0.02038 s (...) and accuracy ...";
 /// empty when time.dt is a number.
 std::string describeAutoTimeStep(const Scenario& s);
 
