@@ -117,20 +117,37 @@ double spacingDrift(const FreeSurfaceState& s, int g, const MeshOptions& mesh) {
   return drift;
 }
 
-void regridSegment(FreeSurfaceState& s, int g, const MeshOptions& mesh) {
+RegridMap::Segment regridSegment(FreeSurfaceState& s, int g, const MeshOptions& mesh) {
   const SegmentCurve cv(s, g, true);
   const int o = s.segmentStart(g), n = s.segments[g];
   const std::vector<double> T = gradedNodes(0.0, cv.S.back(), g > 0, g + 1 < s.numSegments(), mesh, 2, n);
+  RegridMap::Segment map{o, cv.c, cv.c};
   for (int j = 1; j + 1 < n; ++j) {  // the end nodes stay
     const double cc = cv.paramAt(T[j]);
     const int k = cv.x.interval(cc);
     s.x(o + j) = cv.x.eval(k, cc, 0);
     s.y(o + j) = cv.y.eval(k, cc, 0);
     s.phi(o + j) = cv.phi.value(T[j]);
+    map.cn[j] = cc;
+  }
+  return map;
+}
+
+void RegridMap::apply(Eigen::Ref<Eigen::VectorXd> v) const {
+  NWT_ASSERT(v.size() == 3 * size, "RegridMap::apply: a vector of [x; y; phi] of every node");
+  std::vector<double> f;
+  for (const Segment& sg : segments) {
+    const int n = static_cast<int>(sg.c.size());
+    for (int part = 0; part < 3; ++part) {
+      const int o = part * size + sg.offset;
+      f.assign(v.data() + o, v.data() + o + n);
+      const CubicSpline sp(sg.c, f);
+      for (int j = 1; j + 1 < n; ++j) v(o + j) = sp.value(sg.cn[j]);
+    }
   }
 }
 
-int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh) {
+int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh, RegridMap* map) {
   const int every = mesh.regrid_every > 0 ? mesh.regrid_every : (mesh.regrid_ratio > 0.0 ? 1 : 0);
   if (every == 0 || steps % every != 0) return 0;
   // A tangled or non-finite surface is left as it is: the next evaluation throws RunError
@@ -141,11 +158,12 @@ int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh) {
           (j > o && !(s.x(j) > s.x(j - 1))))
         return 0;
   int done = 0;
+  if (map) *map = RegridMap{{}, s.size()};
   for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++]) {
     if (mesh.regrid_ratio > 0.0 && !(spacingDrift(s, g, mesh) > mesh.regrid_ratio)) continue;
     const int n = s.segments[g];
     const Eigen::VectorXd x = s.x.segment(o, n), y = s.y.segment(o, n), phi = s.phi.segment(o, n);
-    regridSegment(s, g, mesh);
+    RegridMap::Segment moved = regridSegment(s, g, mesh);
     // A surface that folds steeply (a jet running up a hull) can give the new nodes
     // x out of order: then keep the old ones, so that the next evaluation finds the
     // surface as the step left it (and stops with the place if it is tangled).
@@ -155,6 +173,7 @@ int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh) {
       s.x.segment(o, n) = x, s.y.segment(o, n) = y, s.phi.segment(o, n) = phi;
       continue;
     }
+    if (map) map->segments.push_back(std::move(moved));
     ++done;
   }
   return done;

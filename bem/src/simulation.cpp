@@ -119,11 +119,15 @@ void TankSimulation::step() {
   const MeshOptions& mesh = tank_.getOptions().mesh;
   if (regridEnabled(mesh)) {
     FreeSurfaceState s = getSurface();
-    if (regridIfDue(steps_, s, mesh) > 0) {
+    RegridMap map;
+    if (regridIfDue(steps_, s, mesh, &map) > 0) {
       y_ = s.pack();
-      stepper_.reset();  // the history is of the old nodes: start up again with RK4
       last_ = -1;
       ++regrids_;
+      // The history is of the old nodes: carried to the new ones (RegridMap), with f
+      // evaluated at the new state; ABM4 goes on without start-up steps.
+      stepper_.carryHistory([&](Eigen::VectorXd& f) { map.apply(f); }, t_, y_,
+                            [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); });
     }
   }
 }

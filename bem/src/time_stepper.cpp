@@ -42,6 +42,13 @@ void TimeStepper::restore(const std::vector<Eigen::VectorXd>& h, long evaluation
   setNumEvaluations(evaluations);
 }
 
+void TimeStepper::carryHistory(const std::function<void(Eigen::VectorXd&)>& carry, double t,
+                               const Eigen::VectorXd& y, const Rhs& f) {
+  if (!have_) return;
+  for (int k = 1; k < nhist_; ++k) carry(hist_[k]);
+  eval(f, t, y, hist_[0]);
+}
+
 void TimeStepper::prepare(double t, const Eigen::VectorXd& y, const Rhs& f) {
   if (have_) return;
   Eigen::VectorXd f0;

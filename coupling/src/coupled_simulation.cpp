@@ -283,7 +283,7 @@ void CoupledSimulation::step() {
       throw;
     }
     ++steps_;
-    if (remapFluid()) realizeCurrent();  // f and the loads at the new nodes start the new history
+    remapFluid();
     return;
   }
   auto f = [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); };
@@ -316,14 +316,34 @@ void CoupledSimulation::step() {
 bool CoupledSimulation::remapFluid() {
   if (!hydro_) return false;
   Eigen::VectorXd z = y_.segment(z0_, nz_);
-  if (!hydro_->remapFluidState(steps_, z)) return false;
+  HydroModel::FluidCarry carry;
+  if (!hydro_->remapFluidState(steps_, z, carry)) return false;
   y_.segment(z0_, nz_) = z;
   SimTK::Vector& Y = state_.updY();
   std::copy(y_.data(), y_.data() + y_.size(), &Y[0]);
-  stepper_.reset();
-  nhist_ = 0;
   lastEvalTime_ = NAN;
   ++regrids_;
+  // The history of the fluid's derivatives goes to the new nodes with them (the
+  // structure's and the loads' stay); the derivative at the new state is evaluated.
+  auto carryFluid = [&](Eigen::VectorXd& f) { carry(f.segment(z0_, nz_)); };
+  const double t = getTime();
+  if (m_ > 1) {
+    if (!carry || nhist_ == 0) {
+      nhist_ = 0;
+      realizeCurrent();  // f and the loads at the new nodes start the new history
+      return true;
+    }
+    for (int k = 1; k < nhist_; ++k) carryFluid(fh_[k]);
+    fullEval(t, y_, fh_[0], lh_[0]);
+    return true;
+  }
+  if (!carry || !stepper_.hasCurrent()) {
+    stepper_.reset();
+    return true;
+  }
+  stepper_.carryHistory(carryFluid, t, y_, [this](double ts, const Eigen::VectorXd& y, Eigen::VectorXd& d) {
+    rhs(ts, y, d);
+  });
   return true;
 }
 

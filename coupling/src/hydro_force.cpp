@@ -370,7 +370,9 @@ const std::vector<bem::BodyState>& HydroForce::getBodyStates(const State& state)
 long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
 int HydroForce::getNumBodies() const { return impl_->getNumBodies(); }
 
-bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z) { return impl_->model_.remapFluidState(step, z); }
+bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z, HydroModel::FluidCarry& carry) {
+  return impl_->model_.remapFluidState(step, z, carry);
+}
 const HydroModel& HydroForce::getModel() const { return impl_->model_; }
 HydroModel& HydroForce::updModel() { return impl_->model_; }
 

@@ -65,12 +65,14 @@ void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
   ev_.hasPressure = false;
 }
 
-bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
+bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) {
   const bem::MeshOptions& mesh = tank_.getOptions().mesh;
   if (!bem::regridEnabled(mesh)) return false;
   bem::FreeSurfaceState s = calcSurface(z);
-  if (bem::regridIfDue(step, s, mesh) == 0) return false;
+  bem::RegridMap map;
+  if (bem::regridIfDue(step, s, mesh, &map) == 0) return false;
   z = s.pack();
+  carry = [map = std::move(map)](Eigen::Ref<Eigen::VectorXd> v) { map.apply(v); };
   return true;
 }
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 
 #include "nwt/bem/error.h"
@@ -208,7 +210,45 @@ TEST(Regrid, StillTankStaysStill) {
   EXPECT_LT((s.x - s0.x).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(s.y.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(s.phi.cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_EQ(sim.getNumEvaluations(), 5 * 5);
+  // The history goes on through each regrid (one evaluation at the new nodes, not a new
+  // start-up): steps 1-3 are the RK4 start-up (1 + 4, 4, 4 evaluations), 4-5 ABM4 (2
+  // each), plus one after each of the 5 regrids: 22.
+  EXPECT_EQ(sim.getNumEvaluations(), 5 + 4 + 4 + 2 + 2 + 5);
+}
+
+// The history carried through a regrid (RegridMap::apply): per-node values that are a
+// smooth function of the position, G(x) = cos(3 x) (and 2 G, 3 G in the y and phi
+// thirds), become G at the new nodes to the spline's O(h^4) (the same bound as the
+// surface's own, 5.2e-5 at 61 nodes: 5/384 h^4 max|G^(4)| = 5/384 0.08^4 81 = 4.3e-5);
+// the ends stay bit for bit, and a map of no segment changes nothing.
+TEST(Regrid, MapCarriesPerNodeValuesToTheNewNodes) {
+  FreeSurfaceState s = wavySurface(61);
+  const FreeSurfaceState before = s;
+  MeshOptions m = uniformMesh();
+  m.regrid_every = 1;
+  RegridMap map;
+  ASSERT_EQ(regridIfDue(1, s, m, &map), 1);
+  ASSERT_EQ(map.segments.size(), 1u);
+  const int n = s.size();
+  Eigen::VectorXd v(3 * n);
+  for (int j = 0; j < n; ++j)
+    for (int part = 0; part < 3; ++part) v(part * n + j) = (part + 1) * std::cos(3.0 * before.x(j));
+  const Eigen::VectorXd old = v;
+  map.apply(v);
+  double worst = 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int part = 0; part < 3; ++part)
+      worst = std::max(worst, std::abs(v(part * n + j) - (part + 1) * std::cos(3.0 * s.x(j))) / (part + 1));
+  EXPECT_LT(worst, 5.0 / 384.0 * std::pow(0.08, 4) * 81.0);
+  for (int part = 0; part < 3; ++part) {
+    EXPECT_EQ(v(part * n), old(part * n));
+    EXPECT_EQ(v(part * n + n - 1), old(part * n + n - 1));
+  }
+  EXPECT_GT((v - old).cwiseAbs().maxCoeff(), 0.01);  // the crowded start moved
+  const RegridMap none{{}, n};
+  Eigen::VectorXd w = old;
+  none.apply(w);
+  EXPECT_EQ(w, old);
 }
 
 // A surface that runs almost straight up at its end (a jet up a hull's side, as in the
@@ -241,4 +281,55 @@ TEST(Regrid, FoldingSurfaceIsNotRegriddedIntoCrossedNodes) {
   EXPECT_EQ(t.x, s.x);
   EXPECT_EQ(t.y, s.y);
   EXPECT_EQ(t.phi, s.phi);
+}
+
+// A regridded ABM4 run keeps its history (the nodes' velocities carried to the new nodes,
+// f evaluated at the new state): a 6 m flap tank, 0.9 Hz, a 10 mm stroke, 4 s at
+// dt = 0.025 s, every segment regridded every 5 steps, against the same run without
+// regrids: the surface elevation at x = 3 m differs by the regrids' interpolation error,
+// which falls as h^4 (more than 8 times from 0.1 m to 0.05 m; a history left on the old
+// nodes would fall as h, a fresh start-up not at all). Each regrid costs one evaluation:
+// 160 steps of ABM4 take 1 + 3 x 4 (start-up) + 157 x 2 + 32 = 359.
+TEST(Regrid, AbmRunKeepsItsHistoryThroughRegrids) {
+  auto run = [](double h, int every, long& evals, long& regrids) {
+    TankOptions o;
+    o.tank.length = 6.0;
+    o.mesh.free_surface_spacing = h;
+    o.mesh.wall_spacing = 0.1;
+    o.mesh.bottom_spacing = 0.3;
+    o.mesh.regrid_every = every;
+    o.wavemaker.frequency = 0.9;
+    o.wavemaker.amplitude = 0.01;
+    o.wavemaker.ramp = 2.0;
+    o.time.integrator = Integrator::ABM4;
+    o.time.dt = 0.025;
+    const Tank tank(o);
+    TankSimulation sim(tank);
+    std::vector<double> eta;
+    for (int i = 0; i < 160; ++i) {
+      sim.step();
+      eta.push_back(tank.calcElevation(sim.getSurface(), 3.0));
+    }
+    evals = sim.getNumEvaluations();
+    regrids = sim.getNumRegrids();
+    return eta;
+  };
+  double err[2];
+  for (int r = 0; r < 2; ++r) {
+    const double h = r == 0 ? 0.1 : 0.05;
+    long e0, r0, e1, r1;
+    const std::vector<double> ref = run(h, 0, e0, r0), got = run(h, 5, e1, r1);
+    EXPECT_EQ(r0, 0);
+    EXPECT_EQ(r1, 32);
+    EXPECT_EQ(e0, 1 + 3 * 4 + 157 * 2);
+    EXPECT_EQ(e1, e0 + r1);
+    double lo = 0, hi = 0, worst = 0;
+    for (size_t i = 0; i < ref.size(); ++i) {
+      lo = std::min(lo, ref[i]), hi = std::max(hi, ref[i]);
+      worst = std::max(worst, std::abs(got[i] - ref[i]));
+    }
+    err[r] = worst / (hi - lo);
+    std::printf("h = %.2f m: regridded against unregridded %.3g of the range %.3g m\n", h, err[r], hi - lo);
+  }
+  EXPECT_GT(err[0] / err[1], 8.0);
 }

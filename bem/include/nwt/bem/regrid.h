@@ -7,6 +7,7 @@
 // waterlines). Design and cost: docs/architecture.md, "Regridding".
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "nwt/bem/tank_options.h"
@@ -36,13 +37,34 @@ std::vector<double> segmentArcLength(const FreeSurfaceState& s, int g);
 /// node count over the same arc length). 1 on the target layout.
 double spacingDrift(const FreeSurfaceState& s, int g, const MeshOptions& mesh);
 
+/// Where a regrid put the new nodes of each segment it regridded, in the old nodes'
+/// chord-length parameter: so that a vector of per-node values of the old nodes (the
+/// integrator's history of their velocities) can be carried to the new ones. The nodes
+/// are fluid particles, so a new node is the particle of the old labels at c*, and its
+/// velocity at an earlier step is the old nodes' velocities interpolated at c*.
+struct RegridMap {
+  struct Segment {
+    int offset = 0;             ///< first node of the segment in the state
+    std::vector<double> c, cn;  ///< the old nodes' chord parameter [m] and the new nodes' c* [m]
+  };
+  std::vector<Segment> segments;
+  int size = 0;  ///< nodes of the whole surface (FreeSurfaceState::size)
+  bool empty() const { return segments.empty(); }
+  /// Carries `v`, laid out like FreeSurfaceState::pack() ([x; y; phi] of the old nodes,
+  /// 3 size values), to the new nodes: on each regridded segment the interior entries
+  /// of each third become the cubic spline over the old c at the new c* (O(h^4), as the
+  /// regrid itself); the end nodes and the other segments keep theirs bit for bit.
+  void apply(Eigen::Ref<Eigen::VectorXd> v) const;
+};
+
 /// Redistributes the interior nodes of segment g along its splines to the arc-length
 /// positions s* of gradedNodes (same count, ends kept bit for bit): x, y are the
 /// splines x(c), y(c) at the chord parameter c where the arc length s(c) = s* (Newton
 /// on s(c), safeguarded by bisection, to 1e-13 of the arc length), Phi the cubic spline
 /// Phi(s) over the nodes' arc lengths at s*. Error O(h^4) in both (test_regrid).
 /// The end nodes of the segments next to a body count as at a body (grading).
-void regridSegment(FreeSurfaceState& s, int g, const MeshOptions& mesh);
+/// Returns the segment's entry of the RegridMap (the old c and the new nodes' c*).
+RegridMap::Segment regridSegment(FreeSurfaceState& s, int g, const MeshOptions& mesh);
 
 /// True when mesh.regrid_every or mesh.regrid_ratio turns regridding on.
 inline bool regridEnabled(const MeshOptions& mesh) { return mesh.regrid_every > 0 || mesh.regrid_ratio > 0.0; }
@@ -53,7 +75,7 @@ inline bool regridEnabled(const MeshOptions& mesh) { return mesh.regrid_every > 
 /// else only the segments whose spacingDrift exceeds regrid_ratio. Depends only on
 /// `steps` and `s`, so restarts repeat it. A surface with non-finite values or crossed
 /// nodes is left alone (the next Tank::evaluate throws RunError with the place).
-/// Returns the number of segments regridded.
-int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh);
+/// Returns the number of segments regridded; with `map`, fills it (RegridMap) for them.
+int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh, RegridMap* map = nullptr);
 
 }  // namespace nwt::bem

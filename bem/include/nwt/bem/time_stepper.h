@@ -45,6 +45,12 @@ class TimeStepper {
   }
   /// Forgets the history (after a change of state outside the integrator).
   void reset() { have_ = false; nhist_ = 0; }
+  /// After a change of variables of the state outside the integrator (a regrid): `carry`
+  /// maps each older derivative of the history to the new variables, and f at the new
+  /// current point (t, y) is evaluated (counted). Without a current derivative (RK4
+  /// between steps) there is nothing to carry: the history stays empty.
+  void carryHistory(const std::function<void(Eigen::VectorXd&)>& carry, double t, const Eigen::VectorXd& y,
+                    const Rhs& f);
   long getNumEvaluations() const { return evals_; }
   /// Restores the evaluation count (restarts).
   void setNumEvaluations(long n) { evals_ = n; }

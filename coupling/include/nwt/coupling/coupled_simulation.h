@@ -84,9 +84,10 @@ class CoupledSimulation : public bem::Driver {
   void setSteppingState(const bem::SteppingState& s) override;
 
   /// One step of dt, then the model's fluid remap (HydroModel::remapFluidState: the
-  /// free-surface regrid); after a remap the integrator history restarts (RK4
-  /// start-up steps as at t = 0). Throws RunError from the tank (the state stays at
-  /// the last good step).
+  /// free-surface regrid); after a remap the integrator's history of the fluid's
+  /// derivatives is carried to the new nodes (bem::RegridMap) and the derivative at the
+  /// new state evaluated, so ABM4 goes on without start-up steps (RK4 has no history).
+  /// Throws RunError from the tank (the state stays at the last good step).
   void step() override;
   /// The events of the HydroForce's model (HydroModel::takeEvents) since the last call;
   /// none without a HydroForce given to the constructor.

@@ -100,7 +100,7 @@ class HydroForce {
   int getFluidStateSize() const;
 
   /// HydroModel::remapFluidState of the model (CoupledSimulation, after a step).
-  bool remapFluidState(long step, Eigen::VectorXd& z);
+  bool remapFluidState(long step, Eigen::VectorXd& z, HydroModel::FluidCarry& carry);
   /// The fluid model (CoupledSimulation: its segments and memory for the stepping state).
   const HydroModel& getModel() const;
   HydroModel& updModel();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,13 +42,18 @@ class HydroModel {
   /// accelerations a (3 nb: [ax, ay, alpha] of each origin in W) that Simbody will
   /// produce (for pressure output: p = p0 - dp/da a). Default: no-op.
   virtual void setAccelerations(const Eigen::VectorXd& a) { (void)a; }
+  /// Carries a vector laid out like z (a derivative of it) from the old fluid state to
+  /// the remapped one, in place (remapFluidState).
+  using FluidCarry = std::function<void(Eigen::Ref<Eigen::VectorXd>)>;
   /// Called by CoupledSimulation after step number `step` (>= 1): the model may
   /// redistribute its fluid state z in place (free-surface regridding). Returns true
-  /// when it changed z; the integrator history then restarts. It must depend only on
-  /// `step` and z (restarts repeat it). Default: no change.
-  virtual bool remapFluidState(long step, Eigen::VectorXd& z) {
+  /// when it changed z. With `carry` set (here to a function), the integrator carries
+  /// its history of z's derivatives to the new z with it; left empty, the history
+  /// restarts. It must depend only on `step` and z (restarts repeat it). Default: no change.
+  virtual bool remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) {
     (void)step;
     (void)z;
+    (void)carry;
     return false;
   }
   /// The node count of each free-surface segment of z, for the stepping state

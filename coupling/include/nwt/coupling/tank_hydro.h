@@ -38,8 +38,8 @@ class TankHydro : public HydroModel {
   /// is bem::Tank::reevaluate on it (time.corrector_reuse of the tank's options).
   void offerBoundaryReuse() override { reuse_ = true; }
   /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
-  /// mesh.regrid_ratio of the tank's options).
-  bool remapFluidState(long step, Eigen::VectorXd& z) override;
+  /// mesh.regrid_ratio of the tank's options); `carry` is the regrid's bem::RegridMap.
+  bool remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) override;
   std::vector<int> getFluidSegments() const override { return initial_.segments; }
   bem::EventList takeEvents() override { return std::exchange(events_, {}); }
   /// The lagging couplings' memory: Explicit, the previous evaluation's
