@@ -174,7 +174,7 @@ std::vector<RigidPiece> calcUnderside(const std::vector<RigidPiece>& axes, doubl
 
 AirGap calcAirGap(const FreeSurfaceState& s, const Eigen::VectorXd& dstate, int first, int last,
                   const std::vector<RigidPiece>& deck) {
-  NWT_ASSERT(dstate.size() == 3 * s.size(), "calcAirGap: dstate does not fit the surface state");
+  NWT_ASSERT(dstate.size() == 3 * s.size() + s.paddle.size(), "calcAirGap: dstate does not fit the surface state");
   NWT_ASSERT(first >= 0 && first <= last && last < s.numSegments(), "calcAirGap: free-surface segment out of range");
   AirGap gap;
   const Deck d(deck);

@@ -126,11 +126,15 @@ void TankSimulation::step() {
   const MeshOptions& mesh = tank_.getOptions().mesh;
   if (regridEnabled(mesh)) {
     FreeSurfaceState s = getSurface();
-    if (regridIfDue(steps_, s, mesh) > 0) {
+    RegridMap map;
+    if (regridIfDue(steps_, s, mesh, &map) > 0) {
       y_ = s.pack();
-      stepper_.reset();  // the history is of the old nodes: start up again with RK4
       last_ = -1;
       ++regrids_;
+      // The history is of the old nodes: carried to the new ones (RegridMap), with f
+      // evaluated at the new state; ABM4 goes on without start-up steps.
+      stepper_.carryHistory([&](Eigen::VectorXd& f) { map.apply(f); }, t_, y_,
+                            [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); });
     }
   }
 }
@@ -154,9 +158,10 @@ void TankSimulation::setSteppingState(const SteppingState& s) {
   if (s.kind != getKind())
     throw InputError("restart", "the checkpoint's state is of a `" + s.kind + "` run, this is a `tank` run");
   if (s.y.size() != y_.size() || s.segments != segments_) {
-    throw InputError("restart", "the checkpoint's free surface has " + std::to_string(s.y.size() / 3) +
-                                    " nodes in segments [" + detail::joined(s.segments) + "], this tank has " +
-                                    std::to_string(y_.size() / 3) + " in [" + detail::joined(segments_) + "]");
+    throw InputError("restart", "the checkpoint's free surface has " + std::to_string(s.y.size()) +
+                                    " values (3 per node, then the active absorber's states) in segments [" +
+                                    detail::joined(s.segments) + "], this tank has " + std::to_string(y_.size()) +
+                                    " in [" + detail::joined(segments_) + "]");
   }
   BreakingTracker breaking(tank_);
   breaking.unpack(s.model);  // checks it before anything changes

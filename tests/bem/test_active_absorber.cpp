@@ -195,3 +195,27 @@ TEST(ActiveAbsorber, ReflectionTableOfTheDocs) {
     std::printf("\n");
   }
 }
+
+// Regrids (ABM4, its history carried to the new nodes, RegridMap) leave the absorber's
+// states alone: they are not per node. A wave from a flap of 1 cm stroke amplitude, regridded every
+// 10 steps, against the same run without regrids, over 2.5 s (the ramp's 2 s and after):
+// the stroke's correction X_c and the filter's states agree to 1 % of their size (the
+// regrid's interpolation of the surface, O(h^4), moves eta_p by a little).
+TEST(ActiveAbsorber, RegridsCarryTheStates) {
+  auto run = [](int every) {
+    nb::TankOptions o = flapTank();
+    o.time.integrator = nb::Integrator::ABM4;
+    o.mesh.regrid_every = every;
+    const nb::Tank tank(o);
+    nb::TankSimulation sim(tank, tank.initialState());
+    for (int i = 0; i < 125; ++i) sim.step();
+    EXPECT_EQ(sim.getNumRegrids() > 0, every > 0);
+    return sim.getSurface().paddle;
+  };
+  const Eigen::VectorXd with = run(10), without = run(0);
+  ASSERT_EQ(with.size(), nb::ActiveAbsorber::kStates);
+  std::printf("states with regrids %.6g %.6g %.6g, without %.6g %.6g %.6g\n", with(0), with(1), with(2), without(0),
+              without(1), without(2));
+  EXPECT_GT(without.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LT((with - without).cwiseAbs().maxCoeff(), 0.01 * without.cwiseAbs().maxCoeff());
+}

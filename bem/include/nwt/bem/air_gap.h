@@ -48,7 +48,7 @@ struct AirGap {
 /// piece where their ends differ), and the free-surface segments first..last of `s` (the
 /// segments between two hulls: segment k lies between body k-1 and body k). Each segment
 /// is the tank's parametric cubic spline X(c), Y(c) over the chord length c of its nodes
-/// (as in Tank::calcElevation), its nodes' velocities (the first two thirds of `dstate`,
+/// (as in Tank::calcElevation), its nodes' velocities (the first 2 s.size() values of `dstate`,
 /// Tank::evaluate's d/dt of FreeSurfaceState::pack()) splined over the same c. The
 /// clearance is sampled at 8 points per spline interval and its least sample refined by
 /// golden-section search to 1e-12 of the segment's chord; the wetted length's ends are
