@@ -17,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -191,317 +192,408 @@ Scenario checkpointScenario(const std::string& path, const std::vector<std::stri
   return loadScenarioFromString(c.getString("scenario.yaml"), c.getString("scenario.path"), sets);
 }
 
-int runScenario(const Scenario& sc, const RunOptions& ro) {
-  const bem::TankOptions& o = sc.tank;
-  if (!ro.restart.empty() && !ro.initial_state.empty())
+namespace {
+
+/// One `nwt run`, in stages: the start (a restart, an initial state or a fresh start),
+/// the output folder and recorders, the loop of steps, and the end (summary.json, the
+/// plots and the report). Each stage is a member function; runScenario calls run().
+class ScenarioRun {
+ public:
+  ScenarioRun(const Scenario& sc, const RunOptions& ro) : sc_(sc), ro_(ro), o_(sc.tank) {}
+  int run();
+
+ private:
+  // The start.
+  void checkOptions() const;
+  void readRestart();
+  void readInitialState();
+  void startFromInitialState();
+  // The output folder and the recorders.
+  void openOutputs();
+  void writeCheckpoint();
+  // The loop.
+  void loop();
+  void recordFailure(const RunError& e);
+  // The end.
+  nlohmann::json summaryExtra();
+  void addTiming(nlohmann::json& extra);
+  void launchPlots();
+  std::string report(const nlohmann::json& j) const;
+  double wall() const {
+    return wallBefore_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  }
+
+  const Scenario& sc_;
+  const RunOptions& ro_;
+  const bem::TankOptions& o_;
+  std::optional<CheckpointFile> resume_, initial_;  // checkpoints read, checked against sc_
+  fs::path resumePath_, initialPath_;
+  std::unique_ptr<bem::Tank> tank_;
+  std::unique_ptr<Runner> runner_;
+  fs::path out_, ckptDir_;
+  std::unique_ptr<RunRecorder> rec_;
+  std::unique_ptr<AirGapRecorder> airGap_;  // the wet decks' air gap: runs with beams
+  double ckEverySeconds_ = 0.0, wallBefore_ = 0.0;
+  std::chrono::steady_clock::time_point wall0_;
+  double outputTime_ = 0.0;  // [s] in the recorders (rows, snapshots, their evaluations)
+  std::string status_ = "completed", failure_, lastCheckpoint_;
+  nlohmann::json failedAt_;  // summary.json "failed_at": where and when a run went bad
+  int code_ = 0;
+  long checkpointStep_ = -1;
+  PlotLaunch plots_, film_;
+};
+
+int ScenarioRun::run() {
+  checkOptions();
+  readRestart();
+  readInitialState();
+  tank_ = std::make_unique<bem::Tank>(o_, sc_.hullSections());  // validates before anything is written
+  runner_ = makeRunner(*tank_, sc_);
+  bem::Driver& driver = runner_->driver();
+  driver.setNumThreads(ro_.threads);
+  if (resume_) driver.setSteppingState(loadSteppingState(*resume_));
+  if (initial_) startFromInitialState();
+  openOutputs();
+  loop();
+  const nlohmann::json extra = summaryExtra();
+  const nlohmann::json j = rec_->finish(status_, code_, driver.getNumSteps(), driver.getNumEvaluations(),
+                                        runner_->view().time(), extra);
+  launchPlots();
+  if (code_) fmt::print(stderr, "nwt: {}\n", failure_);  // errors (and interruptions) print even with --quiet
+  if (status_ == "interrupted")
+    fmt::print(stderr, "nwt: checkpoint {}; continue with: nwt run --restart {}\n", lastCheckpoint_,
+               (ckptDir_ / "LATEST").string());
+  if (!ro_.quiet) fmt::print(stderr, "{}", report(j));
+  return code_;
+}
+
+void ScenarioRun::checkOptions() const {
+  if (!ro_.restart.empty() && !ro_.initial_state.empty())
     throw InputError("--initial-state", "--restart continues a run, --initial-state starts a new one: give one");
-  bem::checkNumThreads(ro.threads);
-  if (!(ro.checkpoint_every >= 0.0) || !std::isfinite(ro.checkpoint_every))
+  bem::checkNumThreads(ro_.threads);
+  if (!(ro_.checkpoint_every >= 0.0) || !std::isfinite(ro_.checkpoint_every))
     throw InputError("--checkpoint-every",
-                     fmt::format("--checkpoint-every = {} s: must be >= 0 (0 = only at the end)", ro.checkpoint_every));
-  // Checkpoints to read, checked against this scenario before anything is written.
-  std::optional<CheckpointFile> resume, initial;
-  fs::path resumePath, initialPath;
-  if (!ro.restart.empty()) {
-    resumePath = resolveCheckpoint(ro.restart, "--restart");
-    resume = CheckpointFile::read(resumePath.string());
-    const std::string d = firstDifference(scenarioOf(*resume), sc, [](const std::string& k) {
-      return k != "time.end" && !startsWith(k, "output.plots") && k != "output.animation";
-    });
-    if (!d.empty())
-      throw InputError("--restart", fmt::format("--restart {}: the scenario differs from the checkpoint's ({}); "
-                                                "only time.end and output.plots may change",
-                                                ro.restart, d));
-    if (!ro.out_dir.empty())
-      throw InputError("--out", "--out with --restart: a restart continues in its run folder (the checkpoint's)");
-  }
-  if (!ro.initial_state.empty()) {
-    initialPath = resolveCheckpoint(ro.initial_state, "--initial-state");
-    initial = CheckpointFile::read(initialPath.string());
-    // The state fits the same tank, fluid and structure; the rest (wavemaker, time,
-    // mesh smoothing, beach, gauges, outputs) is the new scenario's.
-    const std::string d = firstDifference(scenarioOf(*initial), sc, [](const std::string& k) {
-      if (startsWith(k, "bodies.") && k.find(".initial") != std::string::npos) return false;  // the release offsets
-      return startsWith(k, "tank.") || startsWith(k, "fluid.") || startsWith(k, "bodies") ||
-             startsWith(k, "beams") || k == "mesh.free_surface_spacing" || k == "mesh.body_spacing" ||
-             k == "mesh.body_transition";
-    });
-    if (!d.empty())
-      throw InputError("--initial-state",
-                       fmt::format("--initial-state {}: the checkpoint is of another tank or structure ({})",
-                                   ro.initial_state, d));
-  }
+                     fmt::format("--checkpoint-every = {} s: must be >= 0 (0 = only at the end)", ro_.checkpoint_every));
+}
 
-  const bem::Tank tank(o, sc.hullSections());  // validates before anything is written
-  const std::unique_ptr<Runner> runner = makeRunner(tank, sc);
-  Runner& sim = *runner;
-  bem::Driver& driver = sim.driver();
-  driver.setNumThreads(ro.threads);
-  RecordedSystem& view = sim.view();
-  if (resume) driver.setSteppingState(loadSteppingState(*resume));
-  if (initial) {
-    bem::SteppingState s = loadSteppingState(*initial);
-    const bem::SteppingState mine = driver.getSteppingState();
-    if (s.kind != mine.kind || s.y.size() != mine.y.size() || s.segments != mine.segments)
-      throw InputError("--initial-state",
-                       fmt::format("--initial-state {}: the checkpoint's state ({}, {} values, free-surface segments "
-                                   "[{}]) does not fit this scenario's ({}, {} values, [{}])",
-                                   ro.initial_state, s.kind, s.y.size(), bem::detail::joined(s.segments), mine.kind,
-                                   mine.y.size(), bem::detail::joined(mine.segments)));
-    // The wavemaker restarts from rest at t = 0: the checkpoint's must be at rest too.
-    const Scenario old = scenarioOf(*initial);
-    double Xold, Xnew, v, a;
-    bem::Wavemaker(old.tank.wavemaker, old.tank.tank.depth, old.tank.fluid.gravity).displacement(s.t, Xold, v, a);
-    bem::Wavemaker(o.wavemaker, o.tank.depth, o.fluid.gravity).displacement(0.0, Xnew, v, a);
-    if (std::abs(Xold - Xnew) > 1e-6)
-      throw InputError("--initial-state",
-                       fmt::format("--initial-state {}: the checkpoint's wavemaker is displaced by {:.6g} m at its "
-                                   "t = {} s, this scenario's starts at {:.6g} m; take a checkpoint after "
-                                   "wavemaker.stop + wavemaker.ramp = {} s",
-                                   ro.initial_state, Xold, s.t, Xnew,
-                                   old.tank.wavemaker.stop + old.tank.wavemaker.ramp));
-    s.t = 0.0;
-    s.steps = s.evaluations = 0;
-    s.history.clear();  // a fresh start of the integrator
-    s.model.resize(0);  // and of the fluid model
-    driver.setSteppingState(s);
-  }
+/// --restart: the checkpoint, whose scenario may differ from this one only in time.end
+/// and the outputs' plots; the run goes on in the checkpoint's folder.
+void ScenarioRun::readRestart() {
+  if (ro_.restart.empty()) return;
+  resumePath_ = resolveCheckpoint(ro_.restart, "--restart");
+  resume_ = CheckpointFile::read(resumePath_.string());
+  const std::string d = firstDifference(scenarioOf(*resume_), sc_, [](const std::string& k) {
+    return k != "time.end" && !startsWith(k, "output.plots") && k != "output.animation";
+  });
+  if (!d.empty())
+    throw InputError("--restart", fmt::format("--restart {}: the scenario differs from the checkpoint's ({}); "
+                                              "only time.end and output.plots may change",
+                                              ro_.restart, d));
+  if (!ro_.out_dir.empty())
+    throw InputError("--out", "--out with --restart: a restart continues in its run folder (the checkpoint's)");
+}
 
-  // The output folder: the checkpoint's run folder for a restart, else new.
-  fs::path out;
-  if (resume) {
-    out = resumePath.parent_path().parent_path();
-    if (out.empty()) out = ".";
-    pruneCheckpoints(resumePath.parent_path(), driver.getNumSteps());  // the killed run's later checkpoints
+/// --initial-state: a checkpoint of the same tank, fluid and structure; the rest
+/// (wavemaker, time, mesh smoothing, beach, gauges, outputs) is the new scenario's.
+void ScenarioRun::readInitialState() {
+  if (ro_.initial_state.empty()) return;
+  initialPath_ = resolveCheckpoint(ro_.initial_state, "--initial-state");
+  initial_ = CheckpointFile::read(initialPath_.string());
+  const std::string d = firstDifference(scenarioOf(*initial_), sc_, [](const std::string& k) {
+    if (startsWith(k, "bodies.") && k.find(".initial") != std::string::npos) return false;  // the release offsets
+    return startsWith(k, "tank.") || startsWith(k, "fluid.") || startsWith(k, "bodies") || startsWith(k, "beams") ||
+           k == "mesh.free_surface_spacing" || k == "mesh.body_spacing" || k == "mesh.body_transition";
+  });
+  if (!d.empty())
+    throw InputError("--initial-state",
+                     fmt::format("--initial-state {}: the checkpoint is of another tank or structure ({})",
+                                 ro_.initial_state, d));
+}
+
+/// The driver's state from the initial-state checkpoint, at t = 0 with a fresh
+/// integrator and fluid model; its wavemaker must be at rest where this one starts.
+void ScenarioRun::startFromInitialState() {
+  bem::Driver& driver = runner_->driver();
+  bem::SteppingState s = loadSteppingState(*initial_);
+  const bem::SteppingState mine = driver.getSteppingState();
+  if (s.kind != mine.kind || s.y.size() != mine.y.size() || s.segments != mine.segments)
+    throw InputError("--initial-state",
+                     fmt::format("--initial-state {}: the checkpoint's state ({}, {} values, free-surface segments "
+                                 "[{}]) does not fit this scenario's ({}, {} values, [{}])",
+                                 ro_.initial_state, s.kind, s.y.size(), bem::detail::joined(s.segments), mine.kind,
+                                 mine.y.size(), bem::detail::joined(mine.segments)));
+  // The wavemaker restarts from rest at t = 0: the checkpoint's must be at rest too.
+  const Scenario old = scenarioOf(*initial_);
+  double Xold, Xnew, v, a;
+  bem::Wavemaker(old.tank.wavemaker, old.tank.tank.depth, old.tank.fluid.gravity).displacement(s.t, Xold, v, a);
+  bem::Wavemaker(o_.wavemaker, o_.tank.depth, o_.fluid.gravity).displacement(0.0, Xnew, v, a);
+  if (std::abs(Xold - Xnew) > 1e-6)
+    throw InputError("--initial-state",
+                     fmt::format("--initial-state {}: the checkpoint's wavemaker is displaced by {:.6g} m at its "
+                                 "t = {} s, this scenario's starts at {:.6g} m; take a checkpoint after "
+                                 "wavemaker.stop + wavemaker.ramp = {} s",
+                                 ro_.initial_state, Xold, s.t, Xnew, old.tank.wavemaker.stop + old.tank.wavemaker.ramp));
+  s.t = 0.0;
+  s.steps = s.evaluations = 0;
+  s.history.clear();  // a fresh start of the integrator
+  s.model.resize(0);  // and of the fluid model
+  driver.setSteppingState(s);
+}
+
+/// The output folder (the checkpoint's run folder for a restart, else a new one), the
+/// recorders and the checkpoint folder.
+void ScenarioRun::openOutputs() {
+  bem::Driver& driver = runner_->driver();
+  if (resume_) {
+    out_ = resumePath_.parent_path().parent_path();
+    if (out_.empty()) out_ = ".";
+    pruneCheckpoints(resumePath_.parent_path(), driver.getNumSteps());  // the killed run's later checkpoints
   } else {
-    out = ro.out_dir.empty() ? fs::path("runs") / sc.name : fs::path(ro.out_dir);
-    if (fs::exists(out)) {
-      if (!ro.force)
-        throw InputError("--out", fmt::format("output folder `{}` exists; use --force to overwrite it", out.string()));
-      fs::remove_all(out);
+    out_ = ro_.out_dir.empty() ? fs::path("runs") / sc_.name : fs::path(ro_.out_dir);
+    if (fs::exists(out_)) {
+      if (!ro_.force)
+        throw InputError("--out", fmt::format("output folder `{}` exists; use --force to overwrite it", out_.string()));
+      fs::remove_all(out_);
     }
   }
   RecorderOptions ropt;
-  ropt.scenario_name = sc.name;
-  ropt.scenario_file = sc.path;
-  ropt.output_every = sc.output.output_every;
-  ropt.snapshot_every = sc.output.snapshot_every;
-  ropt.bodies = recordedBodies(sc);
-  ropt.joints = recordedJoints(sc);
-  ropt.gauges = sc.run.gauge_names;
-  for (const auto& b : sc.beams) ropt.beams.push_back(b.name);
-  RunRecorder rec(tank, out, ropt, resume ? &*resume : nullptr);
-  // The wet decks' air gap (airgap.csv, contacts as events): runs with beams.
-  const std::unique_ptr<AirGapRecorder> airGap =
-      sc.beams.empty() ? nullptr
-                       : std::make_unique<AirGapRecorder>(tank, out, wetDecks(sc), sc.output.output_every,
-                                                          resume ? &*resume : nullptr);
-  const fs::path ckptDir = out / "checkpoint";
-  fs::create_directories(ckptDir);
+  ropt.scenario_name = sc_.name;
+  ropt.scenario_file = sc_.path;
+  ropt.output_every = sc_.output.output_every;
+  ropt.snapshot_every = sc_.output.snapshot_every;
+  ropt.bodies = recordedBodies(sc_);
+  ropt.joints = recordedJoints(sc_);
+  ropt.gauges = sc_.run.gauge_names;
+  for (const auto& b : sc_.beams) ropt.beams.push_back(b.name);
+  const CheckpointFile* from = resume_ ? &*resume_ : nullptr;
+  rec_ = std::make_unique<RunRecorder>(*tank_, out_, ropt, from);
+  if (!sc_.beams.empty())
+    airGap_ = std::make_unique<AirGapRecorder>(*tank_, out_, wetDecks(sc_), sc_.output.output_every, from);
+  ckptDir_ = out_ / "checkpoint";
+  fs::create_directories(ckptDir_);
+  ckEverySeconds_ = ro_.checkpoint_every_set || !resume_ ? ro_.checkpoint_every
+                                                         : resume_->getDouble("run.checkpoint_every");
+  wallBefore_ = resume_ ? resume_->getDouble("run.wall_s") : 0.0;
+  checkpointStep_ = resume_ ? driver.getNumSteps() : -1;
+}
 
-  const double dt = o.time.dt;
-  const long nsteps = bem::calcNumSteps(sc.run.end, dt);
-  const double ckEverySeconds = ro.checkpoint_every_set || !resume ? ro.checkpoint_every
-                                                                   : resume->getDouble("run.checkpoint_every");
-  const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
-  const double wallBefore = resume ? resume->getDouble("run.wall_s") : 0.0;
-  Progress progress(ro.quiet, view.time(), sc.run.end, ro.progress);
-  double outputTime = 0.0;  // [s] in the recorder (rows, snapshots, their evaluations)
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto wall = [&] {
-    return wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+void ScenarioRun::writeCheckpoint() {
+  const bem::Driver& driver = runner_->driver();
+  CheckpointFile c;
+  c.putString("format", "nwt checkpoint 1");
+  c.putString("scenario.yaml", resolvedYaml(sc_));
+  c.putString("scenario.path", sc_.path);
+  saveSteppingState(c, driver.getSteppingState());
+  rec_->save(c);
+  if (airGap_) airGap_->save(c);
+  c.putDouble("run.checkpoint_every", ckEverySeconds_);
+  c.putDouble("run.wall_s", wall());
+  const std::string name = fmt::format("ckpt_{:08d}.bin", driver.getNumSteps());
+  c.write((ckptDir_ / name).string());
+  writeFileAtomic((ckptDir_ / "LATEST").string(), name + "\n");
+  pruneCheckpoints(ckptDir_, driver.getNumSteps());
+  lastCheckpoint_ = (ckptDir_ / name).string();
+  checkpointStep_ = driver.getNumSteps();
+}
+
+/// The steps to time.end, each recorded; checkpoints every --checkpoint-every, at the
+/// end and where a signal stops the run; a RunError ends the loop (recordFailure).
+void ScenarioRun::loop() {
+  bem::Driver& driver = runner_->driver();
+  RecordedSystem& view = runner_->view();
+  const double dt = o_.time.dt;
+  const long nsteps = bem::calcNumSteps(sc_.run.end, dt);
+  const long ckEvery = ckEverySeconds_ > 0 ? std::max(1L, std::lround(ckEverySeconds_ / dt)) : 0;
+  Progress progress(ro_.quiet, view.time(), sc_.run.end, ro_.progress);
+  wall0_ = std::chrono::steady_clock::now();
+  auto record = [&](long i) {
+    {
+      const bem::ScopedTimer t(outputTime_);
+      if (airGap_) airGap_->record(i, view, *rec_);
+      rec_->record(i, view);
+    }
+    if (airGap_) airGap_->stopIfAsked();  // beams.N.wet_deck.on_contact: stop
+    progress.update(view.time(), i, wall(), rec_->lastVolumeError());
   };
-  std::string status = "completed", failure, lastCheckpoint;
-  nlohmann::json failedAt;  // summary.json "failed_at": where and when a run went bad
-  int code = 0;
-  long checkpointStep = resume ? driver.getNumSteps() : -1;
-
-  auto writeCheckpoint = [&] {
-    CheckpointFile c;
-    c.putString("format", "nwt checkpoint 1");
-    c.putString("scenario.yaml", resolvedYaml(sc));
-    c.putString("scenario.path", sc.path);
-    saveSteppingState(c, driver.getSteppingState());
-    rec.save(c);
-    if (airGap) airGap->save(c);
-    c.putDouble("run.checkpoint_every", ckEverySeconds);
-    c.putDouble("run.wall_s", wall());
-    const std::string name = fmt::format("ckpt_{:08d}.bin", driver.getNumSteps());
-    c.write((ckptDir / name).string());
-    writeFileAtomic((ckptDir / "LATEST").string(), name + "\n");
-    pruneCheckpoints(ckptDir, driver.getNumSteps());
-    lastCheckpoint = (ckptDir / name).string();
-    checkpointStep = driver.getNumSteps();
-  };
-
   {
     SignalGuard signals;
     try {
-      if (!resume) {
-        const bem::ScopedTimer t(outputTime);
-        if (airGap) airGap->record(0, view, rec);
-        rec.record(0, view);
-        if (airGap) airGap->stopIfAsked();
-        progress.update(view.time(), 0, wall(), rec.lastVolumeError());
-      }
+      if (!resume_) record(0);
       for (long i = driver.getNumSteps() + 1; i <= nsteps && !g_signal; ++i) {
         driver.step();
-        {
-          const bem::ScopedTimer t(outputTime);
-          if (airGap) airGap->record(i, view, rec);
-          rec.record(i, view);
-        }
-        if (airGap) airGap->stopIfAsked();  // beams.N.wet_deck.on_contact: stop
-        progress.update(view.time(), i, wall(), rec.lastVolumeError());
+        record(i);
         if (ckEvery > 0 && i % ckEvery == 0) writeCheckpoint();
       }
       if (g_signal) {
-        status = "interrupted";
-        code = 128 + g_signal;
-        failure = fmt::format("interrupted by {} at t = {:.4f} s", signalName(g_signal), view.time());
+        status_ = "interrupted";
+        code_ = 128 + g_signal;
+        failure_ = fmt::format("interrupted by {} at t = {:.4f} s", signalName(g_signal), view.time());
       }
-      if (checkpointStep != driver.getNumSteps()) writeCheckpoint();  // the end state (or where the signal stopped it)
+      if (checkpointStep_ != driver.getNumSteps()) writeCheckpoint();  // the end state (or where the signal stopped it)
     } catch (const RunError& e) {
-      status = "failed";
-      const double tBad = std::isnan(e.time()) ? view.time() : e.time();
-      failure = std::isnan(e.x()) ? fmt::format("run went bad at t = {:.4f} s: {}", tBad, e.what())
-                                  : fmt::format("run went bad at t = {:.4f} s, x = {:.4f} m: {}", tBad, e.x(), e.what());
-      failedAt = {{"t_s", tBad}, {"x_m", std::isnan(e.x()) ? nlohmann::json(nullptr) : nlohmann::json(e.x())},
-                  {"message", e.what()}};
-      code = 3;
-      // A final snapshot and a checkpoint of the last good state (the step that failed was
-      // undone), each on its own: a state that cannot be evaluated still gets its checkpoint.
-      try {
-        rec.recordLastGood(view);
-      } catch (const std::exception&) {
-      }
-      try {
-        writeCheckpoint();
-      } catch (const std::exception&) {
-      }
+      recordFailure(e);
     }
   }
   progress.done();
+}
+
+/// A run that went bad: the failure for summary.json and the report, a final snapshot
+/// and a checkpoint of the last good state (the step that failed was undone), each on
+/// its own, so that a state that cannot be evaluated still gets its checkpoint.
+void ScenarioRun::recordFailure(const RunError& e) {
+  status_ = "failed";
+  const double tBad = std::isnan(e.time()) ? runner_->view().time() : e.time();
+  failure_ = std::isnan(e.x()) ? fmt::format("run went bad at t = {:.4f} s: {}", tBad, e.what())
+                               : fmt::format("run went bad at t = {:.4f} s, x = {:.4f} m: {}", tBad, e.x(), e.what());
+  failedAt_ = {{"t_s", tBad}, {"x_m", std::isnan(e.x()) ? nlohmann::json(nullptr) : nlohmann::json(e.x())},
+               {"message", e.what()}};
+  code_ = 3;
+  try {
+    rec_->recordLastGood(runner_->view());
+  } catch (const std::exception&) {
+  }
+  try {
+    writeCheckpoint();
+  } catch (const std::exception&) {
+  }
+}
+
+/// summary.json's entries beyond the recorder's own (docs/architecture.md).
+nlohmann::json ScenarioRun::summaryExtra() {
+  bem::Driver& driver = runner_->driver();
+  RecordedSystem& view = runner_->view();
   // The node counts from the last evaluation; after a failure the state left may not
   // evaluate (summary.json is still written, without them).
   const bem::TankEvaluation* ev = nullptr;
   try {
     ev = &view.evaluation();
   } catch (const RunError&) {
-    if (code == 0) throw;
+    if (code_ == 0) throw;
   }
   nlohmann::json extra;
-  if (!failure.empty()) extra["error"] = failure;
-  if (!failedAt.is_null()) extra["failed_at"] = failedAt;
-  if (bem::regridEnabled(o.mesh)) extra["regrids"] = driver.getNumRegrids();
+  if (!failure_.empty()) extra["error"] = failure_;
+  if (!failedAt_.is_null()) extra["failed_at"] = failedAt_;
+  if (bem::regridEnabled(o_.mesh)) extra["regrids"] = driver.getNumRegrids();
   extra["nodes"] = {{"free_surface", view.surface().size()},
                     {"total", ev ? nlohmann::json(ev->mesh.numNodes()) : nlohmann::json(nullptr)},
                     {"unknowns", ev ? nlohmann::json(ev->mesh.numLocations()) : nlohmann::json(nullptr)}};
   extra["wall_time_s"] = wall();
-  extra["dt_s"] = o.time.dt;
-  if (sc.auto_dt) {  // time.dt: auto, and the limits that chose it (bem/time_step.h)
-    const bem::AutoTimeStep& a = *sc.auto_dt;
+  extra["dt_s"] = o_.time.dt;
+  if (sc_.auto_dt) {  // time.dt: auto, and the limits that chose it (bem/time_step.h)
+    const bem::AutoTimeStep& a = *sc_.auto_dt;
     auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},
                         {"courant_s", limit(a.dt_courant)},     {"omega_nyquist_rad_s", a.omega_nyquist},
                         {"phase_error_rad", a.phase_error}};
   }
-  {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
-    const bem::Profile p = driver.getProfile();
-    const double sub = sim.substepTime(),
-                 other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime - p.breaking;
-    extra["timing_s"] = {{"assembly", p.assembly},   {"factorisation", p.factorisation},
-                         {"solves", p.solves},       {"structure_substeps", sub},
-                         {"output", outputTime},     {"breaking", p.breaking},
-                         {"other", other},           {"assemblies", p.assemblies}};
-    extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
-                              {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements},
-                              {"reused_matrices", p.reuses}};
-  }
-  extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
-  if (sim.statics()) extra["statics"] = staticsJson(*sim.statics());
-  if (hasDamping(sc)) extra["damping"] = dampingJson(sc);
-  if (resume) extra["restarted_from"] = resumePath.string();
-  if (initial) extra["initial_state"] = initialPath.string();
-  if (airGap) {
-    airGap->finish(rec);
-    extra["air_gap"] = airGap->summary();
+  addTiming(extra);
+  extra["checkpoint"] = lastCheckpoint_.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint_);
+  if (runner_->statics()) extra["statics"] = staticsJson(*runner_->statics());
+  if (hasDamping(sc_)) extra["damping"] = dampingJson(sc_);
+  if (resume_) extra["restarted_from"] = resumePath_.string();
+  if (initial_) extra["initial_state"] = initialPath_.string();
+  if (airGap_) {
+    airGap_->finish(*rec_);
+    extra["air_gap"] = airGap_->summary();
   }
   // The events of a step that stopped the run (waves.breaking: stop), and those still under
   // way (a crest still breaking: the energy it removed so far); after the last checkpoint,
   // so that a restart, which cuts events.csv back to it, reports them when they end.
-  for (const bem::Event& e : driver.takeEvents()) rec.addEvent(e);
-  for (const bem::Event& e : driver.getUnfinishedEvents()) rec.addEvent(e);
-  const nlohmann::json j = rec.finish(status, code, driver.getNumSteps(), driver.getNumEvaluations(), view.time(), extra);
+  for (const bem::Event& e : driver.takeEvents()) rec_->addEvent(e);
+  for (const bem::Event& e : driver.getUnfinishedEvents()) rec_->addEvent(e);
+  return extra;
+}
 
-  // The plots last: in a background process unless asked to wait (docs/benchmarks.md).
-  const bool plotted = sc.output.plots && status == "completed";
-  const PlotLaunch plots = plotted ? drawPlots(out.string(), ro.wait_plots) : PlotLaunch{};
-  if (plotted && !plots.ok && !ro.quiet)
+/// Where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their
+/// evaluations); and the linear solver's counts.
+void ScenarioRun::addTiming(nlohmann::json& extra) {
+  const bem::Profile p = runner_->driver().getProfile();
+  const double sub = runner_->substepTime(),
+               other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime_ - p.breaking;
+  extra["timing_s"] = {{"assembly", p.assembly},   {"factorisation", p.factorisation},
+                       {"solves", p.solves},       {"structure_substeps", sub},
+                       {"output", outputTime_},    {"breaking", p.breaking},
+                       {"other", other},           {"assemblies", p.assemblies}};
+  extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
+                            {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements},
+                            {"reused_matrices", p.reuses}};
+}
+
+/// The plots and the film (output.animation) last, from the finished outputs: in a
+/// background process unless asked to wait (docs/benchmarks.md).
+void ScenarioRun::launchPlots() {
+  const bool plotted = sc_.output.plots && status_ == "completed";
+  plots_ = plotted ? drawPlots(out_.string(), ro_.wait_plots) : PlotLaunch{};
+  if (plotted && !plots_.ok && !ro_.quiet)
     fmt::print(stderr, "nwt: warning: plots not written (python3 with matplotlib needed)\n");
-  // The film (output.animation) from the snapshots, in the background like the plots.
-  const bool filmed = sc.output.animation && status == "completed" && sc.output.snapshot_every > 0;
-  const PlotLaunch film = filmed ? drawAnimation(out.string(), ro.wait_plots) : PlotLaunch{};
-  if (sc.output.animation && !ro.quiet && (filmed ? !film.ok : status == "completed"))
+  const bool filmed = sc_.output.animation && status_ == "completed" && sc_.output.snapshot_every > 0;
+  film_ = filmed ? drawAnimation(out_.string(), ro_.wait_plots) : PlotLaunch{};
+  if (sc_.output.animation && !ro_.quiet && (filmed ? !film_.ok : status_ == "completed"))
     fmt::print(stderr, "nwt: warning: no film: {}\n",
                filmed ? "nwt_animate.py did not run (python3 with matplotlib needed)"
                       : "output.animation needs snapshots (output.snapshot_every > 0)");
-  if (code) fmt::print(stderr, "nwt: {}\n", failure);  // errors (and interruptions) print even with --quiet
-  if (status == "interrupted")
-    fmt::print(stderr, "nwt: checkpoint {}; continue with: nwt run --restart {}\n", lastCheckpoint,
-               (ckptDir / "LATEST").string());
-  if (!ro.quiet) {
-    // The one-screen report.
-    std::string r = fmt::format("nwt: run {} (exit code {})\n", status, code);
-    r += fmt::format("  simulated  {:.3f} of {:.3f} s in {:.1f} s wall ({:.2f}x real time), {} steps, {} evaluations\n",
-                     view.time(), sc.run.end, wall(), wall() > 0 ? view.time() / wall() : 0.0, driver.getNumSteps(),
-                     driver.getNumEvaluations());
-    {
-      const nlohmann::json& tj = j["timing_s"];
-      r += fmt::format("  wall time  assembly {:.1f} s, LU {:.1f} s, solves {:.1f} s, structure sub-steps {:.1f} s, "
-                       "output {:.1f} s, other {:.1f} s\n",
-                       tj["assembly"].get<double>(), tj["factorisation"].get<double>(), tj["solves"].get<double>(),
-                       tj["structure_substeps"].get<double>(), tj["output"].get<double>(), tj["other"].get<double>());
-    }
-    if (sim.statics()) r += staticsReport(*sim.statics());
-    r += dampingReport(sc);
-    r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
-    r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
-    if (!j["energy_drift_after_stop_rel"].is_null())
-      r += fmt::format(", drift after the wavemaker stopped {:.2e}", j["energy_drift_after_stop_rel"].get<double>());
-    r += "\n";
-    r += eventsReport(j["events"]);
-    if (airGap) r += airGap->report();
-    for (std::size_t i = 0; i < o.gauges.size(); ++i) {
-      const std::string& name = sc.run.gauge_names[i];
-      const nlohmann::json& e = j["gauges"][name];
-      r += fmt::format("  gauge {:<6} x = {:g} m: ", name, o.gauges[i].x);
-      if (!e.contains("linear_height_m")) r += "no wavemaker motion\n";
-      else if (e["height_m"].is_null())
-        r += fmt::format("H = -- (record too short), linear {:.4g} m\n", e["linear_height_m"].get<double>());
-      else {
-        const double H = e["height_m"].get<double>(), Hl = e["linear_height_m"].get<double>();
-        r += fmt::format("H = {:.4g} m, linear {:.4g} m ({:+.1f}%)\n", H, Hl, 100.0 * (H / Hl - 1.0));
-      }
-    }
-    r += fmt::format("  results in {}/\n", out.string());
-    for (const auto& f : rec.files()) r += fmt::format("    {}\n", (out / f).string());
-    if (airGap) r += fmt::format("    {}\n", (out / "airgap.csv").string());
-    r += fmt::format("    {}\n", (out / "summary.json").string());
-    r += fmt::format("    {}/ (ParaView snapshots, listed in tank.pvd)\n", (out / "snapshots").string());
-    if (plots.ok && ro.wait_plots) r += fmt::format("    {}/\n", (out / "plots").string());
-    if (plots.ok && !ro.wait_plots)
-      r += fmt::format("    {}/ (being drawn in the background by pid {}, a few seconds; log {})\n",
-                       (out / "plots").string(), plots.pid, plots.log);
-    if (film.ok)
-      r += fmt::format("    {} (the film, tank.gif without ffmpeg{})\n", (out / "plots" / "tank.mp4").string(),
-                       ro.wait_plots ? "" : fmt::format("; being made in the background by pid {}, log {}", film.pid,
-                                                        (out / "plots" / "animate.log").string()));
-    if (!lastCheckpoint.empty())
-      r += fmt::format("    {} (restart: nwt run --restart {})\n", lastCheckpoint, (ckptDir / "LATEST").string());
-    fmt::print(stderr, "{}", r);
-  }
-  return code;
 }
+
+/// The gauges' lines of the end report: H of a first-harmonic fit against Biesel's.
+std::string gaugeReport(const nlohmann::json& j, const bem::TankOptions& o, const std::vector<std::string>& names) {
+  std::string r;
+  for (std::size_t i = 0; i < o.gauges.size(); ++i) {
+    const nlohmann::json& e = j["gauges"][names[i]];
+    r += fmt::format("  gauge {:<6} x = {:g} m: ", names[i], o.gauges[i].x);
+    if (!e.contains("linear_height_m")) r += "no wavemaker motion\n";
+    else if (e["height_m"].is_null())
+      r += fmt::format("H = -- (record too short), linear {:.4g} m\n", e["linear_height_m"].get<double>());
+    else {
+      const double H = e["height_m"].get<double>(), Hl = e["linear_height_m"].get<double>();
+      r += fmt::format("H = {:.4g} m, linear {:.4g} m ({:+.1f}%)\n", H, Hl, 100.0 * (H / Hl - 1.0));
+    }
+  }
+  return r;
+}
+
+/// The one-screen report: time, where the wall time went, statics, damping, volume and
+/// energy, events, the air gap, the gauges and the files written.
+std::string ScenarioRun::report(const nlohmann::json& j) const {
+  const bem::Driver& driver = runner_->driver();
+  const double t = runner_->view().time(), w = wall();
+  std::string r = fmt::format("nwt: run {} (exit code {})\n", status_, code_);
+  r += fmt::format("  simulated  {:.3f} of {:.3f} s in {:.1f} s wall ({:.2f}x real time), {} steps, {} evaluations\n",
+                   t, sc_.run.end, w, w > 0 ? t / w : 0.0, driver.getNumSteps(), driver.getNumEvaluations());
+  const nlohmann::json& tj = j["timing_s"];
+  r += fmt::format("  wall time  assembly {:.1f} s, LU {:.1f} s, solves {:.1f} s, structure sub-steps {:.1f} s, "
+                   "output {:.1f} s, other {:.1f} s\n",
+                   tj["assembly"].get<double>(), tj["factorisation"].get<double>(), tj["solves"].get<double>(),
+                   tj["structure_substeps"].get<double>(), tj["output"].get<double>(), tj["other"].get<double>());
+  if (runner_->statics()) r += staticsReport(*runner_->statics());
+  r += dampingReport(sc_);
+  r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
+  r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
+  if (!j["energy_drift_after_stop_rel"].is_null())
+    r += fmt::format(", drift after the wavemaker stopped {:.2e}", j["energy_drift_after_stop_rel"].get<double>());
+  r += "\n";
+  r += eventsReport(j["events"]);
+  if (airGap_) r += airGap_->report();
+  r += gaugeReport(j, o_, sc_.run.gauge_names);
+  r += fmt::format("  results in {}/\n", out_.string());
+  for (const auto& f : rec_->files()) r += fmt::format("    {}\n", (out_ / f).string());
+  if (airGap_) r += fmt::format("    {}\n", (out_ / "airgap.csv").string());
+  r += fmt::format("    {}\n", (out_ / "summary.json").string());
+  r += fmt::format("    {}/ (ParaView snapshots, listed in tank.pvd)\n", (out_ / "snapshots").string());
+  if (plots_.ok && ro_.wait_plots) r += fmt::format("    {}/\n", (out_ / "plots").string());
+  if (plots_.ok && !ro_.wait_plots)
+    r += fmt::format("    {}/ (being drawn in the background by pid {}, a few seconds; log {})\n",
+                     (out_ / "plots").string(), plots_.pid, plots_.log);
+  if (film_.ok)
+    r += fmt::format("    {} (the film, tank.gif without ffmpeg{})\n", (out_ / "plots" / "tank.mp4").string(),
+                     ro_.wait_plots ? "" : fmt::format("; being made in the background by pid {}, log {}", film_.pid,
+                                                       (out_ / "plots" / "animate.log").string()));
+  if (!lastCheckpoint_.empty())
+    r += fmt::format("    {} (restart: nwt run --restart {})\n", lastCheckpoint_, (ckptDir_ / "LATEST").string());
+  return r;
+}
+
+}  // namespace
+
+int runScenario(const Scenario& sc, const RunOptions& ro) { return ScenarioRun(sc, ro).run(); }
 
 }  // namespace nwt::app
