@@ -8,6 +8,7 @@
 # (app_options.h: the apps' command line).
 add_library(nwt_output STATIC output/atomic_file.cpp output/checkpoint_file.cpp output/csv_writer.cpp
                               output/json_writer.cpp output/run_recorder.cpp output/output_schedule.cpp output/vtk_writer.cpp
+                              output/wave_report.cpp
                               output/plots.cpp output/python_script.cpp output/app_options.cpp
                               output/air_gap_recorder.cpp)
 add_library(nwt::output ALIAS nwt_output)

@@ -14,6 +14,7 @@ tank:
   depth: 0.6          # m
 wavemaker:
   type: flap
+  absorption: zone    # the absorbing zone alone (the default with a zone and bodies is both; docs/waves.md)
   hinge_height: 0.0   # m
   frequency: 1.5763   # Hz: K a = 1 for a = 0.1 m, g = 9.81 m/s^2
   amplitude: 0        # m
@@ -23,6 +24,7 @@ wavemaker:
 absorber:
   start: 0.6          # m
   length: 1.3         # m: two wavelengths
+  strength: 1.0       # -  (the default until 2026-12: the figures of docs/validation.md were measured with it)
 beach:
   enabled: true
   length: 1.6         # m: 2.5 wavelengths, ending at the far wall

@@ -19,6 +19,7 @@ endfunction()
 
 # --- apps/output ---
 nwt_add_test(test_output SOURCES apps/test_output.cpp LIBS nwt_output)
+nwt_add_test(test_wave_report SOURCES apps/test_wave_report.cpp LIBS nwt_output)
 nwt_add_test(test_output_schedule SOURCES apps/test_output_schedule.cpp LIBS nwt_output)
 
 # --- apps/scenario and the nwt CLI ---
@@ -35,7 +36,7 @@ if(NWT_HAS_LIBMVEC_AVX2)
   target_compile_definitions(test_bem PRIVATE NWT_BEM_LIBMVEC)
   target_link_libraries(test_bem PRIVATE mvec)
 endif()
-nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp LIBS nwt::bem)
+nwt_add_test(test_analytic SOURCES bem/analytic/test_linear_waves.cpp bem/analytic/test_standing_wave.cpp bem/analytic/test_solitary_wave.cpp bem/analytic/test_harmonic_fit.cpp bem/analytic/test_shoaling.cpp bem/analytic/test_reflection.cpp bem/analytic/test_active_absorption.cpp LIBS nwt::bem)
 nwt_add_test(test_tank SOURCES bem/test_tank.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_reevaluate SOURCES bem/test_tank_reevaluate.cpp LIBS nwt::bem)
 nwt_add_test(test_option_checks SOURCES bem/test_option_checks.cpp LIBS nwt::bem)
@@ -104,6 +105,7 @@ nwt_add_test(test_roll_damping SOURCES bem/analytic/test_ikeda_roll_damping.cpp 
              bem/test_hydrostatics.cpp LIBS nwt::bem)
 nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_absorber SOURCES bem/test_wave_absorber.cpp LIBS nwt::bem)
+nwt_add_test(test_active_absorber SOURCES bem/test_active_absorber.cpp LIBS nwt::bem)
 nwt_add_test(test_incident_wave SOURCES bem/test_incident_wave.cpp LIBS nwt::bem)
 
 # --- coupling (Simbody force element, synthetic hydro model) ---
@@ -168,3 +170,13 @@ add_dependencies(test_absorber_validation nwt)
 add_test(NAME cluster_slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_sweep_test.sh $<TARGET_FILE:nwt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cluster_slurm_sweep PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)
+nwt_add_test(test_wave_report_validation SOURCES apps/test_wave_report_validation.cpp LIBS nlohmann_json::nlohmann_json LABELS validation)
+target_compile_definitions(test_wave_report_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_wave_report_validation nwt)
+# The bar case against its measured series (one 70 s run; docs/validation.md, B3).
+add_test(NAME bar_validation COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_bar_validation.py)
+set_tests_properties(bar_validation PROPERTIES LABELS validation ENVIRONMENT "NWT_EXE=$<TARGET_FILE:nwt>")
+nwt_add_test(test_active_absorption_validation SOURCES apps/test_active_absorption_validation.cpp LIBS nwt::bem LABELS validation)
+target_compile_definitions(test_active_absorption_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_active_absorption_validation nwt)

@@ -41,6 +41,7 @@
 #include "nwt/output/checkpoint_file.h"
 #include "nwt/output/coupled_recording.h"
 #include "nwt/output/run_recorder.h"
+#include "nwt/output/wave_report.h"
 
 namespace fs = std::filesystem;
 
@@ -534,23 +535,6 @@ void ScenarioRun::launchPlots() {
                       : "output.animation needs snapshots (output.snapshot_every > 0)");
 }
 
-/// The gauges' lines of the end report: H of a first-harmonic fit against Biesel's.
-std::string gaugeReport(const nlohmann::json& j, const bem::TankOptions& o, const std::vector<std::string>& names) {
-  std::string r;
-  for (std::size_t i = 0; i < o.gauges.size(); ++i) {
-    const nlohmann::json& e = j["gauges"][names[i]];
-    r += fmt::format("  gauge {:<6} x = {:g} m: ", names[i], o.gauges[i].x);
-    if (!e.contains("linear_height_m")) r += "no wavemaker motion\n";
-    else if (e["height_m"].is_null())
-      r += fmt::format("H = -- (record too short), linear {:.4g} m\n", e["linear_height_m"].get<double>());
-    else {
-      const double H = e["height_m"].get<double>(), Hl = e["linear_height_m"].get<double>();
-      r += fmt::format("H = {:.4g} m, linear {:.4g} m ({:+.1f}%)\n", H, Hl, 100.0 * (H / Hl - 1.0));
-    }
-  }
-  return r;
-}
-
 /// The one-screen report: time, where the wall time went, statics, damping, volume and
 /// energy, events, the air gap, the gauges and the files written.
 std::string ScenarioRun::report(const nlohmann::json& j) const {
@@ -573,7 +557,7 @@ std::string ScenarioRun::report(const nlohmann::json& j) const {
   r += "\n";
   r += eventsReport(j["events"]);
   if (airGap_) r += airGap_->report();
-  r += gaugeReport(j, o_, sc_.run.gauge_names);
+  r += waveReport(j, o_, sc_.run.gauge_names);  // the gauges and the incident wave (wave_report.h)
   r += fmt::format("  results in {}/\n", out_.string());
   for (const auto& f : rec_->files()) r += fmt::format("    {}\n", (out_ / f).string());
   if (airGap_) r += fmt::format("    {}\n", (out_ / "airgap.csv").string());

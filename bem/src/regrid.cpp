@@ -134,7 +134,7 @@ RegridMap::Segment regridSegment(FreeSurfaceState& s, int g, const MeshOptions& 
 }
 
 void RegridMap::apply(Eigen::Ref<Eigen::VectorXd> v) const {
-  NWT_ASSERT(v.size() == 3 * size, "RegridMap::apply: a vector of [x; y; phi] of every node");
+  NWT_ASSERT(v.size() >= 3 * size, "RegridMap::apply: a vector of [x; y; phi] of every node (then the paddle's states)");
   std::vector<double> f;
   for (const Segment& sg : segments) {
     const int n = static_cast<int>(sg.c.size());

@@ -1,5 +1,6 @@
 #include "nwt/bem/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -112,11 +113,12 @@ void TankSimulation::step() {
   }
   for (int i = 0; i < y_.size(); ++i)
     if (!std::isfinite(y_(i))) {
-      const int n = static_cast<int>(y_.size() / 3);
-      const char* what[] = {"x", "y", "phi"};
-      const std::string msg = "non-finite free-surface " + std::string(what[i / n]) + " at node " +
-                              std::to_string(i % n);
-      const double x = y0(i % n);  // where the node was at the last good step
+      int n = 0;
+      for (int c : segments_) n += c;
+      const char* what[] = {"x", "y", "phi", "active absorber state"};
+      const std::string msg = "non-finite free-surface " + std::string(what[std::min(i / n, 3)]) + " at node " +
+                              std::to_string(i < 3 * n ? i % n : 0);
+      const double x = y0(i < 3 * n ? i % n : 0);  // where the node was at the last good step
       y_ = y0;
       t_ = t0;
       throw RunError(t0 + tank_.getOptions().time.dt, x, msg + " (x = " + detail::cat(x) + " m at the last good step)");
@@ -156,9 +158,10 @@ void TankSimulation::setSteppingState(const SteppingState& s) {
   if (s.kind != getKind())
     throw InputError("restart", "the checkpoint's state is of a `" + s.kind + "` run, this is a `tank` run");
   if (s.y.size() != y_.size() || s.segments != segments_) {
-    throw InputError("restart", "the checkpoint's free surface has " + std::to_string(s.y.size() / 3) +
-                                    " nodes in segments [" + detail::joined(s.segments) + "], this tank has " +
-                                    std::to_string(y_.size() / 3) + " in [" + detail::joined(segments_) + "]");
+    throw InputError("restart", "the checkpoint's free surface has " + std::to_string(s.y.size()) +
+                                    " values (3 per node, then the active absorber's states) in segments [" +
+                                    detail::joined(s.segments) + "], this tank has " + std::to_string(y_.size()) +
+                                    " in [" + detail::joined(segments_) + "]");
   }
   BreakingTracker breaking(tank_);
   breaking.unpack(s.model);  // checks it before anything changes

@@ -53,7 +53,9 @@ struct RegridMap {
   /// Carries `v`, laid out like FreeSurfaceState::pack() ([x; y; phi] of the old nodes,
   /// 3 size values), to the new nodes: on each regridded segment the interior entries
   /// of each third become the cubic spline over the old c at the new c* (O(h^4), as the
-  /// regrid itself); the end nodes and the other segments keep theirs bit for bit.
+  /// regrid itself); the end nodes and the other segments keep theirs bit for bit. Values
+  /// after the 3 size node values (FreeSurfaceState::paddle, the active absorber's states:
+  /// not per node) are left as they are.
   void apply(Eigen::Ref<Eigen::VectorXd> v) const;
 };
 
