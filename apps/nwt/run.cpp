@@ -392,6 +392,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     const bem::AutoTimeStep& a = *sc.auto_dt;
     auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},
+                        {"growth_s", limit(a.dt_growth)},
                         {"courant_s", limit(a.dt_courant)},     {"omega_nyquist_rad_s", a.omega_nyquist},
                         {"phase_error_rad", a.phase_error}};
   }

@@ -206,6 +206,8 @@ void readTimeStep(const Reader& r, const YAML::Node& root, Scenario& s) {
   in.dx_min = cs.dx;
   in.wave_speed = cs.c;
   in.phase_error = pe.v;
+  in.duration = s.run.end;
+  in.smoothing_every = s.tank.mesh.smoothing_every;
   s.auto_dt = r.library([&] {
     in.f_top = bem::calcTopWaveFrequency(s.tank.wavemaker);
     return bem::calcAutoTimeStep(in);
@@ -302,11 +304,12 @@ std::string describeAutoTimeStep(const Scenario& s) {
   const bem::AutoTimeStep& a = *s.auto_dt;
   auto limit = [](double v) { return std::isfinite(v) ? fmt::format("{:.4g} s", v) : std::string("none"); };
   return fmt::format(
-      "time.dt: auto = {} s: the lesser of stability {} (omega dt <= {} for the mesh's shortest wave, omega = {:.4g} "
-      "rad/s) and accuracy {} (phase error {} rad per period at the wavemaker's highest frequency), to 3 digits; "
-      "Courant number c dt / dx = {}",
+      "time.dt: auto = {} s: the least of stability {} (omega dt <= {} for the mesh's shortest wave, omega = {:.4g} "
+      "rad/s), accuracy {} (phase error {} rad per period at the wavemaker's highest frequency) and growth {} (the "
+      "mesh's waves grow at most e^{} over time.end, mesh.smoothing_every {}), to 3 digits; Courant number c dt / dx = {}",
       str(a.dt), limit(a.dt_stability), str(bem::getOscillatorStepBound(s.tank.time.integrator)), a.omega_nyquist,
-      limit(a.dt_accuracy), str(a.phase_error),
+      limit(a.dt_accuracy), str(a.phase_error), limit(a.dt_growth), str(bem::kMeshWaveGrowthLog),
+      s.tank.mesh.smoothing_every,
       std::isfinite(a.dt_courant) ? fmt::format("{:.3g}", a.dt / a.dt_courant) : std::string("none"));
 }
 

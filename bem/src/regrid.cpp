@@ -134,6 +134,7 @@ RegridMap::Segment regridSegment(FreeSurfaceState& s, int g, const MeshOptions& 
 }
 
 void RegridMap::apply(Eigen::Ref<Eigen::VectorXd> v) const {
+  if (segments.empty()) return;
   NWT_ASSERT(v.size() == 3 * size, "RegridMap::apply: a vector of [x; y; phi] of every node");
   std::vector<double> f;
   for (const Segment& sg : segments) {
@@ -148,6 +149,7 @@ void RegridMap::apply(Eigen::Ref<Eigen::VectorXd> v) const {
 }
 
 int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh, RegridMap* map) {
+  if (map) *map = RegridMap{{}, s.size()};
   const int every = mesh.regrid_every > 0 ? mesh.regrid_every : (mesh.regrid_ratio > 0.0 ? 1 : 0);
   if (every == 0 || steps % every != 0) return 0;
   // A tangled or non-finite surface is left as it is: the next evaluation throws RunError
@@ -158,7 +160,6 @@ int regridIfDue(long steps, FreeSurfaceState& s, const MeshOptions& mesh, Regrid
           (j > o && !(s.x(j) > s.x(j - 1))))
         return 0;
   int done = 0;
-  if (map) *map = RegridMap{{}, s.size()};
   for (int g = 0, o = 0; g < s.numSegments(); o += s.segments[g++]) {
     if (mesh.regrid_ratio > 0.0 && !(spacingDrift(s, g, mesh) > mesh.regrid_ratio)) continue;
     const int n = s.segments[g];

@@ -102,8 +102,11 @@ void TankSimulation::step() {
     FreeSurfaceState s = getSurface();
     Tank::smooth(s);
     y_ = s.pack();
-    stepper_.reset();
     last_ = -1;
+    // The filter is linear and fixed: the history's derivatives go through it too, and
+    // f is evaluated at the smoothed state (ABM4 goes on without start-up steps).
+    stepper_.carryHistory([&](Eigen::VectorXd& f) { Tank::smoothPacked(f, segments_); }, t_, y_,
+                          [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); });
   }
   for (int i = 0; i < y_.size(); ++i)
     if (!std::isfinite(y_(i))) {

@@ -63,6 +63,22 @@ double calcPhaseErrorPerPeriod(Integrator method, double x) {
   return std::abs(std::arg(calcOscillatorAmplification(method, x)) - x) * 2.0 * kPi / x;
 }
 
+double calcMeshWaveGrowthRate(Integrator method, double xN, int smoothingEvery) {
+  checkX(xN);
+  double worst = -INFINITY;
+  const int m = 96;  // theta = pi j / m
+  for (int j = 1; j <= m; ++j) {
+    const double theta = kPi * j / m, x = xN * std::sqrt(theta / kPi);
+    double r = std::log(calcOscillatorGrowth(method, x));
+    if (smoothingEvery > 0) {
+      const double s = std::sin(0.5 * theta), response = 1.0 - s * s * s * s;
+      r += response > 0.0 ? std::log(response) / smoothingEvery : -INFINITY;
+    }
+    worst = std::max(worst, r);
+  }
+  return worst;
+}
+
 double calcTopWaveFrequency(const WavemakerOptions& w) {
   if (!wavemakerMoves(w)) return 0.0;
   switch (w.signal) {
@@ -101,7 +117,21 @@ AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in) {
     a.dt_accuracy = lo / (2.0 * kPi * in.f_top);
   }
   if (in.wave_speed > 0.0) a.dt_courant = in.dx_min / in.wave_speed;  // reported, not a limit
-  const double dtMax = std::min(a.dt_stability, a.dt_accuracy);
+  if (in.duration > 0.0) {
+    // The growth over the run, (duration / dt) rate(omega_N dt), rises with dt: bisect.
+    auto grown = [&](double dt) {
+      return in.duration / dt * calcMeshWaveGrowthRate(in.method, a.omega_nyquist * dt, in.smoothing_every);
+    };
+    if (grown(a.dt_stability) > kMeshWaveGrowthLog) {
+      double lo = 0.0, hi = a.dt_stability;
+      for (int k = 0; k < 60 && hi - lo > 1e-6 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (grown(mid) <= kMeshWaveGrowthLog ? lo : hi) = mid;
+      }
+      a.dt_growth = lo;
+    }
+  }
+  const double dtMax = std::min({a.dt_stability, a.dt_accuracy, a.dt_growth});
   NWT_ASSERT(dtMax > 0.0 && std::isfinite(dtMax), "calcAutoTimeStep: no positive step");
   // Rounded down to three significant digits: n / 10^m, the double nearest that decimal,
   // which the resolved scenario writes and reads back as it is.

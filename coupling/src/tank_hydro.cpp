@@ -67,12 +67,19 @@ void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
 
 bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) {
   const bem::MeshOptions& mesh = tank_.getOptions().mesh;
-  if (!bem::regridEnabled(mesh)) return false;
+  const bool smooth = mesh.smoothing_every > 0 && step % mesh.smoothing_every == 0;
+  if (!smooth && !bem::regridEnabled(mesh)) return false;
   bem::FreeSurfaceState s = calcSurface(z);
+  if (smooth) bem::Tank::smooth(s);  // mesh.smoothing_every, as TankSimulation does
   bem::RegridMap map;
-  if (bem::regridIfDue(step, s, mesh, &map) == 0) return false;
+  const bool regridded = bem::regridEnabled(mesh) && bem::regridIfDue(step, s, mesh, &map) > 0;
+  if (!smooth && !regridded) return false;
   z = s.pack();
-  carry = [map = std::move(map)](Eigen::Ref<Eigen::VectorXd> v) { map.apply(v); };
+  const std::vector<int> segments = s.segments;
+  carry = [map = std::move(map), smooth, segments](Eigen::Ref<Eigen::VectorXd> v) {
+    if (smooth) bem::Tank::smoothPacked(v, segments);
+    map.apply(v);  // none when the surface was not regridded
+  };
   return true;
 }
 

@@ -123,6 +123,22 @@ TEST(Restart, CoupledRunRestartedIsByteForByteTheSame) {
                          0.04, 8, "catamaran");
 }
 
+// Smoothing in a coupled run (mesh.smoothing_every, through TankHydro::remapFluidState):
+// every 3 steps the surface is filtered and the multirate history carried through the
+// filter, one evaluation each (10 steps: 3 smoothings, 3 evaluations more than without);
+// the checkpoint at step 8 follows the one at step 6, and the restart is byte for byte.
+TEST(Restart, SmoothedCoupledRunRestartedIsByteForByteTheSame) {
+  const std::string args = kCatamaran + " --set time.end=0.1 --set output.plots=false --set output.snapshot_every=0.05"
+                                        " --quiet";
+  checkRestartFromMiddle(args + " --set mesh.smoothing_every=3", 0.04, 8, "catamaran_smoothed");
+  const fs::path plain = fresh("catamaran_plain");
+  ASSERT_EQ(nwt("run " + args + " --out " + plain.string()), 0) << err();
+  const auto a = nlohmann::json::parse(slurp(kWork / "catamaran_smoothed" / "summary.json"));
+  const auto b = nlohmann::json::parse(slurp(plain / "summary.json"));
+  EXPECT_EQ(a["evaluations"].get<long>(), b["evaluations"].get<long>() + 3);
+  EXPECT_NE(slurp(kWork / "catamaran_smoothed" / "bodies.csv"), slurp(plain / "bodies.csv"));
+}
+
 // Free-surface regridding every 3 steps (mesh.regrid_every): the regrids at steps 3, 6, 9
 // restart the integrator history, so the checkpoint at step 8 (tank: ABM4, dt 0.025 s;
 // coupled: multirate ABM4, dt 0.01 s) falls in the RK4 start-up after a regrid; the

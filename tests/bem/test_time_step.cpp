@@ -114,6 +114,47 @@ TEST(TimeStep, AutoStepByHand) {
   EXPECT_EQ(calcAutoTimeStep(in).dt, 0.00203);
 }
 
+// The mesh waves' growth (calcMeshWaveGrowthRate): RK4 damps every one (rate <= 0);
+// ABM4 without smoothing grows fastest at the two-node wave, ln g(x_N) (up to x_N = 0.8,
+// where g peaks); the smoothing every 20 steps removes it and leaves under 1e-5 a step
+// at x_N = 0.75 (the longer mesh waves, about 30 nodes a wavelength), every 10 steps less.
+TEST(TimeStep, MeshWaveGrowthRate) {
+  for (double x : {0.3, 1.0, 2.0}) EXPECT_LE(calcMeshWaveGrowthRate(Integrator::RK4, x, 0), 0.0) << x;
+  for (double x : {0.3, 0.5, 0.75})
+    EXPECT_NEAR(calcMeshWaveGrowthRate(Integrator::ABM4, x, 0), std::log(calcOscillatorGrowth(Integrator::ABM4, x)),
+                1e-15)
+        << x;
+  const double r20 = calcMeshWaveGrowthRate(Integrator::ABM4, 0.75, 20);
+  const double r10 = calcMeshWaveGrowthRate(Integrator::ABM4, 0.75, 10);
+  EXPECT_LT(r20, 1e-5);
+  EXPECT_LT(r10, r20);
+  EXPECT_GT(calcMeshWaveGrowthRate(Integrator::ABM4, 0.75, 0), 300 * r20);
+}
+
+// The growth limit: the catamaran_irregular mesh (dx = 0.02 m) over 600 s without
+// smoothing allows dt_growth with (600 / dt) ln g(omega_N dt) = 3 (0.0062 s, where the
+// 0.005 s the file ran grew e^1.0 and 0.01 s tangled at 158 s); with the smoothing every
+// 20 steps no growth limit below the stability bound.
+TEST(TimeStep, AutoStepGrowthLimit) {
+  AutoTimeStepInputs in;
+  in.dx_min = 0.02;
+  in.f_top = 1.4285714285714286;
+  in.duration = 600.0;
+  const AutoTimeStep a = calcAutoTimeStep(in);
+  const double x = a.omega_nyquist * a.dt_growth;
+  EXPECT_NEAR(600.0 / a.dt_growth * std::log(calcOscillatorGrowth(Integrator::ABM4, x)), kMeshWaveGrowthLog, 1e-4);
+  EXPECT_NEAR(a.dt_growth, 0.0062, 1e-4);
+  EXPECT_EQ(a.dt, std::floor(a.dt_growth * 1e5) / 1e5);
+  EXPECT_LT(600.0 / 0.005 * std::log(calcOscillatorGrowth(Integrator::ABM4, a.omega_nyquist * 0.005)), 1.1);
+  in.smoothing_every = 20;
+  const AutoTimeStep b = calcAutoTimeStep(in);
+  EXPECT_TRUE(std::isinf(b.dt_growth));
+  EXPECT_EQ(b.dt, 0.019);  // the accuracy limit at f_max, 0.01907 s
+  in.method = Integrator::RK4;
+  in.smoothing_every = 0;
+  EXPECT_TRUE(std::isinf(calcAutoTimeStep(in).dt_growth));
+}
+
 TEST(TimeStep, AutoStepBadInputs) {
   AutoTimeStepInputs in;
   in.dx_min = 0.02;

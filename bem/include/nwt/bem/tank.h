@@ -167,8 +167,15 @@ class Tank {
   /// The paddle's linear incident wave (empty without a wavemaker or with signal file).
   const IncidentWave& getIncidentWave() const { return incident_; }
 
-  /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi (interior nodes).
+  /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi (interior nodes j = 2 ..
+  /// n-3 of each segment of at least 7 nodes): f_j <- (-f_{j-2} + 4 f_{j-1} + 10 f_j +
+  /// 4 f_{j+1} - f_{j+2}) / 16, the response 1 - sin^4(k h / 2) to a wave of k h radians a
+  /// node (0 for the two-node wave).
   static void smooth(FreeSurfaceState& s);
+  /// The same linear map on the y and phi thirds of `v`, laid out like
+  /// FreeSurfaceState::pack() with these `segments` (a derivative of the state: the
+  /// integrator's history, carried through a smoothing).
+  static void smoothPacked(Eigen::Ref<Eigen::VectorXd> v, const std::vector<int>& segments);
 
   /// nu(x) of the absorbing beach [1/s].
   double calcBeachDamping(double x) const;

@@ -37,8 +37,9 @@ class TankHydro : public HydroModel {
   /// The next evaluate(), if at the time of the last one with the exact coupling,
   /// is bem::Tank::reevaluate on it (time.corrector_reuse of the tank's options).
   void offerBoundaryReuse() override { reuse_ = true; }
-  /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
-  /// mesh.regrid_ratio of the tank's options); `carry` is the regrid's bem::RegridMap.
+  /// Smooths the free surface of z every mesh.smoothing_every steps (bem::Tank::smooth),
+  /// then regrids it when bem::regridIfDue says so (mesh.regrid_every, mesh.regrid_ratio
+  /// of the tank's options); `carry` is the same smoothing and the regrid's bem::RegridMap.
   bool remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) override;
   std::vector<int> getFluidSegments() const override { return initial_.segments; }
   bem::EventList takeEvents() override { return std::exchange(events_, {}); }
