@@ -56,7 +56,7 @@ TEST(LongRuns, CloseCatamaranAt08HzCompletesWithRegridding) {
 // heights within 1e-6 m of the run without regridding (measured 1.4e-7 m).
 TEST(LongRuns, FlapTankRegriddedKeepsVolumeAndHeights) {
   fs::create_directories(kWork);
-  const std::string flap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml --set output.plots=false --quiet -f";
+  const std::string flap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml --set time.integrator=rk4 --set time.dt=0.025 --set output.plots=false --quiet -f";
   const fs::path off = kWork / "flap_off", on = kWork / "flap_regrid";
   ASSERT_EQ(nwt("run " + flap + " --out " + off.string()), 0);
   ASSERT_EQ(nwt("run " + flap + " --set mesh.regrid_every=10 --out " + on.string()), 0);

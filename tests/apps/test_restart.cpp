@@ -28,7 +28,8 @@ const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_restart";
 int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
 std::string err() { return slurp(nwt_test::errPath(kWork)); }
 
-const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml";
+// The flap tank as these tests were written for: RK4 at 0.025 s (the file ships ABM4, dt auto).
+const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml --set time.integrator=rk4 --set time.dt=0.025";
 const std::string kCatamaran = std::string(NWT_SOURCE_DIR) + "/data/catamaran.yaml";
 // The flap tank shortened to 6 m with 61 free-surface nodes: 1 s of it runs in under a second.
 const std::string kSmall =

@@ -26,7 +26,8 @@ const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_run";
 
 int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
 using nwt_test::slurp;
-const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml";
+// The flap tank as these tests were written for: RK4 at 0.025 s (the file ships ABM4, dt auto).
+const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml --set time.integrator=rk4 --set time.dt=0.025";
 const std::string kShort = " --set time.end=0.5 --set output.plots=false --set output.snapshot_every=0.25 --quiet";
 }  // namespace
 

@@ -23,7 +23,8 @@ namespace {
 const fs::path kWork = fs::path(NWT_BINARY_DIR) / "test_waves";
 int nwt(const std::string& args) { return nwt_test::runNwt(kWork, args); }
 std::string err() { return slurp(nwt_test::errPath(kWork)); }
-const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml";
+// The flap tank as these tests were written for: RK4 at 0.025 s (the file ships ABM4, dt auto).
+const std::string kFlap = std::string(NWT_SOURCE_DIR) + "/data/flap_tank.yaml --set time.integrator=rk4 --set time.dt=0.025";
 // The flap tank shortened to 6 m (61 free-surface nodes), an irregular sea of Hs = 20 mm.
 const std::string kSmall =
     " --set tank.length=6 --set mesh.free_surface_spacing=0.1 --set gauges.1.x=4.5 --set output.plots=false"
