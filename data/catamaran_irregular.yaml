@@ -45,13 +45,11 @@ mesh:
   body_transition: 0.5         # m over which it grows to free_surface_spacing
   wall_spacing: 0.1            # m
   bottom_spacing: 0.3          # m
-  regrid_every: 1              # steps: check the spacing every step (0.019 s), and
+  regrid_every: 2              # steps: check the spacing every 0.01 s, and
   regrid_ratio: 1.5            # regrid a free-surface segment whose spacing drifted by 1.5 (docs/validation.md, "Regridding")
-  smoothing_every: 20          # steps: the 5-point filter every 0.38 s removes the mesh's two-node wave, which ABM4
-                               # grows by 1.0065 a step (without it 0.019 s tangled at 33 s, 0.01 s at 158 s; issue 32)
 time:
-  dt: auto             # s: 0.019, the phase error 1e-4 rad a period at f_max (stability 0.0204 s); the 600 s
-                       # statistics within 2 % of dt = 0.005 s without smoothing (docs/benchmarks.md, "design run")
+  dt: 0.005            # s: c dt / dx = 0.53 at the 0.02 m waterline spacing (at the seed's 0.01 s, 1.06, the
+                       # weather waterline of hull 1 tangled at 158 s; at 0.005 s the run passed 180 s, docs/waves.md)
   end: 600.0           # s
   integrator: abm4     # 2 BEM solves a step (the seed's scheme)
   structure_substeps: 3  # RK4 sub-steps of the beam: its 40 Hz mode has w dt = 1.26, beyond ABM4's limit of about 0.84
