@@ -42,6 +42,7 @@ nwt_add_test(test_short_waves SOURCES bem/test_short_waves.cpp LIBS nwt::bem)
 nwt_add_test(test_option_checks SOURCES bem/test_option_checks.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_bottom SOURCES bem/test_tank_bottom.cpp LIBS nwt::bem)
 nwt_add_test(test_regrid SOURCES bem/test_regrid.cpp LIBS nwt::bem)
+nwt_add_test(test_breaking SOURCES bem/test_breaking.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_signal SOURCES bem/test_wave_signal.cpp LIBS nwt::bem)
 nwt_add_test(test_second_order SOURCES bem/test_second_order.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt::bem LABELS validation)
@@ -63,19 +64,45 @@ add_dependencies(test_waves nwt)
 nwt_add_test(test_waves_validation SOURCES apps/test_waves_validation.cpp LIBS nwt::bem LABELS validation)
 target_compile_definitions(test_waves_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_waves_validation nwt)
+nwt_add_test(test_breaking_validation SOURCES apps/test_breaking_validation.cpp LIBS nwt::bem nlohmann_json::nlohmann_json LABELS validation)
+target_compile_definitions(test_breaking_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_breaking_validation nwt)
 nwt_add_test(test_sweep SOURCES apps/test_sweep.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sweep PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_sweep nwt)
+nwt_add_test(test_airgap SOURCES apps/test_airgap.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_airgap PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_airgap nwt)
+nwt_add_test(test_animate SOURCES apps/test_animate.cpp)
+target_compile_definitions(test_animate PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_animate nwt)
 nwt_add_test(test_analyze SOURCES apps/test_analyze.cpp)
 target_compile_definitions(test_analyze PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_analyze nwt)
+# Decay tests (nwt run, nwt analyze --decay): a coarse mesh, and the data file's (validation).
+nwt_add_test(test_decay SOURCES apps/test_decay.cpp LIBS nlohmann_json::nlohmann_json)
+nwt_add_test(test_decay_validation SOURCES apps/test_decay.cpp LIBS nlohmann_json::nlohmann_json LABELS validation)
+target_compile_definitions(test_decay_validation PRIVATE NWT_DECAY_VALIDATION)
+foreach(t test_decay test_decay_validation)
+  target_compile_definitions(${t} PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+  add_dependencies(${t} nwt)
+endforeach()
 # nwt_analyze.py on synthetic run folders (Debian's python3-pytest, -numpy, -scipy, -matplotlib, -yaml).
 add_test(NAME nwt_analyze_py COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
          ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_analyze.py)
+# nwt_airgap.py (the air gap per wave in nwt analyze, plots/airgap.png) on a synthetic run.
+add_test(NAME nwt_airgap_py COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_airgap.py)
+# nwt_decay.py (nwt analyze --decay) on decays of known damping.
+add_test(NAME nwt_decay_py COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_decay.py)
 # nwt_harmonics.py (the bar's harmonic fits and the incident/reflected split) on synthetic records.
 add_test(NAME nwt_harmonics_py COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
          ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_nwt_harmonics.py)
 nwt_add_test(test_bodies SOURCES bem/test_bodies.cpp LIBS nwt::bem)
+nwt_add_test(test_air_gap SOURCES bem/test_air_gap.cpp LIBS nwt::bem)
+nwt_add_test(test_roll_damping SOURCES bem/analytic/test_ikeda_roll_damping.cpp bem/test_roll_damping.cpp
+             bem/test_hydrostatics.cpp LIBS nwt::bem)
 nwt_add_test(test_corner_singularity SOURCES bem/test_corner_singularity.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_absorber SOURCES bem/test_wave_absorber.cpp LIBS nwt::bem)
 nwt_add_test(test_incident_wave SOURCES bem/test_incident_wave.cpp LIBS nwt::bem)
@@ -91,6 +118,8 @@ nwt_add_test(test_hull_set SOURCES coupling/test_hull_set.cpp LIBS nwt_coupling)
 # --- bodies (link-chain beams, dry modes) ---
 nwt_add_test(test_beams SOURCES bodies/test_beams.cpp LIBS nwt_bodies)
 nwt_add_test(test_mooring SOURCES bodies/test_mooring.cpp LIBS nwt_bodies)
+nwt_add_test(test_rig_bodies SOURCES bodies/test_rig.cpp LIBS nwt_bodies)
+nwt_add_test(test_viscous_damping SOURCES bodies/test_viscous_damping.cpp LIBS nwt_bodies)
 add_test(NAME example_wave_tank COMMAND example_wave_tank)
 add_test(NAME example_floating_box COMMAND example_floating_box)
 add_test(NAME example_scenario_file COMMAND example_scenario_file ${PROJECT_SOURCE_DIR}/data/flap_tank.yaml time.end=0.5)
@@ -104,6 +133,15 @@ nwt_add_test(test_statics SOURCES coupling/test_statics.cpp LIBS nwt_coupling)
 nwt_add_test(test_statics_cli SOURCES apps/test_statics_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_statics_cli PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_statics_cli nwt)
+nwt_add_test(test_rig SOURCES apps/test_rig.cpp)
+target_compile_definitions(test_rig PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_rig nwt)
+nwt_add_test(test_model_tests SOURCES apps/test_model_tests.cpp LIBS nwt::bem)
+target_compile_definitions(test_model_tests PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_model_tests nwt)
+nwt_add_test(test_model_tests_validation SOURCES apps/test_model_tests.cpp LIBS nwt::bem LABELS validation)
+target_compile_definitions(test_model_tests_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>" NWT_MODEL_TESTS_VALIDATION)
+add_dependencies(test_model_tests_validation nwt)
 nwt_add_test(test_statics_validation SOURCES apps/test_statics_cli.cpp LIBS nlohmann_json::nlohmann_json LABELS validation)
 target_compile_definitions(test_statics_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>" NWT_STATICS_VALIDATION)
 add_dependencies(test_statics_validation nwt)
@@ -122,3 +160,12 @@ endif()
 nwt_add_test(test_absorber_validation SOURCES apps/test_absorber_validation.cpp LIBS nwt::bem LABELS validation)
 target_compile_definitions(test_absorber_validation PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_absorber_validation nwt)
+
+# --- the cluster path (docs/sweep.md): a one-node Slurm started by the test runs the
+# catamaran sweep as a job array; its results must equal a local sweep's. Label
+# `cluster`. It starts munged, slurmctld and slurmd as root, so it runs only with
+# NWT_CLUSTER_TEST=1 (.ci/run: NWT_CLUSTER_TEST=1 ctest --test-dir build -L cluster) and is
+# skipped with the reason (exit 77) otherwise, and where Slurm cannot start. ---
+add_test(NAME cluster_slurm_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_sweep_test.sh $<TARGET_FILE:nwt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster_slurm_sweep PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE)

@@ -78,6 +78,7 @@ BodyMotionOptions readMotion(const Reader& r, const YAML::Node& item, const std:
   m.amplitude = r.nonNegative(sine("amplitude", m.amplitude));
   m.frequency = r.positive(sine("frequency", m.frequency));
   m.ramp = r.nonNegative(r.number(motion, path + ".motion.ramp", m.ramp));
+  readRig(r, motion, path, m);
   return m;
 }
 
@@ -142,11 +143,25 @@ void checkBeamBodies(const Reader& r, const YAML::Node& item, const std::string&
                                          "supported)", path, body.name, carried[b.to]));
   if (body.motion.type != BodyMotionOptions::Type::Free)
     r.fail(path + ".to", to, fmt::format("{}.to: body `{}` is carried by the beam, so its motion must be free", path, body.name));
+  if (body.motion.onRig())
+    r.fail(path + ".to", to, fmt::format("{}.to: body `{}` is carried by the beam, so it cannot be on a rig as well "
+                                         "(bodies.{}.motion.dofs, rig_mass)", path, body.name, b.to));
   if (s.statics && body.release != Eigen::Vector3d::Zero())
     r.fail(path + ".to", to,
            fmt::format("{}.to: body `{}` hangs on the beam, so with initial.statics its release offsets "
                        "(bodies.{}.initial) cannot move it alone: release the beam's root body",
                        path, body.name, b.to));
+}
+
+/// beams.N.wet_deck: the underside's offset below the links and what a contact does.
+void readWetDeck(const Reader& r, const YAML::Node& item, const std::string& path, BeamSpec& b) {
+  const YAML::Node deck = Reader::get(item, "wet_deck");
+  if (!deck.IsDefined() || deck.IsNull()) return;
+  if (!deck.IsMap()) r.wrongType(path + ".wet_deck", deck, "a map (offset, on_contact)");
+  r.checkKeys(deck, path + ".wet_deck");
+  b.wet_deck.offset = r.nonNegative(r.number(deck, path + ".wet_deck.offset", b.wet_deck.offset));
+  static const std::vector<std::pair<std::string, bool>> kOnContact = {{"report", false}, {"stop", true}};
+  b.wet_deck.stop_on_contact = r.choice(deck, path + ".wet_deck.on_contact", kOnContact, b.wet_deck.stop_on_contact);
 }
 
 BeamSpec readBeam(const Reader& r, const YAML::Node& item, const std::string& path, std::size_t i, const Scenario& s,
@@ -180,6 +195,7 @@ BeamSpec readBeam(const Reader& r, const YAML::Node& item, const std::string& pa
   b.stiffness = r.nonNegative(r.number(item, path + ".stiffness", b.stiffness));
   b.damping = r.nonNegative(r.number(item, path + ".damping", b.damping));
   b.rigid = r.boolean(item, path + ".rigid", b.rigid);
+  readWetDeck(r, item, path, b);
   checkBeamBodies(r, item, path, b, s, carried);
   // The beam is straight in the pose it is built in: its length follows from the end points.
   auto world = [&](int k, const Eigen::Vector2d& p_B) { return s.structurePose(k).toWorld(p_B); };
@@ -205,6 +221,8 @@ void readBodies(const Reader& r, const YAML::Node& root, Scenario& s) {
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const std::string path = fmt::format("bodies.{}", i);
       s.bodies.push_back(readBody(r, bodies[i], path, i));
+      checkRigBody(r, bodies[i], path, s.bodies.back(), s.tank.tank);
+      readDamping(r, bodies[i], path, s.bodies.back(), s.tank.fluid);
       r.unique(names, s.bodies.back().name, Reader::get(bodies[i], "name"), path + ".name");
     }
     // Placement: each body pierces the surface, none overlaps another, a wall or the bottom.

@@ -18,6 +18,7 @@ Eigen::VectorXd Tank::calcSurfacePhit(const TankEvaluation& ev, const Eigen::Vec
     if (ev.zoneNu.size() > 0 && ev.zoneNu(i) > 0.0)  // wave_absorber.h, Tank::calcAbsorberTargets
       phit(i) -= ev.zoneNu(i) * (ev.phi(i) - ev.zonePhi(i));
   }
+  if (ev.breakingPhit.size() == phit.size()) phit += ev.breakingPhit;  // breaking.h: -2 nu phi_zz
   return phit;
 }
 

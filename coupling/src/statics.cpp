@@ -45,13 +45,15 @@ class StaticsProblem {
       const SimTK::MobilizedBody& b = matter_.getMobilizedBody(i);
       if (b.hasMotion() || b.getNumQ(s_) == 0) continue;
       const bool planar = SimTK::MobilizedBody::Planar::isInstanceOf(b);
-      if (!planar && !SimTK::MobilizedBody::Pin::isInstanceOf(b))
-        throw InputError("initial.statics", fmt::format("statics: MobilizedBody {} is neither Planar nor Pin "
-                                                        "(only planar structures are supported)", int(i)));
+      const bool slider = SimTK::MobilizedBody::Slider::isInstanceOf(b);
+      if (!planar && !slider && !SimTK::MobilizedBody::Pin::isInstanceOf(b))
+        throw InputError("initial.statics", fmt::format("statics: MobilizedBody {} is neither Planar, Pin nor "
+                                                        "Slider (only planar structures are supported)", int(i)));
+      if (slider && isSway(b)) continue;  // a rig's sway on Ground: neutral, held
       for (int j = 0; j < b.getNumQ(s_); ++j) {
         // Planar q = [theta, x, y]: x of a body on Ground is neutral (sway), held.
         if (planar && j == 1 && b.getParentMobilizedBody().isGround()) continue;
-        coords_.push_back({int(b.getFirstQIndex(s_)) + j, int(b.getFirstUIndex(s_)) + j, i, j == 0});
+        coords_.push_back({int(b.getFirstQIndex(s_)) + j, int(b.getFirstUIndex(s_)) + j, i, j == 0 && !slider});
       }
     }
     double size = 0.0;
@@ -103,9 +105,10 @@ class StaticsProblem {
       matter_.addInStationForce(s_, hulls_[k].body.getMobilizedBodyIndex(), station_B,
                                 SimTK::Vec3(0, o_.density * o_.gravity * areas_[k], 0), bodyForces);
     }
+    Eigen::VectorXd f(size());
+    if (size() == 0) return f;  // nothing free (Simbody's residual indexes an empty vector without mobilities)
     SimTK::Vector r;
     matter_.calcResidualForceIgnoringConstraints(s_, mobility, bodyForces, SimTK::Vector(matter_.getNumMobilities(), 0.0), r);
-    Eigen::VectorXd f(size());
     for (int i = 0; i < size(); ++i) f[i] = -r[coords_[i].u] / forceScale(i);
     return f;
   }
@@ -160,6 +163,12 @@ class StaticsProblem {
   }
 
  private:
+  /// A Slider on Ground along W's x (bodies/rig.h: a rig's sway), whose coordinate no
+  /// still-water load stiffens.
+  static bool isSway(const SimTK::MobilizedBody& b) {
+    const SimTK::Vec3 axis = b.getDefaultInboardFrame().R().x();  // the Slider moves along F's x
+    return b.getParentMobilizedBody().isGround() && std::abs(axis[1]) < 1e-12 && std::abs(axis[2]) < 1e-12;
+  }
   static double sectionSize(const bem::HullSection& s) {
     if (s.shape == bem::HullSection::Shape::Circle) return 2 * s.radius;
     Eigen::Vector2d lo = s.vertices_B[0], hi = lo;

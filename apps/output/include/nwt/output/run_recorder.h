@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "nwt/bem/air_gap.h"
 #include "nwt/bem/events.h"
 #include "nwt/bem/tank.h"
 #include "nwt/output/checkpoint_file.h"
@@ -53,6 +54,9 @@ class RecordedSystem {
   virtual std::vector<SnapshotPolyline> structureLines() { return {}; }
   /// The events since the last call (bem::Driver::takeEvents), which it forgets.
   virtual bem::EventList takeEvents() { return {}; }
+  /// Per beam, its links from the inboard to the outboard end as rigid pieces: ends [m]
+  /// and their velocities [m/s] in the tank frame (the air gap, air_gap_recorder.h).
+  virtual std::vector<std::vector<bem::RigidPiece>> beamAxes() { return {}; }
 };
 
 struct RecorderOptions {
@@ -76,6 +80,12 @@ std::vector<std::string> beamLinkNames(const std::string& beam, int links);
 /// "beam.root", "beam.j1" .. "beam.j(N-1)", "beam.end": the joints.csv groups of a beam.
 std::vector<std::string> beamJointNames(const std::string& beam, int links);
 
+/// A CSV file of a run: new (its header written), or with `resume` cut to the size the
+/// checkpoint recorded under "rec.size.<key>" and appended to. Throws InputError (key
+/// "restart") when the file is missing or shorter than recorded; see CsvWriter.
+std::unique_ptr<CsvWriter> openRunCsv(const std::filesystem::path& file, const std::vector<std::string>& cols,
+                                      const CheckpointFile* resume, const std::string& key, bool exact = false);
+
 class RunRecorder {
  public:
   /// Creates `out`/snapshots and opens the files with their headers. With `resume`
@@ -98,8 +108,9 @@ class RunRecorder {
   /// close()). Snapshots: every n-th step when snapshot_every is n steps, else at the
   /// step nearest each k snapshot_every (SnapshotSchedule).
   void record(long step, RecordedSystem& system);
-  /// An event found outside the driver (by an output, e.g. a wet-deck contact): written
-  /// to events.csv with the next record(), counted in summary.json.
+  /// An event found outside the driver (by an output, e.g. a wet-deck contact), or one
+  /// a run reports at its end (bem::Driver::getUnfinishedEvents): written to events.csv
+  /// with the next record() or by finish(), counted in summary.json.
   void addEvent(const bem::Event& e) { pending_.push_back(e); }
   /// The events recorded so far (those of the run before a restart included).
   const bem::EventList& events() const { return events_; }
@@ -120,7 +131,8 @@ class RunRecorder {
   /// `list`, the first kMaxListedEvents events (`listed` says how many; events.csv has all).
   nlohmann::json eventsJson() const;
   static constexpr size_t kMaxListedEvents = 1000;
-  /// Closes the files and writes out/summary.json atomically: summary(), `status`
+  /// Writes the events added since the last record(), closes the files and writes
+  /// out/summary.json atomically: summary(), `status`
   /// ("completed", "failed", "interrupted"), `exit_code`, `steps`, `evaluations`,
   /// `simulated_time_s` [s], and the fields of `extra` (an object). Returns what it wrote.
   nlohmann::json finish(const std::string& status, int exitCode, long steps, long evaluations, double time,
@@ -141,6 +153,7 @@ class RunRecorder {
   void writeRows(double t, const std::vector<double>& row);
   void writeReadyRows();
   void writeEvents(RecordedSystem& system);
+  void writeEventRows(const bem::EventList& events);
   const bem::Tank& tank_;
   std::filesystem::path out_;
   RecorderOptions opt_;
