@@ -38,10 +38,11 @@ test "$rc" -ne 0
 grep -q "nwt::bem and this file differ in" "$work/mismatch.log"
 echo "installed targets carry no -march; a file for other instruction sets fails to compile"
 
-# A scenario file through the installed loader: 2 s of data/flap_tank.yaml.
-scenario="$src/data/flap_tank.yaml"; sets=(time.end=2.0)
+# A scenario file through the installed loader: 2 s of data/flap_tank.yaml, RK4 at 0.025 s
+# (the file ships ABM4 with time.dt: auto; the row count below is of 0.025 s steps).
+scenario="$src/data/flap_tank.yaml"; sets=(time.end=2.0 time.integrator=rk4 time.dt=0.025)
 "$work/outside/outside_scenario" "$scenario" "${sets[@]}" > "$work/scenario_gauges.csv"
-"$work/prefix/bin/nwt" run "$scenario" --set time.end=2.0 --set output.plots=false \
+"$work/prefix/bin/nwt" run "$scenario" --set time.end=2.0 --set time.integrator=rk4 --set time.dt=0.025 --set output.plots=false \
       --set output.snapshot_every=0 --out "$work/nwt_run" --quiet --force
 rows=$(wc -l < "$work/scenario_gauges.csv")
 test "$rows" -eq 82  # header, t = 0 and 80 steps of 0.025 s
