@@ -484,6 +484,7 @@ nlohmann::json ScenarioRun::summaryExtra() {
     const bem::AutoTimeStep& a = *sc_.auto_dt;
     auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},
+                        {"growth_s", limit(a.dt_growth)},
                         {"courant_s", limit(a.dt_courant)},     {"omega_nyquist_rad_s", a.omega_nyquist},
                         {"phase_error_rad", a.phase_error}};
   }

@@ -219,3 +219,33 @@ TEST(ActiveAbsorber, RegridsCarryTheStates) {
   EXPECT_GT(without.cwiseAbs().maxCoeff(), 0.0);
   EXPECT_LT((with - without).cwiseAbs().maxCoeff(), 0.01 * without.cwiseAbs().maxCoeff());
 }
+
+// Smoothing (mesh.smoothing_every, ABM4's history carried through the filter,
+// Tank::smoothPacked) leaves the absorber's states alone: they are not per node. By hand:
+// smoothPacked on [x; y; phi; states] changes y and phi as on [x; y; phi] alone and leaves
+// x and the states bit for bit. Then a smoothed ABM4 run with active absorption steps
+// through its smoothings (before, smoothPacked's size check aborted it) with finite states.
+TEST(ActiveAbsorber, SmoothingLeavesTheStates) {
+  const std::vector<int> segments{7, 9};
+  const int n = 16;
+  Eigen::VectorXd v(3 * n + nb::ActiveAbsorber::kStates);
+  for (int i = 0; i < v.size(); ++i) v(i) = std::sin(0.7 * i) + 0.01 * i * i;
+  Eigen::VectorXd nodes = v.head(3 * n), packed = v;
+  nb::Tank::smoothPacked(nodes, segments);
+  nb::Tank::smoothPacked(packed, segments);
+  EXPECT_EQ(packed.head(3 * n), nodes);
+  EXPECT_EQ(packed.tail(nb::ActiveAbsorber::kStates), v.tail(nb::ActiveAbsorber::kStates));
+  EXPECT_EQ(packed.head(n), v.head(n));
+  EXPECT_NE(packed.segment(n, n), v.segment(n, n));  // the filter did act on y
+
+  nb::TankOptions o = flapTank();
+  o.time.integrator = nb::Integrator::ABM4;
+  o.mesh.smoothing_every = 10;
+  const nb::Tank tank(o);
+  nb::TankSimulation sim(tank, tank.initialState());
+  for (int i = 0; i < 125; ++i) sim.step();
+  const Eigen::VectorXd states = sim.getSurface().paddle;
+  ASSERT_EQ(states.size(), nb::ActiveAbsorber::kStates);
+  EXPECT_TRUE(states.allFinite());
+  EXPECT_GT(states.cwiseAbs().maxCoeff(), 0.0);
+}
