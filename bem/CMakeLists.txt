@@ -1,36 +1,36 @@
 # bem: the 2D boundary-element wave tank. nwt::core and Eigen only, never Simbody.
 add_library(nwt_bem
-  src/spline.cpp
-  src/quadrature.cpp
-  src/boundary.cpp
-  src/bem_solver.cpp
-  src/bem_assembly.cpp
-  src/tank.cpp
-  src/tank_checks.cpp
-  src/tank_boundary.cpp
-  src/tank_evaluate.cpp
-  src/tank_pressure.cpp
-  src/tank_body_loads.cpp
-  src/tank_backward_difference.cpp
-  src/tank_measure.cpp
-  src/corner_singularity.cpp
-  src/wavemaker.cpp
-  src/wave_spectrum.cpp
-  src/wave_signal.cpp
-  src/wave_absorber.cpp
-  src/active_absorber.cpp
-  src/incident_wave.cpp
-  src/second_order_paddle.cpp
-  src/csv_table.cpp
-  src/body.cpp
-  src/time_stepper.cpp
-  src/time_step.cpp
-  src/run_settings.cpp
-  src/simulation.cpp
-  src/regrid.cpp
-  src/events.cpp
-  src/air_gap.cpp
-  src/breaking.cpp
+  src/geometry/spline.cpp
+  src/geometry/quadrature.cpp
+  src/geometry/boundary.cpp
+  src/solver/bem_solver.cpp
+  src/solver/bem_assembly.cpp
+  src/tank/tank.cpp
+  src/tank/tank_checks.cpp
+  src/tank/tank_boundary.cpp
+  src/tank/tank_evaluate.cpp
+  src/tank/tank_pressure.cpp
+  src/tank/tank_body_loads.cpp
+  src/tank/tank_backward_difference.cpp
+  src/tank/tank_measure.cpp
+  src/geometry/corner_singularity.cpp
+  src/waves/wavemaker.cpp
+  src/waves/wave_spectrum.cpp
+  src/waves/wave_signal.cpp
+  src/waves/wave_absorber.cpp
+  src/waves/active_absorber.cpp
+  src/waves/incident_wave.cpp
+  src/waves/second_order_paddle.cpp
+  src/waves/csv_table.cpp
+  src/geometry/body.cpp
+  src/tank/time_stepper.cpp
+  src/tank/time_step.cpp
+  src/tank/run_settings.cpp
+  src/tank/simulation.cpp
+  src/geometry/regrid.cpp
+  src/tank/events.cpp
+  src/tank/air_gap.cpp
+  src/waves/breaking.cpp
   src/analytic/linear_waves.cpp
   src/analytic/standing_wave.cpp
   src/analytic/solitary_wave.cpp
@@ -68,7 +68,7 @@ target_link_libraries(nwt_bem PUBLIC $<BUILD_INTERFACE:nwt_native>)
 target_compile_definitions(nwt_bem PUBLIC ${NWT_ISA_DEFINITIONS})
 target_compile_options(nwt_bem PRIVATE -Wall -Wextra)
 target_sources(nwt_bem PRIVATE src/analytic/ursell_heave.cpp)
-# glibc's vector math library for the log of the assembly's far pass (bem/src/vector_log.h):
+# glibc's vector math library for the log of the assembly's far pass (bem/src/solver/vector_log.h):
 # used when it links and the build targets AVX2 (NWT_NATIVE on an AVX2 machine);
 # otherwise Eigen's log (the portable build). Debian: libc6-dev (libmvec.so).
 include(CheckCXXSourceCompiles)
@@ -94,4 +94,4 @@ if(NWT_HAS_LIBMVEC_AVX2)
 endif()
 # Viscous roll damping from the section (bodies.N.damping.roll: ikeda) and the hydrostatic
 # stiffness of a section (decay tests, the lone hull's roll frequency).
-target_sources(nwt_bem PRIVATE src/analytic/ikeda_roll_damping.cpp src/roll_damping.cpp src/hydrostatics.cpp)
+target_sources(nwt_bem PRIVATE src/analytic/ikeda_roll_damping.cpp src/geometry/roll_damping.cpp src/geometry/hydrostatics.cpp)

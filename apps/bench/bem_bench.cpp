@@ -28,9 +28,9 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/tank.h"
-#include "nwt/bem/tank_options.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/tank/tank.h"
+#include "nwt/bem/tank/tank_options.h"
 
 namespace {
 

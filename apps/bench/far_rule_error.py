@@ -3,7 +3,7 @@
 
 usage: /usr/bin/python3 apps/bench/far_rule_error.py [SNAPSHOT.vtp]
 
-bem/src/bem_assembly.cpp integrates an element with kFarOrder = 4 Gauss-Legendre points
+bem/src/solver/bem_assembly.cpp integrates an element with kFarOrder = 4 Gauss-Legendre points
 when the collocation point is farther than kFarRatio = 4 chords from it. This prints, for
 a straight element of unit chord on [0, 1] with the cubic Lagrange basis of an interior
 element (interpolation nodes at s = -1, 0, 1, 2 chords: the element's ends and their

@@ -6,7 +6,7 @@
 
 #include "nwt/bem/analytic/harmonic_fit.h"
 #include "nwt/bem/analytic/linear_waves.h"
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/tank/simulation.h"
 
 int main() {
   using namespace nwt::bem;

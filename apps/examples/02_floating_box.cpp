@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hull_set.h"

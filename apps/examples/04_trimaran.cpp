@@ -20,7 +20,7 @@
 #include <string>
 
 #include "nwt/bem/analytic/linear_waves.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/bodies/beam_builder.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/tank/simulation.h"
 #include "nwt/scenario/scenario.h"
 
 namespace {

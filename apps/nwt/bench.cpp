@@ -14,8 +14,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "nwt/bem/bem_solver.h"
-#include "nwt/bem/profile.h"
+#include "nwt/bem/solver/bem_solver.h"
+#include "nwt/bem/solver/profile.h"
 #include "nwt/output/plots.h"
 #include "nwt/run.h"
 

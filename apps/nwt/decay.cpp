@@ -9,7 +9,7 @@
 
 #include "nwt/analyze.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/hydrostatics.h"
+#include "nwt/bem/geometry/hydrostatics.h"
 #include "nwt/run.h"
 
 namespace fs = std::filesystem;

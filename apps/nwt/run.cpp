@@ -23,11 +23,11 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/profile.h"
-#include "nwt/bem/regrid.h"
-#include "nwt/bem/run_settings.h"
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/solver/profile.h"
+#include "nwt/bem/geometry/regrid.h"
+#include "nwt/bem/tank/run_settings.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/waves/wavemaker.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
@@ -480,7 +480,7 @@ nlohmann::json ScenarioRun::summaryExtra() {
                     {"unknowns", ev ? nlohmann::json(ev->mesh.numLocations()) : nlohmann::json(nullptr)}};
   extra["wall_time_s"] = wall();
   extra["dt_s"] = o_.time.dt;
-  if (sc_.auto_dt) {  // time.dt: auto, and the limits that chose it (bem/time_step.h)
+  if (sc_.auto_dt) {  // time.dt: auto, and the limits that chose it (bem/tank/time_step.h)
     const bem::AutoTimeStep& a = *sc_.auto_dt;
     auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"
 #include "nwt/coupling/statics.h"

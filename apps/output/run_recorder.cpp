@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/waves/wavemaker.h"
 #include "nwt/output/json_writer.h"
 #include "nwt/output/wave_report.h"
 

@@ -14,7 +14,7 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/analytic/reflection.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/waves/wavemaker.h"
 
 namespace nwt::app {
 namespace {

@@ -89,7 +89,7 @@ def deck_offsets(run, airgap):
 
 def underside(pts, d):
     """The points of a chain of links moved d below each link (along its normal with n_y >= 0),
-    the ends of consecutive links joined: the wet deck as nwt measures it (bem/air_gap.h)."""
+    the ends of consecutive links joined: the wet deck as nwt measures it (bem/tank/air_gap.h)."""
     out = []
     for (x0, y0), (x1, y1) in zip(pts[:-1], pts[1:]):
         L = math.hypot(x1 - x0, y1 - y0)

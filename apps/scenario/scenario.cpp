@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "nwt/bem/analytic/linear_waves.h"
-#include "nwt/bem/run_settings.h"
-#include "nwt/bem/tank.h"
-#include "nwt/bem/time_step.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/tank/run_settings.h"
+#include "nwt/bem/tank/tank.h"
+#include "nwt/bem/tank/time_step.h"
+#include "nwt/bem/waves/wavemaker.h"
 #include "scenario_reader.h"
 
 namespace nwt::app {
@@ -261,7 +261,7 @@ void advise(Scenario& s) {
           str(o.beach.length), lambda));
   }
   if (ini.type == bem::InitialSurface::StandingWave) adviseResolution(s, 2 * L / ini.mode, ", standing wave");
-  // Linear stability of the mesh's shortest wave (bem/time_step.h).
+  // Linear stability of the mesh's shortest wave (bem/tank/time_step.h).
   const double omegaN = bem::calcShortestWaveFrequency(o.fluid.gravity, cs.dx);
   const double bound = bem::getOscillatorStepBound(o.time.integrator);
   if (omegaN * o.time.dt > bound)

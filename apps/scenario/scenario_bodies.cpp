@@ -4,7 +4,7 @@
 // HullSection::requireAttachment, the rule of bodies::addBeam.
 #include <algorithm>
 
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/tank.h"
 #include "scenario_reader.h"
 
 namespace nwt::app::detail {

@@ -4,8 +4,8 @@
 // for the upright section at the still waterline of its given position.
 #include <cmath>
 
-#include "nwt/bem/hydrostatics.h"
-#include "nwt/bem/roll_damping.h"
+#include "nwt/bem/geometry/hydrostatics.h"
+#include "nwt/bem/geometry/roll_damping.h"
 #include "scenario_reader.h"
 
 namespace nwt::app::detail {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/tank_options.h"
+#include "nwt/bem/tank/tank_options.h"
 #include "nwt/scenario/scenario.h"
 
 namespace nwt::app::detail {

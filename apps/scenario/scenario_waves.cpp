@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "nwt/bem/analytic/linear_waves.h"
-#include "nwt/bem/csv_table.h"
-#include "nwt/bem/wave_spectrum.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/waves/csv_table.h"
+#include "nwt/bem/waves/wave_spectrum.h"
+#include "nwt/bem/waves/wavemaker.h"
 #include "scenario_reader.h"
 
 namespace nwt::app::detail {
@@ -203,7 +203,7 @@ void readAbsorption(const Reader& r, const YAML::Node& wm, const YAML::Node& roo
   o.wavemaker.absorption = r.choice(wm, "wavemaker.absorption", kAbsorptions, def);
 }
 
-/// waves.breaking: what a breaking crest in open water does (bem/breaking.h).
+/// waves.breaking: what a breaking crest in open water does (bem/waves/breaking.h).
 void readBreaking(const Reader& r, const YAML::Node& n, bem::BreakingOptions& b) {
   b.mode = r.choice(n, "waves.breaking", kBreaking, bem::BreakingOptions{}.mode);
 }

@@ -4,7 +4,7 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/profile.h"
+#include "nwt/bem/solver/profile.h"
 
 #include <string>
 

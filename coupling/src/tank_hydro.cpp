@@ -5,7 +5,7 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/regrid.h"
+#include "nwt/bem/geometry/regrid.h"
 
 namespace nwt::coupling {
 

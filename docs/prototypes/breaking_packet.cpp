@@ -17,9 +17,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "nwt/bem/breaking.h"
+#include "nwt/bem/waves/breaking.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/tank/simulation.h"
 
 using namespace nwt::bem;
 

@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "bindings.h"
-#include "nwt/bem/run_settings.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/run_settings.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/runner.h"
 
 namespace nwt::py_module {

@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/active_absorber.h"
+#include "nwt/bem/waves/active_absorber.h"
 #include "nwt/bem/analytic/harmonic_fit.h"
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/analytic/reflection.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/waves/wavemaker.h"
 #include "nwt_cli_util.h"
 
 namespace fs = std::filesystem;

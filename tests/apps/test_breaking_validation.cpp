@@ -1,4 +1,4 @@
-// Validation of the breaking model (bem/breaking.h; issue 30, section 3; figures in
+// Validation of the breaking model (bem/waves/breaking.h; issue 30, section 3; figures in
 // docs/validation.md, "Breaking crests"): non-breaking focused groups trigger nothing;
 // breaking groups of the Rapp & Melville (1990) kind lose energy flux between a gauge
 // before and one after the break, more at larger steepness. Long: LABELS validation.

@@ -20,7 +20,7 @@
 #include "nwt/output/csv_writer.h"
 #include "nwt/output/json_writer.h"
 #include "nwt/output/run_recorder.h"
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/tank/simulation.h"
 #include "nwt/output/vtk_writer.h"
 
 namespace fs = std::filesystem;

@@ -12,7 +12,7 @@
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/tank.h"
 
 namespace fs = std::filesystem;
 using nwt::app::loadScenario;
@@ -797,7 +797,7 @@ TEST(Scenario, TheLibrarysRulesAtTheirLine) {
   expectError(kBase + "initial: {type: solitary_wave}\n", "initial.amplitude", {"t.yaml:19:10", "initial.amplitude = 0 m"});
 }
 
-// time.dt: auto: the lesser of the two limits (bem/time_step.h) to three digits, the
+// time.dt: auto: the lesser of the two limits (bem/tank/time_step.h) to three digits, the
 // same whatever the outputs, stated once in the resolved tree (a number: the same run
 // again), and its tolerance only with it.
 TEST(Scenario, AutoTimeStep) {

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/tank/simulation.h"
 
 namespace nwt::bem::testing {
 

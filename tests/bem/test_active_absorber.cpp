@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "nwt/bem/active_absorber.h"
+#include "nwt/bem/waves/active_absorber.h"
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/tank.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/tank/tank.h"
+#include "nwt/bem/waves/wavemaker.h"
 
 namespace nb = nwt::bem;
 using cd = std::complex<double>;

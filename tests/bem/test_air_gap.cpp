@@ -1,4 +1,4 @@
-// The air gap between the free surface and a wet deck (bem/air_gap.h): hand-computable
+// The air gap between the free surface and a wet deck (bem/tank/air_gap.h): hand-computable
 // cases (a level deck over still water, a cosine crest under a level deck), the search
 // against brute force on the same splines, the velocities against the analytic rates.
 #include <gtest/gtest.h>
@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "nwt/bem/air_gap.h"
+#include "nwt/bem/tank/air_gap.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/spline.h"
+#include "nwt/bem/geometry/spline.h"
 
 using nwt::bem::AirGap;
 using nwt::bem::calcAirGap;

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "nwt/bem/bem_solver.h"
+#include "nwt/bem/solver/bem_solver.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/profile.h"
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/solver/profile.h"
+#include "nwt/bem/tank/simulation.h"
 #include "tank_test_util.h"
 
 using namespace nwt::bem;

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/tank/tank.h"
 #include "tank_test_util.h"
 
 using namespace nwt::bem;

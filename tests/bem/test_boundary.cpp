@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "nwt/bem/boundary.h"
-#include "nwt/bem/quadrature.h"
+#include "nwt/bem/geometry/boundary.h"
+#include "nwt/bem/geometry/quadrature.h"
 #include "tank_test_util.h"
 
 using namespace nwt::bem;

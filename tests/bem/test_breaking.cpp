@@ -1,4 +1,4 @@
-// Breaking crests (bem/breaking.h): the crest kinematics by hand and against the crest
+// Breaking crests (bem/waves/breaking.h): the crest kinematics by hand and against the crest
 // tracked from step to step, the eddy-viscosity terms against Lamb's viscous decay,
 // their energy bookkeeping against the tank's energy, the onset, stop and restart.
 #include <gtest/gtest.h>
@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "nwt/bem/analytic/standing_wave.h"
-#include "nwt/bem/breaking.h"
+#include "nwt/bem/waves/breaking.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/tank/simulation.h"
 
 using namespace nwt::bem;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "nwt/bem/corner_singularity.h"
+#include "nwt/bem/geometry/corner_singularity.h"
 
 using namespace nwt::bem;
 

@@ -1,4 +1,4 @@
-// The hydrostatic stiffness of a section (nwt/bem/hydrostatics.h) against rho g b (heave) and
+// The hydrostatic stiffness of a section (nwt/bem/geometry/hydrostatics.h) against rho g b (heave) and
 // rho g (b^3 / 12 + A (y_B - y_G)) = rho g A GM (roll) for a box, the seed's hull (also heeled:
 // wall-sided, rho g b / cos theta) and a half-immersed circle about its centre (neutral).
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/hydrostatics.h"
-#include "nwt/bem/roll_damping.h"
+#include "nwt/bem/geometry/hydrostatics.h"
+#include "nwt/bem/geometry/roll_damping.h"
 
 namespace nb = nwt::bem;
 

@@ -9,9 +9,9 @@
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/incident_wave.h"
-#include "nwt/bem/tank.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/waves/incident_wave.h"
+#include "nwt/bem/tank/tank.h"
+#include "nwt/bem/waves/wavemaker.h"
 
 namespace nb = nwt::bem;
 

@@ -7,12 +7,12 @@
 #include <limits>
 #include <string>
 
-#include "nwt/bem/bem_solver.h"
+#include "nwt/bem/solver/bem_solver.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/run_settings.h"
-#include "nwt/bem/tank.h"
-#include "nwt/bem/time_stepper.h"
-#include "nwt/bem/wave_spectrum.h"
+#include "nwt/bem/tank/run_settings.h"
+#include "nwt/bem/tank/tank.h"
+#include "nwt/bem/tank/time_stepper.h"
+#include "nwt/bem/waves/wave_spectrum.h"
 
 using namespace nwt::bem;
 

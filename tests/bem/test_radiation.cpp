@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "nwt/bem/analytic/harmonic_fit.h"
-#include "nwt/bem/simulation.h"
+#include "nwt/bem/tank/simulation.h"
 #include "tank_test_util.h"
 
 using namespace nwt::bem;

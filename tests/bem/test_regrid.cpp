@@ -1,4 +1,4 @@
-// Free-surface regridding (bem/regrid.h): a smooth surface keeps its shape and Phi to
+// Free-surface regridding (bem/geometry/regrid.h): a smooth surface keeps its shape and Phi to
 // spline accuracy, the end nodes stay bit for bit, an already-target grid is left as it
 // is, the schedule, and a still tank stays still with a regrid every step.
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 #include <limits>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/regrid.h"
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/geometry/regrid.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/tank/tank.h"
 
 using namespace nwt::bem;
 

@@ -1,4 +1,4 @@
-// A section's quantities for Ikeda's method (nwt/bem/roll_damping.h) by hand and by brute
+// A section's quantities for Ikeda's method (nwt/bem/geometry/roll_damping.h) by hand and by brute
 // force, and the roll terms of the seed's hull (hard chines: the barge formula at its chines)
 // and of a circle (the round-bilge formula) against the analytic functions.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/roll_damping.h"
+#include "nwt/bem/geometry/roll_damping.h"
 
 namespace nb = nwt::bem;
 namespace an = nwt::bem::analytic;

@@ -11,9 +11,9 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/analytic/second_order.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/second_order_paddle.h"
-#include "nwt/bem/wave_spectrum.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/waves/second_order_paddle.h"
+#include "nwt/bem/waves/wave_spectrum.h"
+#include "nwt/bem/waves/wavemaker.h"
 
 using namespace nwt::bem;
 using analytic::Complex;

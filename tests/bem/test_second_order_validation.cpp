@@ -23,7 +23,7 @@
 #include <map>
 
 #include "nwt/bem/analytic/linear_waves.h"
-#include "nwt/bem/wave_spectrum.h"
+#include "nwt/bem/waves/wave_spectrum.h"
 #include "tank_test_util.h"
 
 using namespace nwt::bem;

@@ -1,4 +1,4 @@
-// The mesh's shortest wave under ABM4 (bem/time_step.h): PECE is not strictly stable on
+// The mesh's shortest wave under ABM4 (bem/tank/time_step.h): PECE is not strictly stable on
 // the imaginary axis, its principal root grows by calcOscillatorGrowth(omega dt) a step
 // (1.0065 at omega dt = 0.75), so the two-node wave of a free surface grows by that
 // factor each step however small its start, and a long run tangles once it has grown
@@ -9,9 +9,9 @@
 
 #include <cmath>
 
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/tank.h"
-#include "nwt/bem/time_step.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/tank/tank.h"
+#include "nwt/bem/tank/time_step.h"
 
 using namespace nwt::bem;
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "nwt/bem/quadrature.h"
-#include "nwt/bem/spline.h"
+#include "nwt/bem/geometry/quadrature.h"
+#include "nwt/bem/geometry/spline.h"
 
 using namespace nwt::bem;
 

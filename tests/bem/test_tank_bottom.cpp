@@ -7,8 +7,8 @@
 #include <string>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/simulation.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/simulation.h"
+#include "nwt/bem/tank/tank.h"
 
 using namespace nwt::bem;
 

@@ -1,13 +1,13 @@
-// time.dt: auto (bem/time_step.h): the integrators on y' = i omega y by hand and by
+// time.dt: auto (bem/tank/time_step.h): the integrators on y' = i omega y by hand and by
 // stepping TimeStepper itself, and the step chosen from the three limits.
-#include "nwt/bem/time_step.h"
+#include "nwt/bem/tank/time_step.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/time_stepper.h"
+#include "nwt/bem/tank/time_stepper.h"
 
 using namespace nwt::bem;
 

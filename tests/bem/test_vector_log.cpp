@@ -1,4 +1,4 @@
-// The far pass's block log (bem/src/vector_log.h) against std::log: glibc's libmvec
+// The far pass's block log (bem/src/solver/vector_log.h) against std::log: glibc's libmvec
 // gives its functions at most 4 ulp (glibc 2.22, which introduced it), Eigen's log about 1 ulp.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <limits>
 
-#include "vector_log.h"
+#include "solver/vector_log.h"
 
 using nwt::bem::detail::logBlock;
 using nwt::bem::detail::logBlockIsLibmvec;

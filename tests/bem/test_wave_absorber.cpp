@@ -7,8 +7,8 @@
 
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/wave_absorber.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/waves/wave_absorber.h"
+#include "nwt/bem/waves/wavemaker.h"
 
 namespace nb = nwt::bem;
 

@@ -10,12 +10,12 @@
 #include <string>
 
 #include "nwt/bem/analytic/linear_waves.h"
-#include "nwt/bem/csv_table.h"
+#include "nwt/bem/waves/csv_table.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/tank.h"
-#include "nwt/bem/wave_signal.h"
-#include "nwt/bem/wave_spectrum.h"
-#include "nwt/bem/wavemaker.h"
+#include "nwt/bem/tank/tank.h"
+#include "nwt/bem/waves/wave_signal.h"
+#include "nwt/bem/waves/wave_spectrum.h"
+#include "nwt/bem/waves/wavemaker.h"
 
 namespace fs = std::filesystem;
 using namespace nwt::bem;

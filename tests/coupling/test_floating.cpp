@@ -334,7 +334,7 @@ TEST(Floating, LaggingCouplingsRestartBitForBit) {
   EXPECT_EQ(exact.model.size(), 0);  // the exact coupling keeps none
 }
 
-// A breaking zone open in a coupled run (bem/breaking.h: here an eddy viscosity of
+// A breaking zone open in a coupled run (bem/waves/breaking.h: here an eddy viscosity of
 // 1e-3 m^2/s over x = 0.5-1.5 m beside the box, for the whole run) is part of TankHydro's
 // memory after the coupling's own ([3, ...] after [1, a] with Explicit; alone with Exact):
 // restored, the run continues bit for bit; without it, it does not.

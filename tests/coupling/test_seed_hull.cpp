@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "nwt/bem/error.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/coupling/coupled_simulation.h"
 #include "nwt/coupling/hydro_force.h"

@@ -7,7 +7,7 @@
 #include "nwt/bem/analytic/linear_waves.h"
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/quadrature.h"
+#include "nwt/bem/geometry/quadrature.h"
 
 namespace nwt::bem::analytic {
 namespace {

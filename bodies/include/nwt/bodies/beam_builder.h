@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/body.h"
+#include "nwt/bem/geometry/body.h"
 
 namespace nwt::bodies {
 

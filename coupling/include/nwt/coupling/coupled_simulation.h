@@ -27,8 +27,8 @@
 #include <functional>
 #include <vector>
 
-#include "nwt/bem/driver.h"
-#include "nwt/bem/time_stepper.h"
+#include "nwt/bem/tank/driver.h"
+#include "nwt/bem/tank/time_stepper.h"
 #include "nwt/coupling/hydro_force.h"
 
 namespace nwt::coupling {

@@ -20,7 +20,7 @@
 
 #include <Simbody.h>
 
-#include "nwt/bem/body.h"
+#include "nwt/bem/geometry/body.h"
 #include "nwt/coupling/statics.h"
 
 namespace nwt::coupling {

@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "nwt/bem/body.h"
+#include "nwt/bem/geometry/body.h"
 #include "nwt/coupling/hydro_model.h"
 
 namespace nwt::coupling {

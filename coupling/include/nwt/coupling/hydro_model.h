@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/events.h"
-#include "nwt/bem/body.h"
+#include "nwt/bem/tank/events.h"
+#include "nwt/bem/geometry/body.h"
 #include "nwt/bem/error.h"
-#include "nwt/bem/bem_solver.h"
-#include "nwt/bem/profile.h"
+#include "nwt/bem/solver/bem_solver.h"
+#include "nwt/bem/solver/profile.h"
 
 namespace nwt::coupling {
 
@@ -32,7 +32,7 @@ class HydroModel {
   /// z at the start of the run (size getFluidStateSize()).
   virtual Eigen::VectorXd getInitialFluidState() const = 0;
   /// At time t [s] with fluid state z and body states (pose/velocity of each body
-  /// frame B in the tank frame W, see bem/body.h), returns dz/dt (size of z) and the
+  /// frame B in the tank frame W, see bem/geometry/body.h), returns dz/dt (size of z) and the
   /// loads F0 (3 nb) and Ma (3 nb x 3 nb, symmetric): the load on body k, at B_k in W,
   /// is  F0_k - sum_j Ma_kj a_j,  a_j = [ax, ay, alpha] of body j's origin, in W.
   /// May throw RunError (the exception goes out through Simbody's realize/step call).
@@ -59,7 +59,7 @@ class HydroModel {
   /// The node count of each free-surface segment of z, for the stepping state
   /// (checkpoints are checked against it); empty when z has no such layout. Default: empty.
   virtual std::vector<int> getFluidSegments() const { return {}; }
-  /// The events (bem/events.h) of the model since the last call, which it forgets
+  /// The events (bem/tank/events.h) of the model since the last call, which it forgets
   /// (CoupledSimulation::takeEvents); none by default.
   virtual bem::EventList takeEvents() { return {}; }
   /// The events still under way (bem::Driver::getUnfinishedEvents); none by default.
@@ -91,7 +91,7 @@ class HydroModel {
   /// Adams step: the next evaluate() (at the time of the previous one) may solve on
   /// the previous evaluation's boundary. Default: ignored.
   virtual void offerBoundaryReuse() {}
-  /// The times and counts of the model's BEM solver(s) so far (bem/profile.h).
+  /// The times and counts of the model's BEM solver(s) so far (bem/solver/profile.h).
   /// Default: none (zero).
   virtual bem::Profile getProfile() const { return {}; }
   /// Threads of the model's BEM assembly (bem::BemSolver::setNumThreads: InputError

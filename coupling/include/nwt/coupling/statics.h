@@ -39,7 +39,7 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/body.h"
+#include "nwt/bem/geometry/body.h"
 
 namespace nwt::coupling {
 

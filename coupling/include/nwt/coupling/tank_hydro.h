@@ -6,8 +6,8 @@
 
 #include <utility>
 
-#include "nwt/bem/breaking.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/waves/breaking.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/coupling/hydro_model.h"
 
 namespace nwt::coupling {

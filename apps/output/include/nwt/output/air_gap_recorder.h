@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/air_gap.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/air_gap.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/output/checkpoint_file.h"
 #include "nwt/output/csv_writer.h"
 #include "nwt/output/run_recorder.h"

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/air_gap.h"
-#include "nwt/bem/events.h"
-#include "nwt/bem/tank.h"
+#include "nwt/bem/tank/air_gap.h"
+#include "nwt/bem/tank/events.h"
+#include "nwt/bem/tank/tank.h"
 #include "nwt/output/checkpoint_file.h"
 #include "nwt/output/csv_writer.h"
 #include "nwt/output/output_schedule.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/tank_options.h"
+#include "nwt/bem/tank/tank_options.h"
 
 namespace nwt::app {
 

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "nwt/bem/body.h"
-#include "nwt/bem/roll_damping.h"
-#include "nwt/bem/run_settings.h"
-#include "nwt/bem/tank_options.h"
-#include "nwt/bem/time_step.h"
+#include "nwt/bem/geometry/body.h"
+#include "nwt/bem/geometry/roll_damping.h"
+#include "nwt/bem/tank/run_settings.h"
+#include "nwt/bem/tank/tank_options.h"
+#include "nwt/bem/tank/time_step.h"
 
 namespace nwt::app {
 
@@ -76,7 +76,7 @@ struct BodyOptions {
   } mooring;
   /// Key `damping`: linear and quadratic viscous damping on the velocity of the centre of mass
   /// and on the roll rate (bodies/viscous_damping.h), per metre of width; with `roll: ikeda`
-  /// the roll terms computed from the section (bem/roll_damping.h) are added to the given ones.
+  /// the roll terms computed from the section (bem/geometry/roll_damping.h) are added to the given ones.
   struct Damping {
     Eigen::Vector3d linear{0, 0, 0};     ///< given [b_sway N s/m^2, b_heave N s/m^2, b_roll N m s/rad]
     Eigen::Vector3d quadratic{0, 0, 0};  ///< given [N s^2/m^3, N s^2/m^3, N m s^2/rad^2]

@@ -70,7 +70,7 @@ struct StandingWave {
 /// Lamb (1932, Hydrodynamics, 6th ed., art. 348): the amplitude ratio a(t) / a0 =
 /// exp(-2 nu k^2 t) of a small wave of wave number k [1/m] > 0 under a viscosity nu
 /// [m^2/s] >= 0 after t [s] >= 0. For Tian et al.'s (2012) free-surface conditions with
-/// a constant nu (bem/breaking.h) it holds for eta and phi alike at any depth (linear
+/// a constant nu (bem/waves/breaking.h) it holds for eta and phi alike at any depth (linear
 /// theory); the energy decays as its square. Throws nwt::InputError for bad arguments
 /// (keys "wavenumber", "viscosity", "time").
 double viscousDecay(double nu, double k, double t);
