@@ -7,7 +7,7 @@
 # recorder's summary is a nlohmann::json, its writers format with fmt); CLI11 inside
 # (app_options.h: the apps' command line).
 add_library(nwt_output STATIC output/atomic_file.cpp output/checkpoint_file.cpp output/csv_writer.cpp
-                              output/json_writer.cpp output/run_recorder.cpp output/vtk_writer.cpp
+                              output/json_writer.cpp output/run_recorder.cpp output/runup_recorder.cpp output/vtk_writer.cpp
                               output/plots.cpp output/python_script.cpp output/app_options.cpp)
 add_library(nwt::output ALIAS nwt_output)
 target_include_directories(nwt_output PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/output/include>

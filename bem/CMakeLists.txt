@@ -28,6 +28,8 @@ add_library(nwt_bem
   src/simulation.cpp
   src/regrid.cpp
   src/events.cpp
+  src/waterline.cpp
+  src/jet_cut.cpp
   src/analytic/linear_waves.cpp
   src/analytic/standing_wave.cpp
   src/analytic/solitary_wave.cpp

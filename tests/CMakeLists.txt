@@ -40,6 +40,7 @@ nwt_add_test(test_tank_reevaluate SOURCES bem/test_tank_reevaluate.cpp LIBS nwt:
 nwt_add_test(test_option_checks SOURCES bem/test_option_checks.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_bottom SOURCES bem/test_tank_bottom.cpp LIBS nwt::bem)
 nwt_add_test(test_regrid SOURCES bem/test_regrid.cpp LIBS nwt::bem)
+nwt_add_test(test_waterline SOURCES bem/test_waterline.cpp LIBS nwt::bem)
 nwt_add_test(test_wave_signal SOURCES bem/test_wave_signal.cpp LIBS nwt::bem)
 nwt_add_test(test_second_order SOURCES bem/test_second_order.cpp LIBS nwt::bem)
 nwt_add_test(test_tank_validation SOURCES bem/test_tank_validation.cpp LIBS nwt::bem LABELS validation)
@@ -49,6 +50,9 @@ target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
                            EXAMPLE_CATAMARAN="$<TARGET_FILE:catamaran>"
                            EXAMPLE_TRIMARAN="$<TARGET_FILE:trimaran>")
 add_dependencies(test_run nwt catamaran trimaran)
+nwt_add_test(test_green_water SOURCES apps/test_green_water.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_green_water PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
+add_dependencies(test_green_water nwt)
 nwt_add_test(test_restart SOURCES apps/test_restart.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_restart PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_restart nwt)

@@ -242,6 +242,12 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   if (!opt_.joints.empty())
     jointsCsv_ = openCsv(out_ / "joints.csv",
                          withSuffixes(opt_.joints, {".angle", ".moment", ".rx", ".ry", ".rmz"}), resume, "joints");
+  if (tank.getNumBodies() > 0) {  // runup.csv: the hulls' names are the first groups of bodies.csv
+    std::vector<std::string> names;
+    for (int k = 0; k < tank.getNumBodies(); ++k)
+      names.push_back(k < static_cast<int>(opt_.bodies.size()) ? opt_.bodies[k] : fmt::format("body{}", k));
+    runup_ = std::make_unique<RunupRecorder>(tank, out_ / "runup.csv", std::move(names), resume);
+  }
   // A checkpoint of a build before events.csv has no record of it: the file starts anew.
   const bool eventsKnown = resume && resume->has("rec.size.events");
   eventsCsv_ = openCsv(out_ / "events.csv",
@@ -282,6 +288,7 @@ void RunRecorder::save(CheckpointFile& c) const {
   size(jointsCsv_, "joints");
   size(eventsCsv_, "events");
   c.putDoubles("rec.events", flatten(events_));
+  if (runup_) runup_->save(c);
   std::vector<double> pt;
   std::string names;
   for (const auto& [t, f] : pvd_->entries()) {
@@ -304,6 +311,7 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
   const bem::FreeSurfaceState s = sys.surface();
   const double t = sys.time();
   writeEvents(sys);
+  if (runup_) runup_->record(ev, step % outEvery_ == 0);
   if (step == 0) V0_ = m.volume;
   else work_ += 0.5 * dt * (lastPower_ + m.wavemakerPower);  // trapezoid, every step
   lastPower_ = m.wavemakerPower;
@@ -374,6 +382,7 @@ void RunRecorder::recordLastGood(RecordedSystem& sys) {
 void RunRecorder::close() {
   for (auto* w : {&gauges_, &tankCsv_, &paddleCsv_, &bodiesCsv_, &jointsCsv_, &eventsCsv_})
     if (*w) (*w)->close();
+  if (runup_) runup_->close();
 }
 
 std::vector<std::string> RunRecorder::files() const {
@@ -382,6 +391,7 @@ std::vector<std::string> RunRecorder::files() const {
   if (bodiesCsv_) f.push_back("bodies.csv");
   if (jointsCsv_) f.push_back("joints.csv");
   f.push_back("events.csv");
+  if (runup_) f.push_back("runup.csv");
   f.push_back("tank.pvd");
   return f;
 }
@@ -407,6 +417,11 @@ nlohmann::json RunRecorder::summary() const {
   j["gauges"] = gj;
   if (const nlohmann::json f = measuredFocus(o, opt_.gauges, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
   j["events"] = eventsJson();
+  if (runup_) j["runup"] = runup_->summary();
+  double removed = 0.0;  // the fluid the events took out (jet cuts, overtopping, repairs)
+  for (const bem::Event& e : events_)
+    if (!std::isnan(e.volume)) removed += e.volume;
+  if (removed != 0.0) j["volume_error_accounted_rel"] = lastVolErr_ + removed / V0_;
   return j;
 }
 

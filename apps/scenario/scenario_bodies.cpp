@@ -59,6 +59,10 @@ bem::HullSection readHull(const Reader& r, const YAML::Node& item, const std::st
     r.wrongType(path + ".shape", Reader::get(item, "shape"), "circle or polygon");
   }
   h.node_grading = grading;
+  static const std::vector<std::pair<std::string, bem::HullSection::GreenWater>> kGreenWater = {
+      {"cut", bem::HullSection::GreenWater::Cut}, {"stop", bem::HullSection::GreenWater::Stop}};
+  h.green_water = r.choice(item, path + ".green_water", kGreenWater, def.green_water);
+  h.jet_angle = r.number(item, path + ".jet_angle", def.jet_angle).v;  // Tank checks its range
   return h;
 }
 

@@ -84,6 +84,8 @@ const std::vector<KeyInfo> kKeys = {
     {"bodies.#.vertices", "m", "polygon [[x, y], ...] in the body frame, counter-clockwise"},
     {"bodies.#.nodes_per_segment", "-", "BEM nodes on each wetted segment (circle: on the arc)"},
     {"bodies.#.node_grading", "-", "polygon: exponent q of the node spacing toward the hull vertices, in [1, 3]; 1 = uniform"},
+    {"bodies.#.green_water", "", "cut | stop: water over the deck edge or a thin run-up jet is cut off (an event), or stops the run"},
+    {"bodies.#.jet_angle", "rad", "wedge angle below which a film thinner than the waterline spacing is a jet to cut; (0, pi/4]"},
     {"bodies.#.mass", "kg/m", "per unit width of the 2D tank"},
     {"bodies.#.inertia", "kg m^2/m", "about the centre of mass"},
     {"bodies.#.center_of_mass", "m", "[x, y] in the body frame"},

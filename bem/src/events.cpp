@@ -11,6 +11,7 @@ const char* eventKindName(EventKind kind) {
     case EventKind::Overtopping: return "overtopping";
     case EventKind::JetCut: return "jet_cut";
     case EventKind::WetDeckContact: return "wet_deck_contact";
+    case EventKind::WaterlineRepair: return "waterline_repair";
   }
   NWT_ASSERT(false, "an EventKind without a name");
   return "";

@@ -5,6 +5,7 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/jet_cut.h"
 #include "nwt/bem/regrid.h"
 
 namespace nwt::bem {
@@ -116,6 +117,18 @@ void TankSimulation::step() {
       t_ = t0;
       throw RunError(t0 + tank_.getOptions().time.dt, x, msg + " (x = " + detail::cat(x) + " m at the last good step)");
     }
+  if (motion_ && tank_.getNumBodies() > 0) {  // the waterlines at the step's end (jet_cut.h)
+    std::vector<BodyState> bodies(tank_.getNumBodies());
+    Eigen::VectorXd accel;
+    motion_(t_, bodies, accel);
+    FreeSurfaceState s = getSurface();
+    if (treatWaterlines(tank_, t_, s, bodies, events_) > 0) {
+      y_ = s.pack();
+      stepper_.reset();  // as after a regrid
+      last_ = -1;
+      ++regrids_;
+    }
+  }
   const MeshOptions& mesh = tank_.getOptions().mesh;
   if (regridEnabled(mesh)) {
     FreeSurfaceState s = getSurface();

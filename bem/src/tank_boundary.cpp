@@ -83,11 +83,13 @@ void Tank::appendBodyPieces(int k, const BodyState& b, const Eigen::Vector2d& ri
     return best;
   };
   const int eR = edgeOf(right), eL = edgeOf(left);
-  if (eR == eL)
-    throw RunError(NAN, detail::cat(hulls_[k].label(k), ": both waterline points lie on hull edge ", eR,
-                                    " (it left the water or sank)"));
   std::vector<Eigen::Vector2d> corners{right};
-  for (int i = eR;; i = (i - 1 + n) % n) {
+  // Both waterline points on one edge: the wetted part is the piece between them when
+  // the left one comes after the right one clockwise (towards v[e]: a hull nearly out of
+  // the water), else the whole outline but the dry piece between them (nearly submerged).
+  const Eigen::Vector2d e = v[(eR + 1) % n] - v[eR];
+  const bool onePiece = eR == eL && (left - v[eR]).dot(e) < (right - v[eR]).dot(e);
+  for (int i = eR; !onePiece; i = (i - 1 + n) % n) {
     corners.push_back(v[i]);
     if (i == (eL + 1) % n) break;
   }

@@ -102,7 +102,7 @@ void checkBeach(const TankOptions& o) {
                       " m must be < tank.length = ", L, " m"));
 }
 
-/// bodies.<k>.nodes_per_segment and node_grading of every hull.
+/// bodies.<k>.nodes_per_segment, node_grading and jet_angle of every hull.
 void checkHulls(const std::vector<HullSection>& hulls) {
   for (size_t k = 0; k < hulls.size(); ++k) {
     const std::string key = detail::cat("bodies.", k);
@@ -113,6 +113,8 @@ void checkHulls(const std::vector<HullSection>& hulls) {
             detail::cat("must be in [1, ", HullSection::kMaxNodeGrading, "] (1 = uniform spacing)"));
     require(hulls[k].shape != HullSection::Shape::Circle || q == 1.0, key + ".node_grading", q, "",
             "a circle's nodes are uniform: polygon hulls only");
+    const double a = hulls[k].jet_angle;
+    require(a > 0.0 && a <= 0.25 * M_PI, key + ".jet_angle", a, "rad", "must be in (0, pi/4] (jet_cut.h)");
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "nwt/bem/error.h"
 #include "nwt/bem/detail/str.h"
+#include "nwt/bem/waterline.h"
 
 namespace nwt::bem {
 
@@ -138,11 +139,10 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
       if (j == 0 || j == cnt - 1) {
         // End node: the normal velocity of the wall or hull it sits on, and Phi_n
         // along the surface normal (the node slides on that boundary).
+        // Where the surface meets the wall at a small (or nearly flat) wedge angle the
+        // wall side's own velocity takes over (waterline.h).
         const int w = (j == 0) ? m.node(piece - 1, m.pieceSize(piece - 1) - 1) : m.node(piece + 1, 0);
-        Eigen::Matrix2d A;
-        A.row(0) = m.normal(w).transpose();
-        A.row(1) = m.normal(i).transpose();
-        u = A.partialPivLu().solve(Eigen::Vector2d(ev.phin(w), ev.phin(i)));
+        u = calcContactVelocity(m.normal(w), m.tangent(w), ev.phin(w), phis(w), m.normal(i), ev.phin(i));
       }
       const int js = o + cnt - 1 - j;  // state index
       ev.u_fs.row(js) = u.transpose();

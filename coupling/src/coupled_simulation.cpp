@@ -315,8 +315,17 @@ void CoupledSimulation::step() {
 
 bool CoupledSimulation::remapFluid() {
   if (!hydro_) return false;
+  // The bodies at the step's end: the state holds them when the last evaluation was
+  // there (ABM4, multirate); after RK4's last stage it is set to (t, y) first.
+  const double t = getTime();
+  if (!(lastEvalTime_ == t && lastEvalY_.size() == y_.size() && lastEvalY_ == y_)) {
+    SimTK::Vector& Y = state_.updY();
+    std::copy(y_.data(), y_.data() + y_.size(), &Y[0]);
+    system_.realize(state_, SimTK::Stage::Velocity);
+    lastEvalTime_ = NAN;
+  }
   Eigen::VectorXd z = y_.segment(z0_, nz_);
-  if (!hydro_->remapFluidState(steps_, z)) return false;
+  if (!hydro_->remapFluidState(state_, steps_, z)) return false;
   y_.segment(z0_, nz_) = z;
   SimTK::Vector& Y = state_.updY();
   std::copy(y_.data(), y_.data() + y_.size(), &Y[0]);

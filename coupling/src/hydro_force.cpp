@@ -101,6 +101,25 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
 
   SimTK::Real calcPotentialEnergy(const State&) const override { return 0; }
 
+  /// The bodies' poses and velocities in W (Stage::Velocity); RunError off the x-y plane.
+  void calcBodyStates(const State& s, std::vector<bem::BodyState>& out) const {
+    out.resize(bodies_.size());
+    for (size_t k = 0; k < bodies_.size(); ++k) {
+      const SimTK::Transform& X = bodies_[k].getBodyTransform(s);
+      const SimTK::Mat33& R = X.R().asMat33();
+      const SpatialVec& V = bodies_[k].getBodyVelocity(s);
+      if (std::abs(R(2, 2) - 1.0) > 1e-9 || std::abs(V[0][0]) + std::abs(V[0][1]) + std::abs(V[1][2]) > 1e-9) {
+        throw RunError(s.getTime(),
+                       "HydroForce: body " + std::to_string(k) + " left the x-y plane (its mobilizer is not planar)");
+      }
+      bem::BodyState& b = out[k];
+      b.p_WB = {X.p()[0], X.p()[1]};
+      b.theta = std::atan2(R(1, 0), R(0, 0));
+      b.v_WB = {V[1][0], V[1][1]};
+      b.omega = V[0][2];
+    }
+  }
+
   void calcForce(const State& s, SimTK::Vector_<SpatialVec>& bodyForces, SimTK::Vector_<Vec3>&,
                  SimTK::Vector&) const override {
     const SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
@@ -111,19 +130,7 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     bem::BodyLoads& loads = res.loads;
 
     // 1. Body states and the fluid model.
-    for (int k = 0; k < nb; ++k) {
-      const SimTK::Transform& X = bodies_[k].getBodyTransform(s);
-      const SimTK::Mat33& R = X.R().asMat33();
-      const SpatialVec& V = bodies_[k].getBodyVelocity(s);
-      if (std::abs(R(2, 2) - 1.0) > 1e-9 || std::abs(V[0][0]) + std::abs(V[0][1]) + std::abs(V[1][2]) > 1e-9) {
-        throw RunError(t, "HydroForce: body " + std::to_string(k) + " left the x-y plane (its mobilizer is not planar)");
-      }
-      bem::BodyState& b = res.bodies[k];
-      b.p_WB = {X.p()[0], X.p()[1]};
-      b.theta = std::atan2(R(1, 0), R(0, 0));
-      b.v_WB = {V[1][0], V[1][1]};
-      b.omega = V[0][2];
-    }
+    calcBodyStates(s, res.bodies);
     const int nz = model_.getFluidStateSize();
     Eigen::VectorXd& zdot = zdot_;  // persistent: no allocation per evaluation
     const FrozenLoads& fz = frozen(s);
@@ -371,6 +378,14 @@ long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
 int HydroForce::getNumBodies() const { return impl_->getNumBodies(); }
 
 bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z) { return impl_->model_.remapFluidState(step, z); }
+bool HydroForce::remapFluidState(const State& state, long step, Eigen::VectorXd& z) {
+  return impl_->model_.remapFluidState(step, state.getTime(), z, calcBodyStates(state));
+}
+std::vector<bem::BodyState> HydroForce::calcBodyStates(const State& state) const {
+  std::vector<bem::BodyState> b;
+  impl_->calcBodyStates(state, b);
+  return b;
+}
 const HydroModel& HydroForce::getModel() const { return impl_->model_; }
 HydroModel& HydroForce::updModel() { return impl_->model_; }
 

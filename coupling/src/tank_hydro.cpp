@@ -5,6 +5,7 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/jet_cut.h"
 #include "nwt/bem/regrid.h"
 
 namespace nwt::coupling {
@@ -72,6 +73,13 @@ bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
   if (bem::regridIfDue(step, s, mesh) == 0) return false;
   z = s.pack();
   return true;
+}
+
+bool TankHydro::remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies) {
+  bem::FreeSurfaceState s = calcSurface(z);
+  const bool treated = bem::treatWaterlines(tank_, t, s, bodies, events_) > 0;
+  if (treated) z = s.pack();
+  return remapFluidState(step, z) || treated;
 }
 
 Eigen::VectorXd TankHydro::getMemory() const {

@@ -33,6 +33,13 @@ inline int runNwt(const std::filesystem::path& work, const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// work/name, removed first (a run's fresh output folder).
+inline std::filesystem::path freshDir(const std::filesystem::path& work, const std::string& name) {
+  std::filesystem::create_directories(work);
+  std::filesystem::remove_all(work / name);
+  return work / name;
+}
+
 /// The whole file ("" when missing).
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

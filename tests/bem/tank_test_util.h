@@ -10,6 +10,19 @@
 
 namespace nwt::bem::testing {
 
+/// A still tank of length L [m] and depth h [m] without a wavemaker, the free surface at
+/// spacing dx [m], the walls at 2 dx, the bottom at 4 dx (the other options their defaults).
+inline TankOptions stillTankOptions(double L, double h, double dx) {
+  TankOptions o;
+  o.tank.length = L;
+  o.tank.depth = h;
+  o.wavemaker.type = WavemakerType::None;
+  o.mesh.free_surface_spacing = dx;
+  o.mesh.wall_spacing = 2 * dx;
+  o.mesh.bottom_spacing = 4 * dx;
+  return o;
+}
+
 /// n points evenly from a to b [m], both ends included (a straight boundary piece).
 inline std::vector<Eigen::Vector2d> line(Eigen::Vector2d a, Eigen::Vector2d b, int n) {
   std::vector<Eigen::Vector2d> v;

@@ -14,16 +14,7 @@
 using namespace nwt::bem;
 
 namespace {
-TankOptions stillTank(double L, double h, double dx) {
-  TankOptions o;
-  o.tank.length = L;
-  o.tank.depth = h;
-  o.wavemaker.type = WavemakerType::None;
-  o.mesh.free_surface_spacing = dx;
-  o.mesh.wall_spacing = 2 * dx;
-  o.mesh.bottom_spacing = 4 * dx;
-  return o;
-}
+TankOptions stillTank(double L, double h, double dx) { return nwt::bem::testing::stillTankOptions(L, h, dx); }
 HullSection box(double B, double D, int nodes) {
   // body frame at the centre of the waterline; draft D below, freeboard D above
   return HullSection::polygon({{-B / 2, -D}, {B / 2, -D}, {B / 2, D}, {-B / 2, D}}, nodes);

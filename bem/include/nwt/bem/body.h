@@ -37,6 +37,15 @@ struct HullSection {
   /// 1 = uniform. Tank throws InputError outside [1, kMaxNodeGrading], or for q != 1 on a circle.
   double node_grading = 1.0;
   static constexpr double kMaxNodeGrading = 3.0;
+  /// What the after-step treatment of the waterlines (jet_cut.h) does when the water
+  /// climbs over this hull's deck edge or a thin run-up jet forms on one of its faces:
+  /// Cut: cut it off, count the volume removed (an Overtopping or JetCut event) and go on;
+  /// Stop: stop the run (RunError naming the event).
+  enum class GreenWater { Cut, Stop };
+  GreenWater green_water = GreenWater::Cut;
+  /// The wedge angle [rad] between the free surface and a face below which a run-up film
+  /// thinner than the waterline spacing is a jet to cut (jet_cut.h); in (0, pi/4].
+  double jet_angle = 15.0 * 3.14159265358979323846 / 180.0;
   /// The fraction s in [0, 1] of node j of n along a segment (node_grading above);
   /// gradeStart / gradeEnd: whether the segment's start / end is a hull vertex.
   double nodeFraction(int j, int n, bool gradeStart, bool gradeEnd) const;

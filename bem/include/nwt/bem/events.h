@@ -18,10 +18,12 @@ enum class EventKind {
   Overtopping = 1,     ///< water above a hull's deck edge, spilled past it
   JetCut = 2,          ///< a thin run-up jet on a hull face (or a wall) cut off
   WetDeckContact = 3,  ///< the free surface at or above a beam's wet-deck underside
+  WaterlineRepair = 4, ///< free-surface nodes next to a hull's contact found inside the hull and
+                       ///< dropped, the contact moved to the surface's crossing (jet_cut.h)
 };
-constexpr int kNumEventKinds = 4;
+constexpr int kNumEventKinds = 5;
 
-/// "breaking", "overtopping", "jet_cut", "wet_deck_contact".
+/// "breaking", "overtopping", "jet_cut", "wet_deck_contact", "waterline_repair".
 const char* eventKindName(EventKind kind);
 
 /// One event, tank frame W, SI. Fields that do not apply to a kind stay at their

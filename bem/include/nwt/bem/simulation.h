@@ -33,7 +33,8 @@ class TankSimulation : public Driver {
   double getStepSize() const override { return stepper_.getStepSize(); }
   long getNumSteps() const override { return steps_; }
   long getNumEvaluations() const override { return stepper_.getNumEvaluations(); }
-  /// Free-surface regrids so far (steps after which regridIfDue changed the surface).
+  /// Free-surface remaps so far (steps after which regridIfDue or treatWaterlines changed
+  /// the surface).
   long getNumRegrids() const override { return regrids_; }
   /// The sum of the profiles of the two evaluation slots' solvers (the BEM work of
   /// this simulation's steps and of current()).
@@ -49,9 +50,12 @@ class TankSimulation : public Driver {
   /// method chosen in TimeOptions::dphidt).
   const TankEvaluation& current(bool pressure = false);
 
-  /// One step of dt, then the smoothing and the regrid (regridIfDue) that are due
-  /// after it; either restarts the integrator's history (ABM4 starts up again with
-  /// RK4 steps, as at t = 0). Throws RunError (state left at the last good step).
+  /// One step of dt, then the smoothing, the waterlines' treatment (treatWaterlines,
+  /// jet_cut.h: with prescribed bodies; its events go to takeEvents()) and the regrid
+  /// (regridIfDue) that are due after it; each that changes the surface restarts the
+  /// integrator's history (ABM4 starts up again with RK4 steps, as at t = 0) and counts
+  /// in getNumRegrids(). Throws RunError (state left at the last good step; a cut with
+  /// bodies.N.green_water: stop throws at the step's end).
   void step() override;
   /// The events (events.h) of the steps since the last call.
   EventList takeEvents() override { return std::exchange(events_, {}); }

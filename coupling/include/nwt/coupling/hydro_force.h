@@ -101,6 +101,12 @@ class HydroForce {
 
   /// HydroModel::remapFluidState of the model (CoupledSimulation, after a step).
   bool remapFluidState(long step, Eigen::VectorXd& z);
+  /// HydroModel::remapFluidState(step, t, z, bodies) with the time and the body states
+  /// of `state` (realised to Stage::Velocity at least).
+  bool remapFluidState(const SimTK::State& state, long step, Eigen::VectorXd& z);
+  /// The body states of `state` as the model sees them (realised to Stage::Velocity);
+  /// RunError when a body left the x-y plane.
+  std::vector<bem::BodyState> calcBodyStates(const SimTK::State& state) const;
   /// The fluid model (CoupledSimulation: its segments and memory for the stepping state).
   const HydroModel& getModel() const;
   HydroModel& updModel();

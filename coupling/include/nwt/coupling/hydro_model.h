@@ -50,6 +50,15 @@ class HydroModel {
     (void)z;
     return false;
   }
+  /// The same with the time t [s] and the body states at the step's end (what a model
+  /// needs to treat the contacts of its fluid with the bodies: TankHydro's waterlines).
+  /// It may throw RunError (a cut the model was told to stop at). It must depend only on
+  /// its arguments. Default: remapFluidState(step, z).
+  virtual bool remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies) {
+    (void)t;
+    (void)bodies;
+    return remapFluidState(step, z);
+  }
   /// The node count of each free-surface segment of z, for the stepping state
   /// (checkpoints are checked against it); empty when z has no such layout. Default: empty.
   virtual std::vector<int> getFluidSegments() const { return {}; }

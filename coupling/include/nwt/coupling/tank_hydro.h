@@ -40,6 +40,9 @@ class TankHydro : public HydroModel {
   /// Regrids the free surface of z when bem::regridIfDue says so (mesh.regrid_every,
   /// mesh.regrid_ratio of the tank's options).
   bool remapFluidState(long step, Eigen::VectorXd& z) override;
+  /// The waterlines' treatment (bem::treatWaterlines, jet_cut.h: its events go to
+  /// takeEvents(); RunError for a cut with bodies.N.green_water: stop), then the regrid.
+  bool remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies) override;
   std::vector<int> getFluidSegments() const override { return initial_.segments; }
   bem::EventList takeEvents() override { return std::exchange(events_, {}); }
   /// The lagging couplings' memory: Explicit, the previous evaluation's

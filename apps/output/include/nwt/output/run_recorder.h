@@ -17,6 +17,7 @@
 #include "nwt/bem/tank.h"
 #include "nwt/output/checkpoint_file.h"
 #include "nwt/output/csv_writer.h"
+#include "nwt/output/runup_recorder.h"
 #include "nwt/output/vtk_writer.h"
 
 namespace nwt::app {
@@ -135,6 +136,7 @@ class RunRecorder {
   double tQuiet_ = 0.0;
   std::unique_ptr<CsvWriter> gauges_, tankCsv_, paddleCsv_, bodiesCsv_, jointsCsv_, eventsCsv_;
   std::unique_ptr<PvdIndex> pvd_;
+  std::unique_ptr<RunupRecorder> runup_;  // with hulls: runup.csv and summary.json's runup
   // bookkeeping (saved in checkpoints)
   std::vector<double> tRec_;
   std::vector<std::vector<double>> etaRec_;
