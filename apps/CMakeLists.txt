@@ -56,6 +56,10 @@ target_compile_options(nwt PRIVATE -Wall -Wextra)
 add_executable(nwt_bench bench/bem_bench.cpp)
 target_link_libraries(nwt_bench PRIVATE nwt::bem fmt::fmt Eigen3::Eigen)
 target_compile_options(nwt_bench PRIVATE -Wall -Wextra)
+# Benchmark (not a test): the waterlines' after-step treatment against LU(N) (docs/benchmarks.md).
+add_executable(nwt_waterline_bench bench/waterline_bench.cpp)
+target_link_libraries(nwt_waterline_bench PRIVATE nwt::scenario)
+target_compile_definitions(nwt_waterline_bench PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Graded examples of the C++ API (each built and run by a test).
 add_executable(example_wave_tank examples/01_wave_tank.cpp)

@@ -139,10 +139,11 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
       if (j == 0 || j == cnt - 1) {
         // End node: the normal velocity of the wall or hull it sits on, and Phi_n
         // along the surface normal (the node slides on that boundary).
-        // Where the surface meets the wall at a small (or nearly flat) wedge angle the
-        // wall side's own velocity takes over (waterline.h).
         const int w = (j == 0) ? m.node(piece - 1, m.pieceSize(piece - 1) - 1) : m.node(piece + 1, 0);
-        u = calcContactVelocity(m.normal(w), m.tangent(w), ev.phin(w), phis(w), m.normal(i), ev.phin(i));
+        Eigen::Matrix2d A;
+        A.row(0) = m.normal(w).transpose();
+        A.row(1) = m.normal(i).transpose();
+        u = A.partialPivLu().solve(Eigen::Vector2d(ev.phin(w), ev.phin(i)));
       }
       const int js = o + cnt - 1 - j;  // state index
       ev.u_fs.row(js) = u.transpose();
@@ -159,6 +160,9 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
       }
     }
   }
+  // Where a segment's end meets its wall or hull at a thin (or nearly flat) wedge, the
+  // 2x2 system above is singular: the wall side's velocity takes over (waterline.h).
+  blendContactVelocities(s, ev);
 }
 
 }  // namespace nwt::bem

@@ -8,13 +8,14 @@
 #include <cmath>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/tank.h"
 #include "smoothstep.h"
 
 namespace nwt::bem {
 
 Eigen::Vector2d calcContactVelocity(const Eigen::Vector2d& n_w, const Eigen::Vector2d& t_w, double phin_w,
                                     double phis_w, const Eigen::Vector2d& n_fs, double phin_fs) {
-  const double sinA = std::abs(n_w.x() * n_fs.y() - n_w.y() * n_fs.x());
+  const double sinA = contactSine(n_w, n_fs);
   Eigen::Vector2d u2{0, 0};
   if (sinA > 0.0) {
     Eigen::Matrix2d A;
@@ -26,6 +27,27 @@ Eigen::Vector2d calcContactVelocity(const Eigen::Vector2d& n_w, const Eigen::Vec
   const double w = detail::smoothstep((sinA - kContactBlendLow) / (kContactBlendHigh - kContactBlendLow));
   const Eigen::Vector2d uw = phis_w * t_w + phin_w * n_w;
   return w * u2 + (1.0 - w) * uw;
+}
+
+void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev) {
+  const BoundaryMesh& m = ev.mesh;
+  const int n = s.size();
+  for (int seg = 0; seg < s.numSegments(); ++seg) {
+    const int piece = ev.fsPieces[seg], cnt = s.segments[seg], o = s.segmentStart(seg);
+    for (int j : {0, cnt - 1}) {
+      const int i = m.node(piece, j);
+      const int w = (j == 0) ? m.node(piece - 1, m.pieceSize(piece - 1) - 1) : m.node(piece + 1, 0);
+      if (!(contactSine(m.normal(w), m.normal(i)) < kContactBlendHigh)) continue;
+      const int js = o + cnt - 1 - j;  // state index
+      const Eigen::Vector2d u0 = ev.u_fs.row(js).transpose();
+      const Eigen::Vector2d u =
+          calcContactVelocity(m.normal(w), m.tangent(w), ev.phin(w), ev.phis(w), m.normal(i), ev.phin(i));
+      ev.u_fs.row(js) = u.transpose();
+      ev.dstate(js) += u.x() - u0.x();
+      ev.dstate(n + js) += u.y() - u0.y();
+      ev.dstate(2 * n + js) += 0.5 * (u.squaredNorm() - u0.squaredNorm());
+    }
+  }
 }
 
 HullOutline::HullOutline(const HullSection& h) {

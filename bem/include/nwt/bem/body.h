@@ -45,7 +45,7 @@ struct HullSection {
   GreenWater green_water = GreenWater::Cut;
   /// The wedge angle [rad] between the free surface and a face below which a run-up film
   /// thinner than the waterline spacing is a jet to cut (jet_cut.h); in (0, pi/4].
-  double jet_angle = 15.0 * 3.14159265358979323846 / 180.0;
+  double jet_angle = 30.0 * 3.14159265358979323846 / 180.0;
   /// The fraction s in [0, 1] of node j of n along a segment (node_grading above);
   /// gradeStart / gradeEnd: whether the segment's start / end is a hull vertex.
   double nodeFraction(int j, int n, bool gradeStart, bool gradeEnd) const;

@@ -31,7 +31,7 @@ enum class ContactChange {
 
 /// The drift [-] of a contact node off its hull's outline, in waterline spacings, beyond
 /// which it is put back on it (a contact that passed a hull vertex, or a slow drift).
-constexpr double kContactDrift = 1e-3;
+constexpr double kContactDrift = 0.02;
 
 /// The treatment, after a step, at time t [s], of every hull's two contacts in `s`, the
 /// bodies at `bodies` (their states at t). Per contact (body k's left contact is the last

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "nwt/bem/detail/isa_check.h"
 #include <vector>
@@ -14,11 +15,20 @@
 
 namespace nwt::bem {
 
+struct FreeSurfaceState;
+struct TankEvaluation;
+
 /// Below this sine of the fluid's wedge angle at a contact, |n_w x n_fs|, the contact
 /// velocity is the hull side's alone (calcContactVelocity); above kContactBlendHigh
 /// the 2x2 system's alone; a quintic smoothstep in between. sin 10 deg, sin 25 deg.
 constexpr double kContactBlendLow = 0.17364817766693033;
 constexpr double kContactBlendHigh = 0.42261826174069944;
+
+/// |n_w x n_fs| [-]: the sine of the wedge angle between a wall and the free surface at
+/// their double node, from the two nodes' unit normals.
+inline double contactSine(const Eigen::Vector2d& n_w, const Eigen::Vector2d& n_fs) {
+  return std::abs(n_w.x() * n_fs.y() - n_w.y() * n_fs.x());
+}
 
 /// The velocity [m/s] of a free-surface end node that slides on a wall or hull.
 ///
@@ -33,10 +43,17 @@ constexpr double kContactBlendHigh = 0.42261826174069944;
 ///    angle (the "contact moved with the fluid velocity along the hull").
 /// Returns w u_2x2 + (1 - w) u_wall with w = S((sin alpha - kContactBlendLow) /
 /// (kContactBlendHigh - kContactBlendLow)), S the quintic smoothstep, sin alpha =
-/// |n_w x n_fs|. For sin alpha >= kContactBlendHigh it is the 2x2 solution computed
-/// exactly as before (runs with healthy wedge angles are unchanged bit for bit).
+/// |n_w x n_fs| (contactSine). For sin alpha >= kContactBlendHigh it is the 2x2 solution
+/// (Tank::evaluate computes that one itself, as before, and calls this below it only).
 Eigen::Vector2d calcContactVelocity(const Eigen::Vector2d& n_w, const Eigen::Vector2d& t_w, double phin_w,
                                     double phis_w, const Eigen::Vector2d& n_fs, double phin_fs);
+
+/// After Tank::evaluate's state derivative (the 2x2 system at every segment end): at each
+/// free-surface end node whose contactSine is below kContactBlendHigh, the velocity
+/// becomes calcContactVelocity's and the derivative of x, y and Phi (Dx/Dt = u,
+/// Dy/Dt = v - ..., DPhi/Dt = ... + |u|^2 / 2 - ...) follows the change of u; other nodes
+/// are left bit for bit.
+void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev);
 
 /// A hull section's exact outline in its body frame B [m]: the polygon's edges or the
 /// circle, with a contour coordinate s [m], the arc length counter-clockwise from
