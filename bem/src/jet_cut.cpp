@@ -218,6 +218,55 @@ int restoreCount(Side& sd, int n) {
 
 std::string hullName(const HullSection& h, int k) { return h.name.empty() ? detail::cat("body ", k) : h.name; }
 
+/// The change of the fluid's area [m^2] and of its int y dA [m^3] (in W) when the contact
+/// side's nodes `old` became `now` (they agree from index `window` on), as the boundary
+/// has them: the free-surface piece's splines before and after (the old contact at its
+/// closest point of the outline, where the boundary puts it) and the outline between the
+/// two contacts, along which the boundary runs from the right contact and to the left one.
+void areaChange(const HullOutline& O, const BodyState& b, const Side& old, const Side& now, int window, int side,
+                double& dA, double& dM) {
+  const int n = static_cast<int>(old.p.size());
+  std::vector<Vec> before(n), after(n);  // in the piece's order, right to left
+  for (int j = 0; j < n; ++j) {
+    const int jj = side > 0 ? n - 1 - j : j;  // the piece's node j is the contact side's jj
+    after[j] = b.toWorld(jj < window ? now.p[jj] : old.p[jj]);
+    before[j] = jj == 0 ? b.toWorld(O.closest(old.p[0]).p) : b.toWorld(old.p[jj]);
+  }
+  double a0, m0, a1, m1, ap, mp;
+  splineMoments(before, a0, m0);
+  splineMoments(after, a1, m1);
+  const double sNew = O.closest(now.p[0]).s, sOld = O.closest(old.p[0]).s;
+  std::vector<Vec> path;
+  for (const Vec& q : O.path(sNew, sOld, O.arcBetween(sNew, sOld) >= 0.0 ? 1 : -1)) path.push_back(b.toWorld(q));
+  polylineMoments(path, ap, mp);
+  dA = a1 - a0 + (side > 0 ? ap : -ap);
+  dM = m1 - m0 + (side > 0 ? mp : -mp);
+}
+
+/// Steps 1-3 on one contact's nodes `sd` (changed in place): the cuts made, in order.
+/// Throws RunError for water over the deck edge of a hull with green_water = Stop.
+std::vector<Cut> cutContact(const HullOutline& O, const HullSection& hull, int k, int side, double h, double t,
+                            const BodyState& b, Side& sd) {
+  std::vector<Cut> cuts;
+  Cut c = findRepair(O, sd, h, side);
+  if (c.kind == ContactChange::Overtopping && hull.green_water == HullSection::GreenWater::Stop) {
+    const Vec at = b.toWorld(sd.p[0]);
+    throw RunError(t, at.x(),
+                   detail::cat("water over ", hullName(hull, k), "'s deck at t = ", t, " s (its ",
+                               side < 0 ? "left" : "right", " face's contact ", at.y(),
+                               " m above the still water, past the deck edge; bodies.", k, ".green_water: stop)"));
+  }
+  if (c.kind != ContactChange::None) cuts.push_back(c), applyCut(sd, c);
+  const bool onDeck = O.onDeck(O.closest(sd.p[0]).s);
+  c = findJet(O, sd, h, hull.jet_angle, side);
+  if (c.kind == ContactChange::None) c = findDeckLayer(O, sd, side);
+  if (c.kind != ContactChange::None) {
+    if (onDeck) c.kind = ContactChange::Overtopping;  // the water cut lies on the deck
+    cuts.push_back(c), applyCut(sd, c);
+  }
+  return cuts;
+}
+
 }  // namespace
 
 int treatWaterlines(const Tank& tank, double t, FreeSurfaceState& s, const std::vector<BodyState>& bodies,
@@ -234,34 +283,16 @@ int treatWaterlines(const Tank& tank, double t, FreeSurfaceState& s, const std::
       const int g = side < 0 ? k : k + 1, o = s.segmentStart(g), n = s.segments[g];
       if (n < 8) continue;  // too short to treat: left as the step left it
       auto index = [&](int j) { return side > 0 ? o + j : o + n - 1 - j; };  // from the contact outward
-      for (int j = 0; j < n; ++j)
-        if (!std::isfinite(s.x(index(j))) || !std::isfinite(s.y(index(j)))) return changed;  // evaluate() reports it
       Side sd;
       for (int j = 0; j < n; ++j) {
+        if (!std::isfinite(s.x(index(j))) || !std::isfinite(s.y(index(j)))) return changed;  // evaluate() reports it
         sd.p.push_back(b.toBody({s.x(index(j)), s.y(index(j))}));
         sd.phi.push_back(s.phi(index(j)));
       }
-      const double runup = s.y(index(0));
       const Side old = sd;
-      std::vector<Cut> cuts;
-      Cut c = findRepair(O, sd, h, side);
-      if (c.kind == ContactChange::Overtopping && hull.green_water == HullSection::GreenWater::Stop) {
-        const Vec at = b.toWorld(sd.p[0]);
-        throw RunError(t, at.x(),
-                       detail::cat("water over ", hullName(hull, k), "'s deck at t = ", t, " s (its ",
-                                   side < 0 ? "left" : "right", " face's contact ", runup,
-                                   " m above the still water, past the deck edge; bodies.", k, ".green_water: stop)"));
-      }
-      if (c.kind != ContactChange::None) cuts.push_back(c), applyCut(sd, c);
-      const bool onDeck = O.onDeck(O.closest(sd.p[0]).s);
-      c = findJet(O, sd, h, hull.jet_angle, side);
-      if (c.kind == ContactChange::None) c = findDeckLayer(O, sd, side);
-      if (c.kind != ContactChange::None) {
-        if (onDeck) c.kind = ContactChange::Overtopping;  // the water cut lies on the deck
-        cuts.push_back(c), applyCut(sd, c);
-      }
-      if (cuts.empty()) continue;
-      if (static_cast<int>(sd.p.size()) < 7) continue;  // too little left to spread: as the step left it
+      const double runup = s.y(index(0));  // the contact's height before
+      const std::vector<Cut> cuts = cutContact(O, hull, k, side, h, t, b, sd);
+      if (cuts.empty() || static_cast<int>(sd.p.size()) < 7) continue;  // nothing, or too little left to spread
       const int window = restoreCount(sd, n);
       NWT_ASSERT(static_cast<int>(sd.p.size()) == n, "a contact's treatment keeps the node count");
       for (int j = 0; j < window; ++j) {
@@ -270,29 +301,13 @@ int treatWaterlines(const Tank& tank, double t, FreeSurfaceState& s, const std::
       }
       ++changed;
       // One event for the contact: its strongest change (a cut, a repair, the water past
-      // the deck edge), with the whole change of the fluid's area as the boundary has it:
-      // the free-surface piece's splines before and after (the old contact at its closest
-      // point of the outline, where the boundary puts it) and the outline between the two
-      // contacts.
+      // the deck edge), with the whole change of the fluid's area.
       const Cut* main = nullptr;
       for (const Cut& cut : cuts)
         if (cut.kind != ContactChange::Projected && (!main || cut.drop > 0)) main = &cut;
       if (!main) continue;
-      std::vector<Vec> before(n), after(n);  // in the piece's order, right to left
-      for (int j = 0; j < n; ++j) {
-        const int jj = side > 0 ? n - 1 - j : j, i = index(jj);  // the piece's node j is the contact side's jj
-        after[j] = {s.x(i), s.y(i)};
-        before[j] = jj == 0 ? b.toWorld(O.closest(old.p[0]).p) : (jj < window ? b.toWorld(old.p[jj]) : after[j]);
-      }
-      double a0, m0, a1, m1, ap, mp;
-      splineMoments(before, a0, m0);
-      splineMoments(after, a1, m1);
-      const double sNew = O.closest(sd.p[0]).s, sOld = O.closest(old.p[0]).s;
-      std::vector<Vec> path;
-      for (const Vec& q : O.path(sNew, sOld, O.arcBetween(sNew, sOld) >= 0.0 ? 1 : -1)) path.push_back(b.toWorld(q));
-      polylineMoments(path, ap, mp);
-      // The boundary runs along the hull from the right contact and to the left one.
-      const double dA = a1 - a0 + (side > 0 ? ap : -ap), dM = m1 - m0 + (side > 0 ? mp : -mp);
+      double dA, dM;
+      areaChange(O, b, old, sd, window, side, dA, dM);
       Event e;
       e.kind = main->kind == ContactChange::JetCut       ? EventKind::JetCut
                : main->kind == ContactChange::Overtopping ? EventKind::Overtopping

@@ -135,6 +135,7 @@ TEST(GreenWater, RestartsAcrossCutsAreByteForByte) {
   }
   EXPECT_GE(files, 5);
   EXPECT_EQ(summaryOf(run)["events"], summaryOf(copy)["events"]);
+  EXPECT_EQ(summaryOf(run)["runup"], summaryOf(copy)["runup"]);  // the extremes, from the checkpoint
 }
 
 // The coupled case (CoupledSimulation, TankHydro::remapFluidState): the same box free,

@@ -66,6 +66,15 @@ double groupSpeed(double w, double h, double g = 9.81) {
   return 0.5 * c * (1.0 + 2.0 * kh / std::sinh(2.0 * kh));
 }
 
+/// Runs data/<file> with `sets` into the folder kWork/<tag>; false (with the error) when
+/// nwt did not exit with 0.
+::testing::AssertionResult runData(const std::string& file, const std::string& tag, const std::string& sets = "") {
+  const int rc = nwt("run " + kData + file + " --set output.plots=false --quiet -f " + sets + " --out " +
+                     (kWork / tag).string());
+  if (rc == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << tag << ": exit " << rc << ", " << slurp(nwt_test::errPath(kWork));
+}
+
 /// The run completed, and its volume, with what its events removed counted back in, kept
 /// to `tol` of the start.
 void expectCompletedAndVolumeKept(const nlohmann::json& s, double tol) {
@@ -86,8 +95,7 @@ void expectCompletedAndVolumeKept(const nlohmann::json& s, double tol) {
 // nonlinearity at 15 deg and the beach's reflection.
 TEST(WaterlineValidation, BoxForcedRollAtFifteenDegreesFor60s) {
   const fs::path run = kWork / "box_forced_roll";
-  ASSERT_EQ(nwt("run " + kData + "box_forced_roll.yaml --set output.plots=false --quiet -f --out " + run.string()), 0)
-      << slurp(nwt_test::errPath(kWork));
+  ASSERT_TRUE(runData("box_forced_roll.yaml", "box_forced_roll"));
   const nlohmann::json s = summaryOf(run);
   expectCompletedAndVolumeKept(s, 1e-4);
   const double f = 0.808, w = 2.0 * M_PI * f, A = 0.261799, T = 1.0 / f, t1 = 60.0, t0 = t1 - 10.0 * T;
@@ -110,6 +118,40 @@ TEST(WaterlineValidation, BoxForcedRollAtFifteenDegreesFor60s) {
   EXPECT_NEAR(flux / P, 1.0, 0.10) << "power in " << P << " W/m, radiated " << flux << " W/m";
 }
 
+// The same roll in a closed tank (no beaches, 60 s): the fluid's energy is the work the
+// section did on it, W(t) = int -mz omega dt (the prescribed roll rate, its ramp included,
+// trapezoids over the 0.02 s rows), to 10 % of the largest excess energy over the run: a
+// box's sharp bilges keep the energy only to some 17 % at this resolution (docs/validation.md,
+// "Floating bodies", the known limitation).
+TEST(WaterlineValidation, BoxForcedRollInAClosedTankKeepsItsEnergy) {
+  const fs::path run = kWork / "box_forced_roll_closed";
+  ASSERT_TRUE(runData("box_forced_roll.yaml", "box_forced_roll_closed", "--set beach.enabled=false --set beach.left_length=0"));
+  const nlohmann::json s = summaryOf(run);
+  // The volume to 3e-3: the regrids of the standing waves that build up in the closed tank
+  // (up to 4 cm) lose it (measured 1.7e-3 in 60 s; 1.9e-4 in 20 s, 3.1e-5 without
+  // regridding, the same before the waterline treatment, which changes nothing here).
+  expectCompletedAndVolumeKept(s, 3e-3);
+  const double f = 0.808, w = 2.0 * M_PI * f, A = 0.261799, ramp = 3.0;
+  const auto b = readColumns(run / "bodies.csv"), tk = readColumns(run / "tank.csv");
+  const std::vector<double> &t = b.at("t"), &mz = b.at("box.mz"), &E = tk.at("energy");
+  ASSERT_EQ(tk.at("t").size(), t.size());
+  auto power = [&](size_t i) {
+    const double r = std::min(t[i] / ramp, 1.0), S = r * r * r * (10 - 15 * r + 6 * r * r);
+    const double Sd = t[i] < ramp ? 30 * r * r * (1 - r) * (1 - r) / ramp : 0.0;
+    return -mz[i] * A * (Sd * std::sin(w * t[i]) + S * w * std::cos(w * t[i]));
+  };
+  double W = 0.0, worst = 0.0, most = 0.0;
+  for (size_t i = 1; i < t.size(); ++i) {
+    W += 0.5 * (t[i] - t[i - 1]) * (power(i - 1) + power(i));
+    worst = std::max(worst, std::abs(E[i] - E[0] - W));
+    most = std::max(most, std::abs(E[i] - E[0]));
+  }
+  RecordProperty("work_J_per_m", std::to_string(W));
+  RecordProperty("energy_gain_J_per_m", std::to_string(E.back() - E[0]));
+  RecordProperty("energy_error_rel", std::to_string(worst / most));
+  EXPECT_LT(worst, 0.10 * most);
+}
+
 // The rounded-bilge section in waves of H / lambda = 0.01 at 0.76, 0.845 and 0.93 Hz, 60 s
 // each: no stop, the volume (the beach's and the zone's damping do not keep it exactly)
 // kept to 2e-4, and it rolls (the largest roll of the last 20 s recorded).
@@ -120,11 +162,9 @@ TEST(WaterlineValidation, BilgeSectionInWavesAroundItsRollResonanceFor60s) {
   } cases[] = {{"bilge_waves_076", 0.76, 0.02656}, {"bilge_waves_0845", 0.845, 0.02173}, {"bilge_waves_093", 0.93, 0.01802}};
   for (const auto& c : cases) {
     const fs::path run = kWork / c.tag;
-    ASSERT_EQ(nwt("run " + kData + "bilge_waves.yaml --set output.plots=false --quiet -f --set wavemaker.frequency=" +
-                  std::to_string(c.f) + " --set wavemaker.wave_height=" + std::to_string(c.H) + " --out " +
-                  run.string()),
-              0)
-        << c.tag << ": " << slurp(nwt_test::errPath(kWork));
+    ASSERT_TRUE(runData("bilge_waves.yaml", c.tag,
+                        "--set wavemaker.frequency=" + std::to_string(c.f) +
+                            " --set wavemaker.wave_height=" + std::to_string(c.H)));
     const nlohmann::json s = summaryOf(run);
     expectCompletedAndVolumeKept(s, 2e-4);
     const auto b = readColumns(run / "bodies.csv");
@@ -141,8 +181,7 @@ TEST(WaterlineValidation, BilgeSectionInWavesAroundItsRollResonanceFor60s) {
 // value over 60 s, the volume to 5e-5.
 TEST(WaterlineValidation, BilgeHeaveDecayFromHalfTheDraftFor60s) {
   const fs::path run = kWork / "bilge_heave_decay";
-  ASSERT_EQ(nwt("run " + kData + "bilge_heave_decay.yaml --set output.plots=false --quiet -f --out " + run.string()), 0)
-      << slurp(nwt_test::errPath(kWork));
+  ASSERT_TRUE(runData("bilge_heave_decay.yaml", "bilge_heave_decay"));
   const nlohmann::json s = summaryOf(run);
   expectCompletedAndVolumeKept(s, 5e-5);
   RecordProperty("energy_balance_error_rel", std::to_string(s["energy_balance_error_rel"].get<double>()));
