@@ -24,6 +24,7 @@
 #include "nwt/bem/error.h"
 #include "nwt/bem/profile.h"
 #include "nwt/bem/regrid.h"
+#include "nwt/bem/run_settings.h"
 #include "nwt/bem/simulation.h"
 #include "nwt/bem/wavemaker.h"
 #include "nwt/bodies/hull_builder.h"
@@ -32,6 +33,7 @@
 #include "nwt/coupling/tank_hydro.h"
 #include "nwt/output/plots.h"
 #include "nwt/runner.h"
+#include "nwt/scenario/damping.h"
 #include "nwt/scenario/statics.h"
 #include "nwt/scenario/structure.h"
 #include "nwt/output/atomic_file.h"
@@ -204,7 +206,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     resumePath = resolveCheckpoint(ro.restart, "--restart");
     resume = CheckpointFile::read(resumePath.string());
     const std::string d = firstDifference(scenarioOf(*resume), sc, [](const std::string& k) {
-      return k != "time.end" && !startsWith(k, "output.plots");
+      return k != "time.end" && !startsWith(k, "output.plots") && k != "output.animation";
     });
     if (!d.empty())
       throw InputError("--restart", fmt::format("--restart {}: the scenario differs from the checkpoint's ({}); "
@@ -289,11 +291,16 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   ropt.gauges = sc.run.gauge_names;
   for (const auto& b : sc.beams) ropt.beams.push_back(b.name);
   RunRecorder rec(tank, out, ropt, resume ? &*resume : nullptr);
+  // The wet decks' air gap (airgap.csv, contacts as events): runs with beams.
+  const std::unique_ptr<AirGapRecorder> airGap =
+      sc.beams.empty() ? nullptr
+                       : std::make_unique<AirGapRecorder>(tank, out, wetDecks(sc), sc.output.output_every,
+                                                          resume ? &*resume : nullptr);
   const fs::path ckptDir = out / "checkpoint";
   fs::create_directories(ckptDir);
 
   const double dt = o.time.dt;
-  const long nsteps = std::lround(sc.run.end / dt);
+  const long nsteps = bem::calcNumSteps(sc.run.end, dt);
   const double ckEverySeconds = ro.checkpoint_every_set || !resume ? ro.checkpoint_every
                                                                    : resume->getDouble("run.checkpoint_every");
   const long ckEvery = ckEverySeconds > 0 ? std::max(1L, std::lround(ckEverySeconds / dt)) : 0;
@@ -316,6 +323,7 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     c.putString("scenario.path", sc.path);
     saveSteppingState(c, driver.getSteppingState());
     rec.save(c);
+    if (airGap) airGap->save(c);
     c.putDouble("run.checkpoint_every", ckEverySeconds);
     c.putDouble("run.wall_s", wall());
     const std::string name = fmt::format("ckpt_{:08d}.bin", driver.getNumSteps());
@@ -331,15 +339,19 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     try {
       if (!resume) {
         const bem::ScopedTimer t(outputTime);
+        if (airGap) airGap->record(0, view, rec);
         rec.record(0, view);
+        if (airGap) airGap->stopIfAsked();
         progress.update(view.time(), 0, wall(), rec.lastVolumeError());
       }
       for (long i = driver.getNumSteps() + 1; i <= nsteps && !g_signal; ++i) {
         driver.step();
         {
           const bem::ScopedTimer t(outputTime);
+          if (airGap) airGap->record(i, view, rec);
           rec.record(i, view);
         }
+        if (airGap) airGap->stopIfAsked();  // beams.N.wet_deck.on_contact: stop
         progress.update(view.time(), i, wall(), rec.lastVolumeError());
         if (ckEvery > 0 && i % ckEvery == 0) writeCheckpoint();
       }
@@ -392,23 +404,34 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     extra["dt_auto"] = {{"stability_s", a.dt_stability},      {"accuracy_s", limit(a.dt_accuracy)},
                         {"courant_s", limit(a.dt_courant)},     {"omega_nyquist_rad_s", a.omega_nyquist},
-                        {"phase_error_rad", a.phase_error}, {"divisions", a.divisions}};
+                        {"phase_error_rad", a.phase_error}};
   }
   {  // where the time went [s]: BEM phases, structure sub-steps, outputs (incl. their evaluations)
     const bem::Profile p = driver.getProfile();
-    const double sub = sim.substepTime(), other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime;
+    const double sub = sim.substepTime(),
+                 other = wall() - p.assembly - p.factorisation - p.solves - sub - outputTime - p.breaking;
     extra["timing_s"] = {{"assembly", p.assembly},   {"factorisation", p.factorisation},
                          {"solves", p.solves},       {"structure_substeps", sub},
-                         {"output", outputTime},     {"other", other},
-                         {"assemblies", p.assemblies}};
+                         {"output", outputTime},     {"breaking", p.breaking},
+                         {"other", other},           {"assemblies", p.assemblies}};
     extra["linear_solver"] = {{"factorisations", p.factorisations}, {"gmres_columns", p.gmresColumns},
                               {"gmres_iterations", p.gmresIterations}, {"refinements", p.refinements},
                               {"reused_matrices", p.reuses}};
   }
   extra["checkpoint"] = lastCheckpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(lastCheckpoint);
   if (sim.statics()) extra["statics"] = staticsJson(*sim.statics());
+  if (hasDamping(sc)) extra["damping"] = dampingJson(sc);
   if (resume) extra["restarted_from"] = resumePath.string();
   if (initial) extra["initial_state"] = initialPath.string();
+  if (airGap) {
+    airGap->finish(rec);
+    extra["air_gap"] = airGap->summary();
+  }
+  // The events of a step that stopped the run (waves.breaking: stop), and those still under
+  // way (a crest still breaking: the energy it removed so far); after the last checkpoint,
+  // so that a restart, which cuts events.csv back to it, reports them when they end.
+  for (const bem::Event& e : driver.takeEvents()) rec.addEvent(e);
+  for (const bem::Event& e : driver.getUnfinishedEvents()) rec.addEvent(e);
   const nlohmann::json j = rec.finish(status, code, driver.getNumSteps(), driver.getNumEvaluations(), view.time(), extra);
 
   // The plots last: in a background process unless asked to wait (docs/benchmarks.md).
@@ -416,6 +439,13 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
   const PlotLaunch plots = plotted ? drawPlots(out.string(), ro.wait_plots) : PlotLaunch{};
   if (plotted && !plots.ok && !ro.quiet)
     fmt::print(stderr, "nwt: warning: plots not written (python3 with matplotlib needed)\n");
+  // The film (output.animation) from the snapshots, in the background like the plots.
+  const bool filmed = sc.output.animation && status == "completed" && sc.output.snapshot_every > 0;
+  const PlotLaunch film = filmed ? drawAnimation(out.string(), ro.wait_plots) : PlotLaunch{};
+  if (sc.output.animation && !ro.quiet && (filmed ? !film.ok : status == "completed"))
+    fmt::print(stderr, "nwt: warning: no film: {}\n",
+               filmed ? "nwt_animate.py did not run (python3 with matplotlib needed)"
+                      : "output.animation needs snapshots (output.snapshot_every > 0)");
   if (code) fmt::print(stderr, "nwt: {}\n", failure);  // errors (and interruptions) print even with --quiet
   if (status == "interrupted")
     fmt::print(stderr, "nwt: checkpoint {}; continue with: nwt run --restart {}\n", lastCheckpoint,
@@ -434,12 +464,14 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
                        tj["structure_substeps"].get<double>(), tj["output"].get<double>(), tj["other"].get<double>());
     }
     if (sim.statics()) r += staticsReport(*sim.statics());
+    r += dampingReport(sc);
     r += fmt::format("  volume     max |V - V0|/V0 = {:.2e}\n", j["volume_error_rel"].get<double>());
     r += fmt::format("  energy     max |E - E0 - W|/max|E| = {:.2e} (W: wavemaker work)", j["energy_balance_error_rel"].get<double>());
     if (!j["energy_drift_after_stop_rel"].is_null())
       r += fmt::format(", drift after the wavemaker stopped {:.2e}", j["energy_drift_after_stop_rel"].get<double>());
     r += "\n";
     r += eventsReport(j["events"]);
+    if (airGap) r += airGap->report();
     for (std::size_t i = 0; i < o.gauges.size(); ++i) {
       const std::string& name = sc.run.gauge_names[i];
       const nlohmann::json& e = j["gauges"][name];
@@ -454,12 +486,17 @@ int runScenario(const Scenario& sc, const RunOptions& ro) {
     }
     r += fmt::format("  results in {}/\n", out.string());
     for (const auto& f : rec.files()) r += fmt::format("    {}\n", (out / f).string());
+    if (airGap) r += fmt::format("    {}\n", (out / "airgap.csv").string());
     r += fmt::format("    {}\n", (out / "summary.json").string());
     r += fmt::format("    {}/ (ParaView snapshots, listed in tank.pvd)\n", (out / "snapshots").string());
     if (plots.ok && ro.wait_plots) r += fmt::format("    {}/\n", (out / "plots").string());
     if (plots.ok && !ro.wait_plots)
       r += fmt::format("    {}/ (being drawn in the background by pid {}, a few seconds; log {})\n",
                        (out / "plots").string(), plots.pid, plots.log);
+    if (film.ok)
+      r += fmt::format("    {} (the film, tank.gif without ffmpeg{})\n", (out / "plots" / "tank.mp4").string(),
+                       ro.wait_plots ? "" : fmt::format("; being made in the background by pid {}, log {}", film.pid,
+                                                        (out / "plots" / "animate.log").string()));
     if (!lastCheckpoint.empty())
       r += fmt::format("    {} (restart: nwt run --restart {})\n", lastCheckpoint, (ckptDir / "LATEST").string());
     fmt::print(stderr, "{}", r);

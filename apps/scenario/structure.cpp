@@ -8,8 +8,22 @@
 #include "nwt/bodies/dry_modes.h"
 #include "nwt/bodies/hull_builder.h"
 #include "nwt/bodies/mooring.h"
+#include "nwt/bodies/viscous_damping.h"
 
 namespace nwt::app {
+
+namespace {
+/// The rig of body b (motion.dofs, axis, rig_mass; the axis by default at the centre of mass).
+bodies::RigOptions rigOptions(const BodyOptions& b) {
+  const BodyMotionOptions::Rig& r = b.motion.rig;
+  bodies::RigOptions o;
+  o.sway = r.sway, o.heave = r.heave, o.roll = r.roll;
+  const Eigen::Vector2d a = r.axis_B.value_or(b.com_B);
+  o.axis_B = SimTK::Vec2(a.x(), a.y());
+  o.sway_mass = r.sway_mass;
+  return o;
+}
+}  // namespace
 
 Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matter,
                          SimTK::GeneralForceSubsystem& forces) {
@@ -25,7 +39,12 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
     const bem::BodyState s = pose(k);
     const SimTK::Vec2 com(b.com_B.x(), b.com_B.y()), p0(s.p_WB.x(), s.p_WB.y());
     using T = BodyMotionOptions::Type;
-    if (b.motion.type == T::Free) {
+    if (b.motion.onRig()) {
+      out.rigs.push_back(bodies::addRigHull(matter, b.mass, b.inertia, com, p0, s.theta, rigOptions(b)));
+      out.rigs.back().theta0 = b.roll;  // joints.csv's angle from the given roll
+      out.rig_bodies.push_back(k);
+      out.hulls[k] = out.rigs.back().hull;
+    } else if (b.motion.type == T::Free) {
       out.hulls[k] = bodies::addFreeHull(matter, b.mass, b.inertia, com, p0, s.theta);
     } else if (b.motion.type == T::Fixed) {
       out.hulls[k] = bodies::addFixedHull(matter, b.mass, b.inertia, com, p0, s.theta);
@@ -85,6 +104,20 @@ Structure buildStructure(const Scenario& sc, SimTK::SimbodyMatterSubsystem& matt
     mo.point_B = SimTK::Vec2(m.point_B.x(), m.point_B.y());
     mo.anchor_x = sc.bodies[k].restState().toWorld(m.point_B).x();
     bodies::addMooring(forces, out.hulls[k], mo, "bodies." + std::to_string(k) + ".mooring");
+  }
+  // Viscous damping at the roll axis (bodies/viscous_damping.h); none: no element at all.
+  for (int k = 0; k < nb; ++k) {
+    const BodyOptions::Damping& d = sc.bodies[k].damping;
+    if (!d.enabled()) continue;
+    const Eigen::Vector3d l = d.totalLinear(), q = d.totalQuadratic();
+    bodies::ViscousDampingOptions vo;
+    vo.linear = SimTK::Vec3(l(0), l(1), l(2));
+    vo.quadratic = SimTK::Vec3(q(0), q(1), q(2));
+    // At the roll axis: a rig's axle (the velocity the rig allows, no moment of its own about
+    // the axle), else the centre of mass.
+    const Eigen::Vector2d p_B = sc.bodies[k].motion.rig.axis_B.value_or(sc.bodies[k].com_B);
+    vo.point_B = SimTK::Vec2(p_B.x(), p_B.y());
+    bodies::addViscousDamping(forces, out.hulls[k], vo, "bodies." + std::to_string(k) + ".damping");
   }
   return out;
 }

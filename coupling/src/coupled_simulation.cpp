@@ -174,6 +174,10 @@ bem::Profile CoupledSimulation::getProfile() const { return hydro_ ? hydro_->get
 
 bem::EventList CoupledSimulation::takeEvents() { return hydro_ ? hydro_->updModel().takeEvents() : bem::EventList{}; }
 
+bem::EventList CoupledSimulation::getUnfinishedEvents() const {
+  return hydro_ ? hydro_->getModel().getUnfinishedEvents() : bem::EventList{};
+}
+
 void CoupledSimulation::setNumThreads(int n) {
   if (hydro_) hydro_->updModel().setNumThreads(n);
   else bem::checkNumThreads(n);
@@ -283,7 +287,8 @@ void CoupledSimulation::step() {
       throw;
     }
     ++steps_;
-    if (remapFluid()) realizeCurrent();  // f and the loads at the new nodes start the new history
+    remapFluid();  // evaluates the new state when it regrids
+    endStep();
     return;
   }
   auto f = [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); };
@@ -311,6 +316,11 @@ void CoupledSimulation::step() {
     rhs(t, y_, d);
     stepper_.provideCurrent(d);
   }
+  endStep();
+}
+
+void CoupledSimulation::endStep() {
+  if (hydro_) hydro_->updModel().endStep(getTime(), y_.segment(z0_, nz_));
 }
 
 bool CoupledSimulation::remapFluid() {
@@ -325,14 +335,33 @@ bool CoupledSimulation::remapFluid() {
     lastEvalTime_ = NAN;
   }
   Eigen::VectorXd z = y_.segment(z0_, nz_);
-  if (!hydro_->remapFluidState(state_, steps_, z)) return false;
+  HydroModel::FluidCarry carry;
+  if (!hydro_->remapFluidState(state_, steps_, z, carry)) return false;
   y_.segment(z0_, nz_) = z;
   SimTK::Vector& Y = state_.updY();
   std::copy(y_.data(), y_.data() + y_.size(), &Y[0]);
-  stepper_.reset();
-  nhist_ = 0;
   lastEvalTime_ = NAN;
   ++regrids_;
+  // The history of the fluid's derivatives goes to the new nodes with them (the
+  // structure's and the loads' stay); the derivative at the new state is evaluated.
+  auto carryFluid = [&](Eigen::VectorXd& f) { carry(f.segment(z0_, nz_)); };
+  if (m_ > 1) {
+    if (!carry || nhist_ == 0) {
+      nhist_ = 0;
+      realizeCurrent();  // f and the loads at the new nodes start the new history
+      return true;
+    }
+    for (int k = 1; k < nhist_; ++k) carryFluid(fh_[k]);
+    fullEval(t, y_, fh_[0], lh_[0]);
+    return true;
+  }
+  if (!carry || !stepper_.hasCurrent()) {
+    stepper_.reset();
+    return true;
+  }
+  stepper_.carryHistory(carryFluid, t, y_, [this](double ts, const Eigen::VectorXd& y, Eigen::VectorXd& d) {
+    rhs(ts, y, d);
+  });
   return true;
 }
 

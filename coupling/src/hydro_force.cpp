@@ -155,6 +155,36 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
     NWT_ASSERT(zd.hasContiguousData() && zd.size() >= z0_index_ + nz, "HydroForce: ZDot not contiguous");
     std::copy(zdot.data(), zdot.data() + nz, &zd[0] + int(z0_index_));
 
+    // 2.-5. The accelerations a of the origins. With no mobility at all (every body
+    //    welded to Ground) nothing moves: a = 0 exactly, and Simbody's residual and
+    //    calcM, which index their empty vectors, are not called.
+    if (n == 0) {
+      res.accel.setZero(3 * nb);
+    } else {
+      calcAccelerations(s, loads, res.accel);
+    }
+
+    // 6. F = F0 - Ma a applied at each origin, in Ground.
+    res.applied = loads.F0 - loads.Ma * res.accel;
+    if (!res.applied.allFinite() || !zdot.allFinite()) {
+      throw RunError(t, "HydroForce: non-finite hydrodynamic load or fluid derivative");
+    }
+    for (int k = 0; k < nb; ++k) {
+      bodyForces[ids_[k]] +=
+          SpatialVec(Vec3(0, 0, res.applied[3 * k + 2]), Vec3(res.applied[3 * k], res.applied[3 * k + 1], 0));
+    }
+    subsystem().markCacheValueRealized(s, resultsIndex_);
+    if (!fz.active) model_.setAccelerations(res.accel);
+  }
+
+  // Steps 2-5 of calcForce for n > 0 mobilities: a = J_F udot_F + b' with udot_F from
+  // (M_FF + J_F^T Ma J_F) udot_F = -r_F + J_F^T (F0 - Ma b') (hydro_force.h). Throws
+  // RunError(t) when that matrix is not positive definite.
+  void calcAccelerations(const State& s, const bem::BodyLoads& loads, Eigen::VectorXd& accel) const {
+    const SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
+    const int nb = static_cast<int>(bodies_.size());
+    const int n = matter.getNumMobilities();
+    const double t = s.getTime();
     // 2. Residual of the other forces with udot = 0 on the free u's, known on the others.
     //    The other forces are the system's Stage::Dynamics totals, which hold every
     //    force of the earlier force subsystems (gravity included) at this point; the
@@ -224,18 +254,8 @@ class HydroForceImpl : public SimTK::Force::Custom::Implementation {
       udotF = ldlt_.solve(rhs);
     }
 
-    // 5. a = J_F udot_F + b', and F = F0 - Ma a applied at each origin, in Ground.
-    res.accel = JFree * udotF + bias;
-    res.applied = loads.F0 - Ma * res.accel;
-    if (!res.applied.allFinite() || !zdot.allFinite()) {
-      throw RunError(t, "HydroForce: non-finite hydrodynamic load or fluid derivative");
-    }
-    for (int k = 0; k < nb; ++k) {
-      bodyForces[ids_[k]] +=
-          SpatialVec(Vec3(0, 0, res.applied[3 * k + 2]), Vec3(res.applied[3 * k], res.applied[3 * k + 1], 0));
-    }
-    subsystem().markCacheValueRealized(s, resultsIndex_);
-    if (!fz.active) model_.setAccelerations(res.accel);
+    // 5. a = J_F udot_F + b'.
+    accel = JFree * udotF + bias;
   }
 
   // J_ = the rows [vx, vy, wz] of each body's frame Jacobian (3 nb x n), one row per
@@ -290,10 +310,20 @@ namespace {
 /// a body welded to a hull that carries further bodies (a beam's link 1, at its inboard
 /// end). Not checked: a body welded to a hull that carries nothing (a lumped mass, a
 /// ballast, a rigid beam modelled as one bar): a weld's frame is arbitrary, so its origin
-/// need not touch the hull. Hulls on Ground or on other hulls are not checked.
+/// need not touch the hull. Hulls on Ground, on other hulls or on a rig (bodies that hang
+/// from Ground through no hull) are not checked.
 bool hasChildren(const SimbodyMatterSubsystem& matter, MobilizedBodyIndex i) {
   for (MobilizedBodyIndex j(i + 1); j < matter.getNumBodies(); ++j)
     if (matter.getMobilizedBody(j).getParentMobilizedBody().getMobilizedBodyIndex() == i) return true;
+  return false;
+}
+
+/// Whether a hull is among `b` and its ancestors (a beam's link hangs from its root
+/// hull; a rig's carriage hangs from Ground alone).
+bool hangsFromAHull(const SimbodyMatterSubsystem& matter, const MobilizedBody& b, const std::map<int, int>& hullOf) {
+  for (MobilizedBodyIndex i = b.getMobilizedBodyIndex(); i != SimTK::GroundIndex;
+       i = matter.getMobilizedBody(i).getParentMobilizedBody().getMobilizedBodyIndex())
+    if (hullOf.count(i)) return true;
   return false;
 }
 
@@ -311,6 +341,7 @@ void checkAttachments(const SimbodyMatterSubsystem& matter, const HydroModel& mo
     if ((self == hullOf.end()) == (up == hullOf.end()) || parent.isGround()) continue;
     const bool child = self != hullOf.end();  // the hull is b itself, joined at its M frame
     if (!child && MobilizedBody::Weld::isInstanceOf(b) && !hasChildren(matter, i)) continue;  // a welded lone mass
+    if (child && !hangsFromAHull(matter, parent, hullOf)) continue;  // on a rig (bodies/rig.h): its axle may be anywhere
     const int k = child ? self->second : up->second;
     const Vec3 p = child ? b.getDefaultOutboardFrame().p() : b.getDefaultInboardFrame().p();
     sections[k].requireAttachment(
@@ -377,9 +408,8 @@ const std::vector<bem::BodyState>& HydroForce::getBodyStates(const State& state)
 long HydroForce::getNumEvaluations() const { return impl_->evaluations_; }
 int HydroForce::getNumBodies() const { return impl_->getNumBodies(); }
 
-bool HydroForce::remapFluidState(long step, Eigen::VectorXd& z) { return impl_->model_.remapFluidState(step, z); }
-bool HydroForce::remapFluidState(const State& state, long step, Eigen::VectorXd& z) {
-  return impl_->model_.remapFluidState(step, state.getTime(), z, calcBodyStates(state));
+bool HydroForce::remapFluidState(const State& state, long step, Eigen::VectorXd& z, HydroModel::FluidCarry& carry) {
+  return impl_->model_.remapFluidState(step, state.getTime(), z, calcBodyStates(state), carry);
 }
 std::vector<bem::BodyState> HydroForce::calcBodyStates(const State& state) const {
   std::vector<bem::BodyState> b;

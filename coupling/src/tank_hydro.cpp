@@ -11,10 +11,10 @@
 namespace nwt::coupling {
 
 TankHydro::TankHydro(const bem::Tank& tank, const std::vector<bem::BodyState>& initialBodies)
-    : tank_(tank), initial_(tank.initialState(initialBodies)) {}
+    : tank_(tank), initial_(tank.initialState(initialBodies)), breaking_(tank) {}
 
 TankHydro::TankHydro(const bem::Tank& tank, bem::FreeSurfaceState initial)
-    : tank_(tank), initial_(std::move(initial)) {
+    : tank_(tank), initial_(std::move(initial)), breaking_(tank) {
   NWT_ASSERT(initial_.numSegments() == tank.getNumBodies() + 1, "one free-surface segment more than bodies");
 }
 
@@ -22,6 +22,7 @@ void TankHydro::evaluate(double t, const Eigen::VectorXd& z, const std::vector<b
                          Eigen::VectorXd& zdot, bem::BodyLoads& loads) {
   const bool reuse = reuse_ && coupling_ == Coupling::Exact && ev_.t == t && !ev_.segments.empty();
   reuse_ = false;
+  ev_.breaking = breaking_.zones();
   if (reuse) tank_.reevaluate(t, calcSurface(z), bodies, ev_);
   else tank_.evaluate(t, calcSurface(z), bodies, ev_);
   if (coupling_ == Coupling::SeedBackwardDifference) {
@@ -66,20 +67,30 @@ void TankHydro::setAccelerations(const Eigen::VectorXd& a) {
   ev_.hasPressure = false;
 }
 
-bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z) {
+void TankHydro::endStep(double t, const Eigen::VectorXd& z) {
+  NWT_ASSERT(ev_.t == t && !ev_.segments.empty(), "TankHydro::endStep: the last evaluation is not at the step's end");
+  breaking_.update(t, calcSurface(z), ev_, events_);
+}
+
+bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) {
   const bem::MeshOptions& mesh = tank_.getOptions().mesh;
   if (!bem::regridEnabled(mesh)) return false;
   bem::FreeSurfaceState s = calcSurface(z);
-  if (bem::regridIfDue(step, s, mesh) == 0) return false;
+  bem::RegridMap map;
+  if (bem::regridIfDue(step, s, mesh, &map) == 0) return false;
   z = s.pack();
+  carry = [map = std::move(map)](Eigen::Ref<Eigen::VectorXd> v) { map.apply(v); };
   return true;
 }
 
-bool TankHydro::remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies) {
+bool TankHydro::remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
+                                FluidCarry& carry) {
   bem::FreeSurfaceState s = calcSurface(z);
-  const bool treated = bem::treatWaterlines(tank_, t, s, bodies, events_) > 0;
-  if (treated) z = s.pack();
-  return remapFluidState(step, z) || treated;
+  if (bem::treatWaterlines(tank_, t, s, bodies, events_) == 0) return remapFluidState(step, z, carry);
+  z = s.pack();
+  remapFluidState(step, z, carry);
+  carry = nullptr;  // the history restarts: it is of the nodes before the cut
+  return true;
 }
 
 Eigen::VectorXd TankHydro::getMemory() const {
@@ -97,6 +108,8 @@ Eigen::VectorXd TankHydro::getMemory() const {
       }
     }
   }
+  const Eigen::VectorXd b = breaking_.pack();  // [3, ...] or nothing
+  m.insert(m.end(), b.data(), b.data() + b.size());
   return Eigen::Map<const Eigen::VectorXd>(m.data(), Eigen::Index(m.size()));
 }
 
@@ -117,11 +130,12 @@ void TankHydro::setMemory(const Eigen::VectorXd& memory) {
   };
   std::vector<bem::BodySurfacePhi> history;
   Eigen::VectorXd accelPrev;
-  if (n > 0) {
+  const int n3 = 3 * getNumBodies();
+  if (n > 0 && memory[0] != bem::BreakingTracker::kTag) {  // the coupling's block first
     const int tag = count();
-    if (tag == 1 && coupling_ == Coupling::Explicit && n == 1 + 3 * getNumBodies()) {
-      accelPrev = memory.tail(n - 1);
-      i = n;
+    if (tag == 1 && coupling_ == Coupling::Explicit && n >= 1 + n3) {
+      accelPrev = memory.segment(1, n3);
+      i = 1 + n3;
     } else if (tag == 2 && coupling_ == Coupling::SeedBackwardDifference) {
       for (int r = count(); r > 0; --r) {
         bem::BodySurfacePhi h;
@@ -137,10 +151,15 @@ void TankHydro::setMemory(const Eigen::VectorXd& memory) {
     } else {
       throw bad("is of another coupling or number of bodies");
     }
-    if (i != n) throw bad("has values left over");
+  }
+  bem::BreakingTracker breaking(tank_);  // then the breaking zones, to the end
+  if (i < n) {
+    if (memory[i] != bem::BreakingTracker::kTag) throw bad("has values left over");
+    breaking.unpack(memory.tail(n - i));
   }
   accelPrev_ = std::move(accelPrev);
   history_ = std::move(history);
+  breaking_ = breaking;
 }
 
 const bem::TankEvaluation& TankHydro::getLastEvaluation() {

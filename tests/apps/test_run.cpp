@@ -58,17 +58,52 @@ TEST(Run, AutoTimeStepIsInTheSummary) {
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   const double dt = j["dt_s"].get<double>();
   const auto& a = j["dt_auto"];
-  EXPECT_NEAR(dt * a["divisions"].get<long>(), 0.25, 1e-12);  // divides output.snapshot_every
   EXPECT_LE(dt, a["stability_s"].get<double>());
   EXPECT_LE(dt, a["accuracy_s"].get<double>());
-  EXPECT_LE(dt, a["courant_s"].get<double>());
+  EXPECT_GT(a["courant_s"].get<double>(), 0.0);  // reported, not a limit
   EXPECT_EQ(a["phase_error_rad"].get<double>(), 1e-4);
-  EXPECT_EQ(j["steps"].get<long>(), std::lround(0.5 / dt));
+  EXPECT_EQ(j["steps"].get<long>(), std::lround(std::ceil(0.5 / dt - 1e-9)));  // to time.end at least
   fs::remove_all(out);
   ASSERT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort), 0) << slurp(nwt_test::errPath(kWork));
   const auto k = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(k["dt_s"].get<double>(), 0.025);
   EXPECT_FALSE(k.contains("dt_auto"));
+}
+
+// The outputs do not change the run: with time.dt: auto, rows every 0.05 s or 0.1 s
+// (neither a whole number of steps) take the same step, the same paddle.csv (every
+// step) bit for bit, and the same rows at their common times (each interpolated from
+// the same four steps); the rows are at k output_every.
+TEST(Run, OutputIntervalDoesNotChangeTheRun) {
+  fs::create_directories(kWork);
+  auto run = [&](const std::string& every) {
+    const fs::path out = kWork / ("every_" + every);
+    fs::remove_all(out);
+    EXPECT_EQ(nwt("run " + kFlap + " --out " + out.string() + kShort + " --set time.dt=auto --set output.output_every=" +
+                  every),
+              0)
+        << slurp(nwt_test::errPath(kWork));
+    return out;
+  };
+  const fs::path a = run("0.05"), b = run("0.1");
+  const auto ja = nlohmann::json::parse(slurp(a / "summary.json")), jb = nlohmann::json::parse(slurp(b / "summary.json"));
+  EXPECT_EQ(ja["dt_s"], jb["dt_s"]);
+  const double dt = ja["dt_s"].get<double>();
+  EXPECT_GT(std::abs(0.05 / dt - std::round(0.05 / dt)), 0.01) << "the test needs outputs between the steps";
+  EXPECT_EQ(slurp(a / "paddle.csv"), slurp(b / "paddle.csv"));
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> v;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) v.push_back(l);
+    return v;
+  };
+  for (const char* f : {"gauges.csv", "tank.csv"}) {
+    const auto la = lines(slurp(a / f)), lb = lines(slurp(b / f));
+    ASSERT_EQ(la.size(), 1u + 11u) << f;  // header + t = 0, 0.05, ..., 0.5
+    ASSERT_EQ(lb.size(), 1u + 6u) << f;
+    for (size_t k = 0; k < lb.size(); ++k) EXPECT_EQ(lb[k], la[k == 0 ? 0 : 2 * k - 1]) << f << " row " << k;
+    EXPECT_EQ(la[3].substr(0, la[3].find(',')), "0.1") << f;
+  }
 }
 
 TEST(Run, RunThatGoesBadExitsThreeAndKeepsRows) {
@@ -277,8 +312,9 @@ namespace {
 // The largest |a - b| / (1e-12 S + 1e-9 |b|) over two CSV files with the same header
 // and rows, S the largest |value| of file b: <= 1 when every value agrees to 1e-12 of
 // the file's scale or to the CSV's own precision (10 significant digits: a value
-// 1e-16 off may print with its 10th digit 1 apart).
-double csvRoundOffRatio(const fs::path& a, const fs::path& b) {
+// 1e-16 off may print with its 10th digit 1 apart). Columns whose name ends with one of
+// `skip` are left out.
+double csvRoundOffRatio(const fs::path& a, const fs::path& b, const std::vector<std::string>& skip = {}) {
   auto read = [](const fs::path& f, std::string& header) {
     std::ifstream in(f);
     std::getline(in, header);
@@ -295,13 +331,21 @@ double csvRoundOffRatio(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(ha, hb) << a << " vs " << b;
   EXPECT_EQ(ra.size(), rb.size()) << a << " vs " << b;
   EXPECT_GT(rb.size(), 5u) << b;
+  std::vector<bool> used;
+  std::stringstream hs(hb);
+  for (std::string c; std::getline(hs, c, ',');)
+    used.push_back(std::none_of(skip.begin(), skip.end(), [&](const std::string& s) {
+      return c.size() >= s.size() && c.compare(c.size() - s.size(), s.size(), s) == 0;
+    }));
   double scale = 0.0, worst = 0.0;
   for (const auto& r : rb)
-    for (double y : r) scale = std::max(scale, std::abs(y));
+    for (size_t j = 0; j < r.size(); ++j)
+      if (j >= used.size() || used[j]) scale = std::max(scale, std::abs(r[j]));
   for (size_t i = 0; i < std::min(ra.size(), rb.size()); ++i) {
     EXPECT_EQ(ra[i].size(), rb[i].size()) << a << " row " << i;
     for (size_t j = 0; j < std::min(ra[i].size(), rb[i].size()); ++j)
-      worst = std::max(worst, std::abs(ra[i][j] - rb[i][j]) / (1e-12 * scale + 1e-9 * std::abs(rb[i][j])));
+      if (j >= used.size() || used[j])
+        worst = std::max(worst, std::abs(ra[i][j] - rb[i][j]) / (1e-12 * scale + 1e-9 * std::abs(rb[i][j])));
   }
   return worst;
 }
@@ -332,6 +376,11 @@ TEST(Run, ExampleAppsMatchTheScenarioRuns) {
         << slurp(nwt_test::errPath(kWork));
     for (const char* f : {"gauges.csv", "tank.csv", "paddle.csv", "bodies.csv", "joints.csv"})
       EXPECT_LE(csvRoundOffRatio(app / f, cli / f), 1.0) << scenario << " " << f;
+    // The air gap's place and the velocity there are left out: under the level middle link of
+    // the sagging beam, over a still surface, every x is the least to round-off, so the two
+    // runs may pick others (4.40 and 4.60 m at t = 0 on this machine).
+    EXPECT_LE(csvRoundOffRatio(app / "airgap.csv", cli / "airgap.csv", {".x", ".velocity"}), 1.0)
+        << scenario << " airgap.csv";
     EXPECT_EQ(slurp(app / "tank.pvd"), slurp(cli / "tank.pvd")) << scenario;
     const auto ja = nlohmann::json::parse(slurp(app / "summary.json"));
     const auto jc = nlohmann::json::parse(slurp(cli / "summary.json"));

@@ -7,6 +7,7 @@
 
 #include <utility>
 
+#include "nwt/bem/breaking.h"
 #include "nwt/bem/driver.h"
 #include "nwt/bem/run_settings.h"
 #include "nwt/bem/tank.h"
@@ -52,24 +53,34 @@ class TankSimulation : public Driver {
 
   /// One step of dt, then the smoothing, the waterlines' treatment (treatWaterlines,
   /// jet_cut.h: with prescribed bodies; its events go to takeEvents()) and the regrid
-  /// (regridIfDue) that are due after it; each that changes the surface restarts the
-  /// integrator's history (ABM4 starts up again with RK4 steps, as at t = 0) and counts
-  /// in getNumRegrids(). Throws RunError (state left at the last good step; a cut with
+  /// (regridIfDue) that are due after it. The smoothing and a treatment that changed the
+  /// surface restart the integrator's history (ABM4 starts up again with RK4 steps, as
+  /// at t = 0; a treatment counts in getNumRegrids()); a regrid alone carries it to the
+  /// new nodes (RegridMap). Before the step, the breaking crests of the current state
+  /// (BreakingTracker::update on current(), the evaluation the step starts from): their
+  /// zones damp this step and the next ones. Throws RunError (state left at the last
+  /// good step; with waves.breaking: stop, at a breaking crest; a cut with
   /// bodies.N.green_water: stop throws at the step's end).
   void step() override;
   /// The events (events.h) of the steps since the last call.
   EventList takeEvents() override { return std::exchange(events_, {}); }
+  /// The breaking crests still being damped (BreakingTracker::unfinishedEvents).
+  EventList getUnfinishedEvents() const override { return breaking_.unfinishedEvents(); }
+  /// The breaking events' state (its zones: part of the stepping state, `model`).
+  const BreakingTracker& getBreaking() const { return breaking_; }
+  BreakingTracker& updBreaking() { return breaking_; }
 
   /// Advances to time `t_end` [s] in whole steps (a run: RunSettings::end).
   void runTo(double t_end);
 
-  /// The stepping state (time, free surface, integrator history, counters).
+  /// The stepping state (time, free surface, integrator history, counters, and in
+  /// `model` the breaking zones open, BreakingTracker::pack, empty when none).
   SteppingState getSteppingState() const override;
   /// Restores a state from getSteppingState() of a simulation of the same tank and
   /// options. The backward-difference pressure (time.dphidt) needs no more: the
   /// next step keeps the evaluation at its start, as the uninterrupted run does.
   /// Throws InputError (key "restart") when the kind is not "tank", or the node
-  /// count, the segments, the history or a model memory do not fit this tank.
+  /// count, the segments, the history or the breaking state do not fit this tank.
   void setSteppingState(const SteppingState& s) override;
 
  private:
@@ -81,6 +92,7 @@ class TankSimulation : public Driver {
   long steps_ = 0;
   long regrids_ = 0;
   EventList events_;  // since the last takeEvents()
+  BreakingTracker breaking_;
   Eigen::VectorXd y_;
   std::vector<int> segments_;
   std::unique_ptr<TankEvaluation> ev_[2];

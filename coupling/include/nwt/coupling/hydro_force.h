@@ -99,11 +99,10 @@ class HydroForce {
   int getFluidYIndex(const SimTK::State& state) const;
   int getFluidStateSize() const;
 
-  /// HydroModel::remapFluidState of the model (CoupledSimulation, after a step).
-  bool remapFluidState(long step, Eigen::VectorXd& z);
-  /// HydroModel::remapFluidState(step, t, z, bodies) with the time and the body states
-  /// of `state` (realised to Stage::Velocity at least).
-  bool remapFluidState(const SimTK::State& state, long step, Eigen::VectorXd& z);
+  /// HydroModel::remapFluidState(step, t, z, bodies, carry) of the model
+  /// (CoupledSimulation, after a step) with the time and the body
+  /// states of `state` (realised to Stage::Velocity at least).
+  bool remapFluidState(const SimTK::State& state, long step, Eigen::VectorXd& z, HydroModel::FluidCarry& carry);
   /// The body states of `state` as the model sees them (realised to Stage::Velocity);
   /// RunError when a body left the x-y plane.
   std::vector<bem::BodyState> calcBodyStates(const SimTK::State& state) const;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,23 +42,31 @@ class HydroModel {
   /// accelerations a (3 nb: [ax, ay, alpha] of each origin in W) that Simbody will
   /// produce (for pressure output: p = p0 - dp/da a). Default: no-op.
   virtual void setAccelerations(const Eigen::VectorXd& a) { (void)a; }
+  /// Carries a vector laid out like z (a derivative of it) from the old fluid state to
+  /// the remapped one, in place (remapFluidState).
+  using FluidCarry = std::function<void(Eigen::Ref<Eigen::VectorXd>)>;
   /// Called by CoupledSimulation after step number `step` (>= 1): the model may
   /// redistribute its fluid state z in place (free-surface regridding). Returns true
-  /// when it changed z; the integrator history then restarts. It must depend only on
-  /// `step` and z (restarts repeat it). Default: no change.
-  virtual bool remapFluidState(long step, Eigen::VectorXd& z) {
+  /// when it changed z. With `carry` set (here to a function), the integrator carries
+  /// its history of z's derivatives to the new z with it; left empty, the history
+  /// restarts. It must depend only on `step` and z (restarts repeat it). Default: no change.
+  virtual bool remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) {
     (void)step;
     (void)z;
+    (void)carry;
     return false;
   }
   /// The same with the time t [s] and the body states at the step's end (what a model
   /// needs to treat the contacts of its fluid with the bodies: TankHydro's waterlines).
   /// It may throw RunError (a cut the model was told to stop at). It must depend only on
-  /// its arguments. Default: remapFluidState(step, z).
-  virtual bool remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies) {
+  /// its arguments. `carry` as above: a model that changes z in other ways than by a
+  /// map of the old variables to the new leaves it empty. Default:
+  /// remapFluidState(step, z, carry).
+  virtual bool remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
+                               FluidCarry& carry) {
     (void)t;
     (void)bodies;
-    return remapFluidState(step, z);
+    return remapFluidState(step, z, carry);
   }
   /// The node count of each free-surface segment of z, for the stepping state
   /// (checkpoints are checked against it); empty when z has no such layout. Default: empty.
@@ -65,6 +74,17 @@ class HydroModel {
   /// The events (bem/events.h) of the model since the last call, which it forgets
   /// (CoupledSimulation::takeEvents); none by default.
   virtual bem::EventList takeEvents() { return {}; }
+  /// The events still under way (bem::Driver::getUnfinishedEvents); none by default.
+  virtual bem::EventList getUnfinishedEvents() const { return {}; }
+  /// Called by CoupledSimulation at the end of every step, with the state realised at
+  /// the step's end: time t [s] and fluid state z, the model's last evaluate() being at
+  /// them. The model may update its memory between steps (getMemory: TankHydro's breaking
+  /// crests) and throw RunError (a breaking crest with waves.breaking: stop). Default:
+  /// nothing.
+  virtual void endStep(double t, const Eigen::VectorXd& z) {
+    (void)t;
+    (void)z;
+  }
   /// The model's memory between evaluations, packed: what evaluate() keeps from one
   /// call to the next besides caches that it recomputes (a lagging scheme's previous
   /// accelerations, ...). It belongs to the stepping state (bem::SteppingState::model,

@@ -13,10 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "nwt/bem/air_gap.h"
 #include "nwt/bem/events.h"
 #include "nwt/bem/tank.h"
 #include "nwt/output/checkpoint_file.h"
 #include "nwt/output/csv_writer.h"
+#include "nwt/output/output_schedule.h"
 #include "nwt/output/runup_recorder.h"
 #include "nwt/output/vtk_writer.h"
 
@@ -53,6 +55,9 @@ class RecordedSystem {
   virtual std::vector<SnapshotPolyline> structureLines() { return {}; }
   /// The events since the last call (bem::Driver::takeEvents), which it forgets.
   virtual bem::EventList takeEvents() { return {}; }
+  /// Per beam, its links from the inboard to the outboard end as rigid pieces: ends [m]
+  /// and their velocities [m/s] in the tank frame (the air gap, air_gap_recorder.h).
+  virtual std::vector<std::vector<bem::RigidPiece>> beamAxes() { return {}; }
 };
 
 struct RecorderOptions {
@@ -76,6 +81,12 @@ std::vector<std::string> beamLinkNames(const std::string& beam, int links);
 /// "beam.root", "beam.j1" .. "beam.j(N-1)", "beam.end": the joints.csv groups of a beam.
 std::vector<std::string> beamJointNames(const std::string& beam, int links);
 
+/// A CSV file of a run: new (its header written), or with `resume` cut to the size the
+/// checkpoint recorded under "rec.size.<key>" and appended to. Throws InputError (key
+/// "restart") when the file is missing or shorter than recorded; see CsvWriter.
+std::unique_ptr<CsvWriter> openRunCsv(const std::filesystem::path& file, const std::vector<std::string>& cols,
+                                      const CheckpointFile* resume, const std::string& key, bool exact = false);
+
 class RunRecorder {
  public:
   /// Creates `out`/snapshots and opens the files with their headers. With `resume`
@@ -91,10 +102,16 @@ class RunRecorder {
   /// Records step `step` (0 = the initial state): the energy and volume bookkeeping
   /// every step (the wavemaker work by the trapezoid rule), the events of the step
   /// (RecordedSystem::takeEvents, and addEvent's) as rows of events.csv, CSV rows every
-  /// output_every and a snapshot every snapshot_every.
+  /// output_every and a snapshot every snapshot_every. When output_every is a whole
+  /// number of steps (isWholeSteps), the rows are those of every n-th step; otherwise
+  /// they are at the times k output_every, interpolated from the steps around them
+  /// (RowSampler; each row is written two steps after its time, the last ones by
+  /// close()). Snapshots: every n-th step when snapshot_every is n steps, else at the
+  /// step nearest each k snapshot_every (SnapshotSchedule).
   void record(long step, RecordedSystem& system);
-  /// An event found outside the driver (by an output, e.g. a wet-deck contact): written
-  /// to events.csv with the next record(), counted in summary.json.
+  /// An event found outside the driver (by an output, e.g. a wet-deck contact), or one
+  /// a run reports at its end (bem::Driver::getUnfinishedEvents): written to events.csv
+  /// with the next record() or by finish(), counted in summary.json.
   void addEvent(const bem::Event& e) { pending_.push_back(e); }
   /// The events recorded so far (those of the run before a restart included).
   const bem::EventList& events() const { return events_; }
@@ -102,7 +119,8 @@ class RunRecorder {
   void recordLastGood(RecordedSystem& system);
   /// Stores the bookkeeping and the size of every CSV file in `ckpt` (records "rec.*").
   void save(CheckpointFile& ckpt) const;
-  /// Closes the CSV files (idempotent). Throws std::runtime_error if closing fails.
+  /// Writes the rows still waiting for the steps after them (RowSampler::flush), then
+  /// closes the CSV files (idempotent). Throws std::runtime_error if closing fails.
   void close();
 
   /// summary.json's fields from the bookkeeping: scenario, volume and energy errors,
@@ -114,7 +132,8 @@ class RunRecorder {
   /// `list`, the first kMaxListedEvents events (`listed` says how many; events.csv has all).
   nlohmann::json eventsJson() const;
   static constexpr size_t kMaxListedEvents = 1000;
-  /// Closes the files and writes out/summary.json atomically: summary(), `status`
+  /// Writes the events added since the last record(), closes the files and writes
+  /// out/summary.json atomically: summary(), `status`
   /// ("completed", "failed", "interrupted"), `exit_code`, `steps`, `evaluations`,
   /// `simulated_time_s` [s], and the fields of `extra` (an object). Returns what it wrote.
   nlohmann::json finish(const std::string& status, int exitCode, long steps, long evaluations, double time,
@@ -128,11 +147,22 @@ class RunRecorder {
 
  private:
   void writeSnapshot(RecordedSystem& system, const std::string& file);
+  /// One row of every CSV record but paddle.csv, without t: the gauges, the bodies, the
+  /// joints, then tank.csv's columns; written by writeRows.
+  std::vector<double> makeRow(RecordedSystem& system, const bem::TankMeasurements& m,
+                              const bem::FreeSurfaceState& s, double t, double volErr, double E);
+  void writeRows(double t, const std::vector<double>& row);
+  void writeReadyRows();
   void writeEvents(RecordedSystem& system);
+  void writeEventRows(const bem::EventList& events);
   const bem::Tank& tank_;
   std::filesystem::path out_;
   RecorderOptions opt_;
   long outEvery_ = 1, snapEvery_ = 0;
+  std::unique_ptr<RowSampler> rows_;       ///< output_every not a whole number of steps
+  std::unique_ptr<SnapshotSchedule> snaps_;  ///< snapshot_every not a whole number of steps
+  std::vector<std::pair<double, std::vector<double>>> ready_;
+  bool closed_ = false;
   double tQuiet_ = 0.0;
   std::unique_ptr<CsvWriter> gauges_, tankCsv_, paddleCsv_, bodiesCsv_, jointsCsv_, eventsCsv_;
   std::unique_ptr<PvdIndex> pvd_;
