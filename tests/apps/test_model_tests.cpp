@@ -16,7 +16,7 @@
 
 #include "nwt/bem/analytic/harmonic_fit.h"
 #include "nwt/bem/analytic/linear_waves.h"
-#include "nwt/bem/analytic/shoaling.h"
+#include "nwt/bem/analytic/reflection.h"
 #include "nwt/bem/analytic/ursell_heave.h"
 #include "nwt_cli_util.h"
 
