@@ -316,5 +316,6 @@ TEST(Sweep, EveryDataSweepFileChecks) {
       const std::string cases = slurp(work() / "out.txt");
       EXPECT_GE(std::count(cases.begin(), cases.end(), '\n'), 2) << cases;
     }
-  EXPECT_EQ(sweeps, 6);  // catamaran, catamaran_rigid, catamaran_nodes, catamaran_close, catamaran_seeds, catamaran_ikeda
+  EXPECT_EQ(sweeps, 7);  // catamaran, catamaran_rigid, catamaran_nodes, catamaran_close, catamaran_seeds, catamaran_ikeda,
+                        // catamaran_survival
 }

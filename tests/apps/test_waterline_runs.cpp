@@ -38,11 +38,12 @@ TEST(WaterlineRuns, BoxForcedRollRampsToFifteenDegrees) {
 }
 
 // 4 s of the rounded-bilge section in its resonant waves, the ramp cut to 1 s: no event;
-// the volume to 5e-5 (measured 1.9e-5: the generating-absorbing zone at 1-3.2 m damps the
-// surface from the start and does not keep the volume exactly, as in the 60 s run's 7e-5).
+// the volume to 1e-4 (the generating-absorbing zone at 1-3.2 m relaxes the surface from the
+// start and does not keep the volume: measured 6.65e-5 with main's zone since the merge of
+// absorb, the same figure from main's build without the waterline treatment; 1.9e-5 before).
 TEST(WaterlineRuns, BilgeSectionMeetsItsWaves) {
   const nlohmann::json s = run("bilge_waves.yaml", "bilge_waves", "--set time.end=4 --set wavemaker.ramp=1");
-  EXPECT_LT(s["volume_error_rel"].get<double>(), 5e-5);
+  EXPECT_LT(s["volume_error_rel"].get<double>(), 1e-4);
   EXPECT_EQ(s["events"]["total"].get<int>(), 0);
 }
 
