@@ -82,17 +82,18 @@ const TankEvaluation& TankSimulation::current(bool pressure) {
 }
 
 void TankSimulation::step() {
-  // The breaking crests of the step's start (the evaluation the step begins with: no
-  // evaluation more, and a new zone is zero at its onset, so that evaluation stands).
-  breaking_.update(t_, getSurface(), current(false), events_);
-  const bool bd = tank_.getOptions().time.dphidt == DphiDtMethod::BackwardDifference;
-  if (bd) {  // keep the evaluation at the step's start for the next backward difference
-    *prevEv_ = current(false);
-    prevValid_ = true;
-  }
   const Eigen::VectorXd y0 = y_;
   const double t0 = t_;
   try {
+    // The breaking crests of the step's start (the evaluation the step begins with: no
+    // evaluation more, and a new zone is zero at its onset, so that evaluation stands).
+    // Inside the try: that evaluation may be the one that finds the surface bad.
+    breaking_.update(t_, getSurface(), current(false), events_);
+    const bool bd = tank_.getOptions().time.dphidt == DphiDtMethod::BackwardDifference;
+    if (bd) {  // keep the evaluation at the step's start for the next backward difference
+      *prevEv_ = current(false);
+      prevValid_ = true;
+    }
     stepper_.step(
         t_, y_, [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); },
         [this] { reuseNext_ = true; });

@@ -35,6 +35,12 @@ void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev) {
   for (int seg = 0; seg < s.numSegments(); ++seg) {
     const int piece = ev.fsPieces[seg], cnt = s.segments[seg], o = s.segmentStart(seg);
     for (int j : {0, cnt - 1}) {
+      // Hull contacts only: the piece runs right to left, so its node 0 is the segment's
+      // right end (a hull's left face unless it is the last segment, at the far wall) and
+      // its last node the left end (a hull's right face unless segment 0, at the
+      // wavemaker). The walls' and the wavemaker's contacts keep the 2x2 system.
+      const bool onHull = (j == 0) ? seg + 1 < s.numSegments() : seg > 0;
+      if (!onHull) continue;
       const int i = m.node(piece, j);
       const int w = (j == 0) ? m.node(piece - 1, m.pieceSize(piece - 1) - 1) : m.node(piece + 1, 0);
       if (!(contactSine(m.normal(w), m.normal(i)) < kContactBlendHigh)) continue;

@@ -49,7 +49,9 @@ Eigen::Vector2d calcContactVelocity(const Eigen::Vector2d& n_w, const Eigen::Vec
                                     double phis_w, const Eigen::Vector2d& n_fs, double phin_fs);
 
 /// After Tank::evaluate's state derivative (the 2x2 system at every segment end): at each
-/// free-surface end node whose contactSine is below kContactBlendHigh, the velocity
+/// free-surface end node on a hull (not the wavemaker's or the far wall's contact, which
+/// keep the 2x2 system: a tank without bodies is unchanged) whose contactSine is below
+/// kContactBlendHigh, the velocity
 /// becomes calcContactVelocity's and the derivative of x, y and Phi (Dx/Dt = u,
 /// Dy/Dt = v - ..., DPhi/Dt = ... + |u|^2 / 2 - ...) follows the change of u; other nodes
 /// are left bit for bit.
