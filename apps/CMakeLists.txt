@@ -10,7 +10,7 @@ add_library(nwt_output STATIC output/atomic_file.cpp output/checkpoint_file.cpp 
                               output/json_writer.cpp output/run_recorder.cpp output/output_schedule.cpp output/vtk_writer.cpp
                               output/wave_report.cpp
                               output/plots.cpp output/python_script.cpp output/app_options.cpp
-                              output/air_gap_recorder.cpp)
+                              output/air_gap_recorder.cpp output/runup_recorder.cpp)
 add_library(nwt::output ALIAS nwt_output)
 target_include_directories(nwt_output PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/output/include>
                                              $<INSTALL_INTERFACE:include>)
@@ -57,6 +57,10 @@ target_compile_options(nwt PRIVATE -Wall -Wextra)
 add_executable(nwt_bench bench/bem_bench.cpp)
 target_link_libraries(nwt_bench PRIVATE nwt::bem fmt::fmt Eigen3::Eigen)
 target_compile_options(nwt_bench PRIVATE -Wall -Wextra)
+# Benchmark (not a test): the waterlines' after-step treatment against LU(N) (docs/benchmarks.md).
+add_executable(nwt_waterline_bench bench/waterline_bench.cpp)
+target_link_libraries(nwt_waterline_bench PRIVATE nwt::scenario)
+target_compile_definitions(nwt_waterline_bench PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Graded examples of the C++ API (each built and run by a test).
 add_executable(example_wave_tank examples/01_wave_tank.cpp)

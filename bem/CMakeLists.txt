@@ -31,6 +31,8 @@ add_library(nwt_bem
   src/tank/events.cpp
   src/tank/air_gap.cpp
   src/waves/breaking.cpp
+  src/tank/waterline.cpp
+  src/tank/jet_cut.cpp
   src/analytic/linear_waves.cpp
   src/analytic/standing_wave.cpp
   src/analytic/solitary_wave.cpp

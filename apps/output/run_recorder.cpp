@@ -226,6 +226,12 @@ RunRecorder::RunRecorder(const bem::Tank& tank, const fs::path& out, RecorderOpt
   if (!opt_.joints.empty())
     jointsCsv_ = openCsv(out_ / "joints.csv",
                          withSuffixes(opt_.joints, {".angle", ".moment", ".rx", ".ry", ".rmz"}), resume, "joints");
+  if (tank.getNumBodies() > 0) {  // runup.csv: the hulls' names are the first groups of bodies.csv
+    std::vector<std::string> names;
+    for (int k = 0; k < tank.getNumBodies(); ++k)
+      names.push_back(k < static_cast<int>(opt_.bodies.size()) ? opt_.bodies[k] : fmt::format("body{}", k));
+    runup_ = std::make_unique<RunupRecorder>(tank, out_ / "runup.csv", std::move(names), resume);
+  }
   // A checkpoint of a build before events.csv has no record of it: the file starts anew.
   const bool eventsKnown = resume && resume->has("rec.size.events");
   eventsCsv_ = openCsv(out_ / "events.csv",
@@ -269,6 +275,7 @@ void RunRecorder::save(CheckpointFile& c) const {
   size(jointsCsv_, "joints");
   size(eventsCsv_, "events");
   c.putDoubles("rec.events", flatten(events_));
+  if (runup_) runup_->save(c);
   std::vector<double> pt;
   std::string names;
   for (const auto& [t, f] : pvd_->entries()) {
@@ -294,6 +301,7 @@ void RunRecorder::record(long step, RecordedSystem& sys) {
   const bem::FreeSurfaceState s = sys.surface();
   const double t = sys.time();
   writeEvents(sys);
+  if (runup_) runup_->record(ev, step % outEvery_ == 0);
   if (step == 0) {
     V0_ = m.volume;
     for (int k = 0; k < ev.mesh.numPieces(); ++k)  // the wave report's first reflector
@@ -404,6 +412,7 @@ void RunRecorder::close() {
   closed_ = true;
   for (auto* w : {&gauges_, &tankCsv_, &paddleCsv_, &bodiesCsv_, &jointsCsv_, &eventsCsv_})
     if (*w) (*w)->close();
+  if (runup_) runup_->close();
 }
 
 std::vector<std::string> RunRecorder::files() const {
@@ -412,6 +421,7 @@ std::vector<std::string> RunRecorder::files() const {
   if (bodiesCsv_) f.push_back("bodies.csv");
   if (jointsCsv_) f.push_back("joints.csv");
   f.push_back("events.csv");
+  if (runup_) f.push_back("runup.csv");
   f.push_back("tank.pvd");
   return f;
 }
@@ -438,6 +448,11 @@ nlohmann::json RunRecorder::summary() const {
   j["incident_wave"] = incidentWave(o, opt_.gauges, firstBodyX_, tRec_, etaRec_);
   if (const nlohmann::json f = measuredFocus(o, opt_.gauges, tRec_, etaRec_); !f.is_null()) j["focus"] = f;
   j["events"] = eventsJson();
+  if (runup_) j["runup"] = runup_->summary();
+  double removed = 0.0;  // the fluid the events took out (jet cuts, overtopping, repairs)
+  for (const bem::Event& e : events_)
+    if (!std::isnan(e.volume)) removed += e.volume;
+  if (removed != 0.0) j["volume_error_accounted_rel"] = lastVolErr_ + removed / V0_;
   return j;
 }
 

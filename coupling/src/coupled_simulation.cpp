@@ -325,9 +325,18 @@ void CoupledSimulation::endStep() {
 
 bool CoupledSimulation::remapFluid() {
   if (!hydro_) return false;
+  // The bodies at the step's end: the state holds them when the last evaluation was
+  // there (ABM4, multirate); after RK4's last stage it is set to (t, y) first.
+  const double t = getTime();
+  if (!(lastEvalTime_ == t && lastEvalY_.size() == y_.size() && lastEvalY_ == y_)) {
+    SimTK::Vector& Y = state_.updY();
+    std::copy(y_.data(), y_.data() + y_.size(), &Y[0]);
+    system_.realize(state_, SimTK::Stage::Velocity);
+    lastEvalTime_ = NAN;
+  }
   Eigen::VectorXd z = y_.segment(z0_, nz_);
   HydroModel::FluidCarry carry;
-  if (!hydro_->remapFluidState(steps_, z, carry)) return false;
+  if (!hydro_->remapFluidState(state_, steps_, z, carry)) return false;
   y_.segment(z0_, nz_) = z;
   SimTK::Vector& Y = state_.updY();
   std::copy(y_.data(), y_.data() + y_.size(), &Y[0]);
@@ -336,7 +345,6 @@ bool CoupledSimulation::remapFluid() {
   // The history of the fluid's derivatives goes to the new nodes with them (the
   // structure's and the loads' stay); the derivative at the new state is evaluated.
   auto carryFluid = [&](Eigen::VectorXd& f) { carry(f.segment(z0_, nz_)); };
-  const double t = getTime();
   if (m_ > 1) {
     if (!carry || nhist_ == 0) {
       nhist_ = 0;

@@ -5,6 +5,7 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/tank/jet_cut.h"
 #include "nwt/bem/geometry/regrid.h"
 
 namespace nwt::coupling {
@@ -86,6 +87,16 @@ bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry
     if (smooth) bem::Tank::smoothPacked(v, segments);
     map.apply(v);  // none when the surface was not regridded
   };
+  return true;
+}
+
+bool TankHydro::remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
+                                FluidCarry& carry) {
+  bem::FreeSurfaceState s = calcSurface(z);
+  if (bem::treatWaterlines(tank_, t, s, bodies, events_) == 0) return remapFluidState(step, z, carry);
+  z = s.pack();
+  remapFluidState(step, z, carry);
+  carry = nullptr;  // the history restarts: it is of the nodes before the cut
   return true;
 }
 

@@ -6,6 +6,7 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/tank/jet_cut.h"
 #include "nwt/bem/geometry/regrid.h"
 
 namespace nwt::bem {
@@ -81,17 +82,18 @@ const TankEvaluation& TankSimulation::current(bool pressure) {
 }
 
 void TankSimulation::step() {
-  // The breaking crests of the step's start (the evaluation the step begins with: no
-  // evaluation more, and a new zone is zero at its onset, so that evaluation stands).
-  breaking_.update(t_, getSurface(), current(false), events_);
-  const bool bd = tank_.getOptions().time.dphidt == DphiDtMethod::BackwardDifference;
-  if (bd) {  // keep the evaluation at the step's start for the next backward difference
-    *prevEv_ = current(false);
-    prevValid_ = true;
-  }
   const Eigen::VectorXd y0 = y_;
   const double t0 = t_;
   try {
+    // The breaking crests of the step's start (the evaluation the step begins with: no
+    // evaluation more, and a new zone is zero at its onset, so that evaluation stands).
+    // Inside the try: that evaluation may be the one that finds the surface bad.
+    breaking_.update(t_, getSurface(), current(false), events_);
+    const bool bd = tank_.getOptions().time.dphidt == DphiDtMethod::BackwardDifference;
+    if (bd) {  // keep the evaluation at the step's start for the next backward difference
+      *prevEv_ = current(false);
+      prevValid_ = true;
+    }
     stepper_.step(
         t_, y_, [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); },
         [this] { reuseNext_ = true; });
@@ -126,6 +128,18 @@ void TankSimulation::step() {
       t_ = t0;
       throw RunError(t0 + tank_.getOptions().time.dt, x, msg + " (x = " + detail::cat(x) + " m at the last good step)");
     }
+  if (motion_ && tank_.getNumBodies() > 0) {  // the waterlines at the step's end (jet_cut.h)
+    std::vector<BodyState> bodies(tank_.getNumBodies());
+    Eigen::VectorXd accel;
+    motion_(t_, bodies, accel);
+    FreeSurfaceState s = getSurface();
+    if (treatWaterlines(tank_, t_, s, bodies, events_) > 0) {
+      y_ = s.pack();
+      stepper_.reset();  // as after a regrid
+      last_ = -1;
+      ++regrids_;
+    }
+  }
   const MeshOptions& mesh = tank_.getOptions().mesh;
   if (regridEnabled(mesh)) {
     FreeSurfaceState s = getSurface();

@@ -8,6 +8,7 @@
 #include "nwt/bem/waves/breaking.h"
 #include "nwt/bem/error.h"
 #include "nwt/bem/detail/str.h"
+#include "nwt/bem/tank/waterline.h"
 
 namespace nwt::bem {
 
@@ -159,6 +160,9 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
       }
     }
   }
+  // Where a segment's end meets its wall or hull at a thin (or nearly flat) wedge, the
+  // 2x2 system above is singular: the wall side's velocity takes over (waterline.h).
+  blendContactVelocities(s, ev);
   if (!ev.breaking.empty()) addBreakingDamping(s, ev, o_.mesh.free_surface_spacing);  // breaking.h
   else ev.breakingPhit.resize(0);
   if (active_.enabled()) {

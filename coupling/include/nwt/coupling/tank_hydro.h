@@ -42,6 +42,13 @@ class TankHydro : public HydroModel {
   /// then regrids it when bem::regridIfDue says so (mesh.regrid_every, mesh.regrid_ratio
   /// of the tank's options); `carry` is the same smoothing and the regrid's bem::RegridMap.
   bool remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry) override;
+  /// The waterlines' treatment (bem::treatWaterlines, jet_cut.h: its events go to
+  /// takeEvents(); RunError for a cut with bodies.N.green_water: stop), then the regrid.
+  /// A treatment that changed z leaves `carry` empty: the integrator's history restarts
+  /// (the cut moved and dropped nodes with no map of the old ones to the new); otherwise
+  /// `carry` is the regrid's, as remapFluidState(step, z, carry).
+  bool remapFluidState(long step, double t, Eigen::VectorXd& z, const std::vector<bem::BodyState>& bodies,
+                       FluidCarry& carry) override;
   std::vector<int> getFluidSegments() const override { return initial_.segments; }
   bem::EventList takeEvents() override { return std::exchange(events_, {}); }
   bem::EventList getUnfinishedEvents() const override { return breaking_.unfinishedEvents(); }

@@ -34,7 +34,8 @@ class TankSimulation : public Driver {
   double getStepSize() const override { return stepper_.getStepSize(); }
   long getNumSteps() const override { return steps_; }
   long getNumEvaluations() const override { return stepper_.getNumEvaluations(); }
-  /// Free-surface regrids so far (steps after which regridIfDue changed the surface).
+  /// Free-surface remaps so far (steps after which regridIfDue or treatWaterlines changed
+  /// the surface).
   long getNumRegrids() const override { return regrids_; }
   /// The sum of the profiles of the two evaluation slots' solvers (the BEM work of
   /// this simulation's steps and of current()).
@@ -50,12 +51,16 @@ class TankSimulation : public Driver {
   /// method chosen in TimeOptions::dphidt).
   const TankEvaluation& current(bool pressure = false);
 
-  /// One step of dt, then the smoothing and the regrid (regridIfDue) that are due
-  /// after it; either restarts the integrator's history (ABM4 starts up again with
-  /// RK4 steps, as at t = 0). Before the step, the breaking crests of the current
-  /// state (BreakingTracker::update on current(), the evaluation the step starts
-  /// from): their zones damp this step and the next ones. Throws RunError (state left
-  /// at the last good step; with waves.breaking: stop, at a breaking crest).
+  /// One step of dt, then the smoothing, the waterlines' treatment (treatWaterlines,
+  /// jet_cut.h: with prescribed bodies; its events go to takeEvents()) and the regrid
+  /// (regridIfDue) that are due after it. The smoothing and a treatment that changed the
+  /// surface restart the integrator's history (ABM4 starts up again with RK4 steps, as
+  /// at t = 0; a treatment counts in getNumRegrids()); a regrid alone carries it to the
+  /// new nodes (RegridMap). Before the step, the breaking crests of the current state
+  /// (BreakingTracker::update on current(), the evaluation the step starts from): their
+  /// zones damp this step and the next ones. Throws RunError (state left at the last
+  /// good step; with waves.breaking: stop, at a breaking crest; a cut with
+  /// bodies.N.green_water: stop throws at the step's end).
   void step() override;
   /// The events (events.h) of the steps since the last call.
   EventList takeEvents() override { return std::exchange(events_, {}); }
