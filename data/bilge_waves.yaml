@@ -18,12 +18,14 @@ wavemaker:
   wave_height: 0.02173 # m: H / lambda = 0.01
   ramp: 5.0            # s
   stop: .inf
+  absorption: zone    # the zone alone, as its validated figures were measured (docs/validation.md)
 beach:
   enabled: true
   length: 3.5          # m: 1.6 wavelengths
 absorber:
   start: 1.0           # m
   length: 2.2          # m: one wavelength
+  strength: 1.0        # as measured (the default is 0.3 since issue 31's absorption)
 mesh:
   free_surface_spacing: 0.07   # m (31 nodes per wavelength)
   body_spacing: 0.02           # m at the waterlines, like the hull's waterline elements

@@ -38,12 +38,16 @@ TEST(WaterlineRuns, BoxForcedRollRampsToFifteenDegrees) {
 }
 
 // 4 s of the rounded-bilge section in its resonant waves, the ramp cut to 1 s: no event;
-// the volume to 1e-4 (the generating-absorbing zone at 1-3.2 m relaxes the surface from the
-// start and does not keep the volume: measured 6.65e-5 with main's zone since the merge of
-// absorb, the same figure from main's build without the waterline treatment; 1.9e-5 before).
+// the generating-absorbing zone at 1-3.2 m relaxes the surface toward the incident wave and
+// does not keep the volume, so the volume is checked against the same tank without the
+// section (`bodies=[]`, the zone's own change): the section and its waterlines may add at
+// most the 1e-5 of V0 that the closed-tank runs here keep. (Measured: 1.8558e-5 with the
+// section, 1.8456e-5 without.)
 TEST(WaterlineRuns, BilgeSectionMeetsItsWaves) {
-  const nlohmann::json s = run("bilge_waves.yaml", "bilge_waves", "--set time.end=4 --set wavemaker.ramp=1");
-  EXPECT_LT(s["volume_error_rel"].get<double>(), 1e-4);
+  const std::string sets = "--set time.end=4 --set wavemaker.ramp=1";
+  const nlohmann::json s = run("bilge_waves.yaml", "bilge_waves", sets);
+  const nlohmann::json alone = run("bilge_waves.yaml", "bilge_waves_no_body", sets + " --set bodies=[]");
+  EXPECT_LT(s["volume_error_rel"].get<double>(), alone["volume_error_rel"].get<double>() + 1e-5);
   EXPECT_EQ(s["events"]["total"].get<int>(), 0);
 }
 
