@@ -2,8 +2,12 @@ include(GoogleTest)
 
 # nwt_add_test(NAME SOURCES a.cpp b.cpp LIBS x y [LABELS l])
 # Labels: none = the fast CI suite; "validation" = long runs (own command, see README).
+# KNOWN_FAILURES: tests of known, open faults (docs/validation.md), registered apart as
+# known_failure.<test> with the label validation (`ctest -R '^known_failure[.]'` runs them;
+# the README's `ctest -LE validation` leaves them out); the binary's other tests as usual.
+# (A second label cannot be passed: gtest_discover_tests splits a list in PROPERTIES.)
 function(nwt_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;KNOWN_FAILURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -12,7 +16,14 @@ function(nwt_add_test name)
   if(T_LABELS)
     set(props PROPERTIES LABELS "${T_LABELS}")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${props})
+  if(T_KNOWN_FAILURES)
+    list(JOIN T_KNOWN_FAILURES ":" known)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${known}" ${props})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${known}" TEST_PREFIX "known_failure."
+                         PROPERTIES LABELS validation)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${props})
+  endif()
 endfunction()
 
 # --- bem ---
@@ -54,20 +65,13 @@ target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
                            EXAMPLE_CATAMARAN="$<TARGET_FILE:catamaran>"
                            EXAMPLE_TRIMARAN="$<TARGET_FILE:trimaran>")
 add_dependencies(test_run nwt catamaran trimaran)
-# A KNOWN FAILURE, kept apart (labels validation and known_failure, so that the README's
-# `ctest -LE validation` leaves it out and `ctest -L known_failure` runs it): the volume
+# A KNOWN FAILURE (KNOWN_FAILURES above): the volume
 # accounting of the low-deck box's green water (issue 30's note, docs/validation.md): the
 # flow step before the 2.65 s cut loses 2.4e-4 m^2 where the surface's spline bends across
 # the deck-edge corner, so V + removed - V0 is -9.0e-5 of V0 against the test's 5e-5.
-set(kGreenWaterKnown "GreenWater.PrescribedRollSpillsOverTheDeckAndAccountsForTheVolume")
-add_executable(test_green_water apps/test_green_water.cpp)
-target_link_libraries(test_green_water PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_definitions(test_green_water PRIVATE NWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                    NWT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                                                    NWT_EXE="$<TARGET_FILE:nwt>")
-gtest_discover_tests(test_green_water DISCOVERY_TIMEOUT 60 TEST_FILTER "-${kGreenWaterKnown}")
-gtest_discover_tests(test_green_water DISCOVERY_TIMEOUT 60 TEST_FILTER "${kGreenWaterKnown}"
-                     PROPERTIES LABELS "validation;known_failure")
+nwt_add_test(test_green_water SOURCES apps/test_green_water.cpp LIBS nlohmann_json::nlohmann_json
+             KNOWN_FAILURES GreenWater.PrescribedRollSpillsOverTheDeckAndAccountsForTheVolume)
+target_compile_definitions(test_green_water PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_green_water nwt)
 nwt_add_test(test_waterline_runs SOURCES apps/test_waterline_runs.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_waterline_runs PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
