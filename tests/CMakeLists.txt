@@ -68,12 +68,12 @@ target_compile_definitions(test_run PRIVATE NWT_EXE="$<TARGET_FILE:nwt>"
 add_dependencies(test_run nwt catamaran trimaran)
 # (GreenWater.PrescribedRollSpillsOverTheDeckAndAccountsForTheVolume was a known failure
 # until the deck-edge fix: docs/validation.md, "Known fault (fixed)".)
-# Two known faults after the merge of the deck-edge element and the survival table's edge
-# treatment (docs/validation.md, "Known fault"): the accounted volume at -5.1e-5 and -5.8e-5
-# against 5e-5.
+# One known fault after the merge of the deck-edge element and the survival table's edge
+# treatment (docs/validation.md, "Known fault"): the free box's cuts 9.2e-5 off the jumps
+# of the tank's volume against 7.3e-6 allowed (its accounted volume 3.4e-5 passes). The
+# prescribed roll is back in the fast suite (compensateContactSweep).
 nwt_add_test(test_green_water SOURCES apps/test_green_water.cpp LIBS nlohmann_json::nlohmann_json
-  KNOWN_FAILURES GreenWater.PrescribedRollSpillsOverTheDeckAndAccountsForTheVolume
-                 GreenWater.FreeBoxIsTreatedThroughTheCoupledDriver)
+  KNOWN_FAILURES GreenWater.FreeBoxIsTreatedThroughTheCoupledDriver)
 target_compile_definitions(test_green_water PRIVATE NWT_EXE="$<TARGET_FILE:nwt>")
 add_dependencies(test_green_water nwt)
 nwt_add_test(test_waterline_runs SOURCES apps/test_waterline_runs.cpp LIBS nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/geometry/quadrature.h"
 
 namespace nwt::bem {
 
@@ -96,6 +97,29 @@ void CubicSpline::eval01(int k, double s, double& f, double& fp) const {
   const double m0 = m_[k], m1 = m_[k + 1], h6 = h / 6.0;
   f = A * f_[k] + B * f_[k + 1] + ((A * A * A - A) * m0 + (B * B * B - B) * m1) * h * h6;
   fp = (f_[k + 1] - f_[k]) * ih - (3.0 * A * A - 1.0) * h6 * m0 + (3.0 * B * B - 1.0) * h6 * m1;
+}
+
+void calcSplineMoments(const std::vector<Eigen::Vector2d>& pts, double& a, double& m) {
+  const int n = static_cast<int>(pts.size());
+  std::vector<double> c(n, 0.0), xs(n), ys(n);
+  for (int j = 0; j < n; ++j) {
+    if (j > 0) c[j] = c[j - 1] + (pts[j] - pts[j - 1]).norm();
+    xs[j] = pts[j].x(), ys[j] = pts[j].y();
+  }
+  const CubicSpline sx(c, xs), sy(c, ys);
+  const QuadratureRule& q = gaussLegendre(5);
+  a = m = 0.0;
+  for (int k = 0; k + 1 < n; ++k) {
+    const double h = c[k + 1] - c[k];
+    for (size_t i = 0; i < q.x.size(); ++i) {
+      const double cc = c[k] + h * q.x[i];
+      double x, y, xp, yp;
+      sx.eval01(k, cc, x, xp);
+      sy.eval01(k, cc, y, yp);
+      a += q.w[i] * h * x * yp;
+      m += q.w[i] * h * x * y * yp;
+    }
+  }
 }
 
 }  // namespace nwt::bem

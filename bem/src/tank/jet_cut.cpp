@@ -41,33 +41,6 @@ double arcTo(const std::vector<Vec>& p, int j) {
   return s;
 }
 
-/// The line integrals int x dy [m^2] and int x y dy [m^3] from pts.front() to pts.back()
-/// along the not-a-knot cubic splines x(c), y(c) through `pts` over their chord length, as
-/// the boundary's free-surface pieces have them (5-point Gauss-Legendre per interval:
-/// exact for both, of degree 5 and 8).
-void splineMoments(const std::vector<Vec>& pts, double& a, double& m) {
-  const int n = static_cast<int>(pts.size());
-  std::vector<double> c(n, 0.0), xs(n), ys(n);
-  for (int j = 0; j < n; ++j) {
-    if (j > 0) c[j] = c[j - 1] + (pts[j] - pts[j - 1]).norm();
-    xs[j] = pts[j].x(), ys[j] = pts[j].y();
-  }
-  const CubicSpline sx(c, xs), sy(c, ys);
-  const QuadratureRule& q = gaussLegendre(5);
-  a = m = 0.0;
-  for (int k = 0; k + 1 < n; ++k) {
-    const double h = c[k + 1] - c[k];
-    for (size_t i = 0; i < q.x.size(); ++i) {
-      const double cc = c[k] + h * q.x[i];
-      double x, y, xp, yp;
-      sx.eval01(k, cc, x, xp);
-      sy.eval01(k, cc, y, yp);
-      a += q.w[i] * h * x * yp;
-      m += q.w[i] * h * x * y * yp;
-    }
-  }
-}
-
 /// The same along a polyline (the hull's straight edges).
 void polylineMoments(const std::vector<Vec>& pts, double& a, double& m) {
   a = m = 0.0;
@@ -280,8 +253,8 @@ void areaChange(const HullOutline& O, const BodyState& b, const Side& old, const
     before[j] = jj == 0 ? b.toWorld(fOld.p) : b.toWorld(old.p[jj]);
   }
   double a0, m0, a1, m1, ap, mp;
-  splineMoments(before, a0, m0);
-  splineMoments(after, a1, m1);
+  calcSplineMoments(before, a0, m0);
+  calcSplineMoments(after, a1, m1);
   const double sNew = fNew.s, sOld = fOld.s;
   std::vector<Vec> path;
   for (const Vec& q : O.path(sNew, sOld, O.arcBetween(sNew, sOld) >= 0.0 ? 1 : -1)) path.push_back(b.toWorld(q));

@@ -173,8 +173,21 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
   }
   // Where a segment's end meets its wall or hull at a thin (or nearly flat) wedge, the
   // 2x2 system above is singular: the wall side's velocity takes over (waterline.h).
+  // The contact velocities of the blend and the pin are not the 2x2 system's, which
+  // moves the surface with the flux Phi_n there: the area they sweep apart from it goes to
+  // the next nodes (compensateContactSweep).
+  const Eigen::VectorXd d0 = ev.dstate;
   blendContactVelocities(s, ev);
   pinContactsAtDeckEdges(hulls_, s, ev);
+  for (int seg = 0; seg < s.numSegments(); ++seg) {
+    const int cnt = s.segments[seg], o = s.segmentStart(seg);
+    for (int j : {0, cnt - 1}) {
+      const int js = o + cnt - 1 - j;
+      const Eigen::Vector2d du(ev.dstate(js) - d0(js), ev.dstate(n + js) - d0(n + js));
+      if (((j == 0) ? seg + 1 < s.numSegments() : seg > 0) && du.squaredNorm() > 0.0)
+        compensateContactSweep(s, ev, seg, j, du);
+    }
+  }
   if (!ev.breaking.empty()) addBreakingDamping(s, ev, o_.mesh.free_surface_spacing);  // breaking.h
   else ev.breakingPhit.resize(0);
   if (active_.enabled()) {

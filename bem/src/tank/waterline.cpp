@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/geometry/spline.h"
 #include "nwt/bem/tank/tank.h"
 #include "../waves/smoothstep.h"
 
@@ -27,6 +28,48 @@ Eigen::Vector2d calcContactVelocity(const Eigen::Vector2d& n_w, const Eigen::Vec
   const double w = detail::smoothstep((sinA - kContactBlendLow) / (kContactBlendHigh - kContactBlendLow));
   const Eigen::Vector2d uw = phis_w * t_w + phin_w * n_w;
   return w * u2 + (1.0 - w) * uw;
+}
+
+namespace {
+/// int x dy [m^2] along the free-surface piece's spline through `p` (calcSplineMoments).
+double splineArea(const std::vector<Eigen::Vector2d>& p) {
+  double a, m;
+  calcSplineMoments(p, a, m);
+  return a;
+}
+}  // namespace
+
+void compensateContactSweep(const FreeSurfaceState& s, TankEvaluation& ev, int seg, int j, const Eigen::Vector2d& du) {
+  const BoundaryMesh& m = ev.mesh;
+  const int n = s.size(), piece = ev.fsPieces[seg], cnt = s.segments[seg], o = s.segmentStart(seg);
+  const int out = (j == 0) ? 1 : -1;  // along the piece, away from the contact
+  std::vector<Eigen::Vector2d> p(cnt);
+  for (int k = 0; k < cnt; ++k) p[k] = m.position(m.node(piece, k));
+  // dA/dp of the enclosed area by central differences on the piece's spline, at the contact
+  // along du (with the hull piece's int x dy, which ends (j = 0) or starts there: x du_y per
+  // unit length along the hull) and at node 1 along its normal.
+  const double L = (p[j + out] - p[j]).norm(), eps = 1e-6 * L;
+  auto dArea = [&](int k, const Eigen::Vector2d& d) {
+    std::vector<Eigen::Vector2d> a = p, b = p;
+    a[k] += eps * d, b[k] -= eps * d;
+    return (splineArea(a) - splineArea(b)) / (2.0 * eps);
+  };
+  const double un = du.norm();
+  if (!(un > 0.0)) return;
+  const Eigen::Vector2d e = du / un;
+  const double g0 = dArea(j, e) + out * p[j].x() * e.y();
+  const int K = std::min(cnt - 2, kContactFoldPairs);
+  double gs = 0.0;
+  for (int k = 1; k <= K; ++k) gs += dArea(j + k * out, m.normal(m.node(piece, j + k * out)));
+  if (!(gs > 0.0)) return;
+  const double vn = -un * g0 / gs;  // the normal velocity added to nodes 1..K [m/s]
+  for (int k = 1; k <= K; ++k) {
+    const int ik = m.node(piece, j + k * out), jsk = o + cnt - 1 - (j + k * out);
+    const Eigen::Vector2d uk = ev.u_fs.row(jsk).transpose(), V = vn * m.normal(ik);
+    ev.dstate(jsk) += V.x();
+    ev.dstate(n + jsk) += V.y();
+    ev.dstate(2 * n + jsk) += V.dot(uk);  // DPhi/Dt = -g y - |u|^2/2 + (u + V) . u
+  }
 }
 
 void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev) {

@@ -3,6 +3,7 @@
 // chord-length parameter s), which also gives the tangential derivatives.
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 namespace nwt::bem {
@@ -34,5 +35,11 @@ class CubicSpline {
  private:
   std::vector<double> s_, f_, m_;
 };
+
+/// The line integrals int x dy [m^2] and int x y dy [m^3] from pts.front() to pts.back()
+/// along the not-a-knot cubic splines x(c), y(c) through `pts` over their chord length c,
+/// as BoundaryMesh has a curved piece (5-point Gauss-Legendre per interval: exact for
+/// both, of degree 5 and 8). A closed boundary's area is the sum of its pieces' int x dy.
+void calcSplineMoments(const std::vector<Eigen::Vector2d>& pts, double& a, double& m);
 
 }  // namespace nwt::bem

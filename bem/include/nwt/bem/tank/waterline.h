@@ -73,6 +73,18 @@ Eigen::Vector2d calcContactVelocity(const Eigen::Vector2d& n_w, const Eigen::Vec
 /// are left bit for bit.
 void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev);
 
+/// After blendContactVelocities and pinContactsAtDeckEdges: the contact (end node j of
+/// free-surface segment seg, on a hull) moves with du [m/s] more than the 2x2 system's
+/// velocity, which satisfies the surface's kinematic condition n_fs . u = Phi_n there; the
+/// area [m^2/s] that du sweeps beyond the flux, dA = (dA/dp_0) . du (the gradient of the
+/// boundary's spline area, calcSplineMoments, at the contact), is given back through the
+/// next K = kContactFoldPairs surface nodes (the contact's neighbourhood of Tank::isContactFold),
+/// each moved by the same normal velocity V_n = -dA / sum_k (dA/dp_k) . n_k, with
+/// DPhi/Dt += V_n Phi_n (the node moving with u + V_n n). Without it the blend lost volume
+/// wherever a layer on a deck met it at a thin wedge (-1.2e-5 m^2 a step in the green-water
+/// test's prescribed roll, docs/validation.md "Known fault").
+void compensateContactSweep(const FreeSurfaceState& s, TankEvaluation& ev, int seg, int j, const Eigen::Vector2d& du);
+
 /// After blendContactVelocities: a free-surface end node whose boundary point is its hull's
 /// deck edge on that side (a polygon's; Tank::projectOnHull puts a contact within
 /// kVertexSnap h of the edge on it) is held at the edge, moving with the body, while the
