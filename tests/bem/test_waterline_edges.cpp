@@ -203,3 +203,47 @@ TEST(WaterlineEdges, SurfaceFoldedOverItsContactIsLetThroughAndCut) {
   std::swap(far.x(o + 5), far.x(o + 6));
   EXPECT_THROW(tank.evaluate(0.0, far, {at(1.0)}, tev), nwt::RunError);
 }
+
+// A contact that reached its deck edge within a step: 1.5 mm below the edge on the face,
+// where the boundary has it at the edge (under kVertexSnap h = 2.5 mm), the water rising
+// (Phi = 0.5 y). Not held in that step's evaluations: it slides with the fluid's velocity,
+// Dx/Dt = u, DPhi/Dt = -g y + |u|^2 / 2 (y the edge's, where the boundary has it). The
+// after-step treatment puts it on the edge (no event, no volume: the boundary had it there,
+// its Phi and every other node as they were), and from then on it is held. Held from the
+// arrival on instead, the hold's DPhi/Dt entered the ABM4 corrector of the step in which the
+// contact arrived, which ended short of the edge (survival run Hs 0.11 m, Tp 1.4 s, 217.37 s).
+TEST(WaterlineEdges, ContactReachingTheDeckEdgeIsHeldFromTheNextStep) {
+  const BoxTank bt;
+  const Tank tank(bt.o, bt.hulls);
+  const double g = bt.o.fluid.gravity;
+  int e;
+  FreeSurfaceState s = risingTo(tank, {0.8, 0.2 - 0.0015}, e);
+  for (int j = 0; j < s.size(); ++j) s.phi(j) = 0.5 * s.y(j);
+  const int n = s.size();
+  TankEvaluation ev;
+  tank.evaluate(0.0, s, {at(1.0)}, ev);
+  const Vec p = ev.mesh.position(ev.mesh.node(ev.fsPieces[0], 0));
+  EXPECT_EQ(p, Vec(0.8, 0.2));  // the boundary's waterline point: the edge
+  const Vec u = ev.u_fs.row(e).transpose();
+  EXPECT_GT(u.y(), 0.1);
+  EXPECT_EQ(ev.dstate(e), u.x());
+  EXPECT_EQ(ev.dstate(n + e), u.y());
+  EXPECT_NEAR(ev.dstate(2 * n + e), -g * 0.2 + 0.5 * u.squaredNorm(), 1e-12);
+
+  const FreeSurfaceState before = s;
+  EventList events;
+  EXPECT_EQ(treatWaterlines(tank, 1.0, s, {at(1.0)}, events), 1);
+  EXPECT_TRUE(events.empty());
+  EXPECT_EQ(s.x(e), 0.8);
+  EXPECT_EQ(s.y(e), 0.2);
+  EXPECT_EQ(s.phi(e), before.phi(e));
+  for (int j = 0; j < n; ++j)
+    if (j != e) EXPECT_TRUE(s.x(j) == before.x(j) && s.y(j) == before.y(j) && s.phi(j) == before.phi(j)) << j;
+  EXPECT_NEAR(meshArea(tank, s), meshArea(tank, before), 1e-15);
+
+  tank.evaluate(0.0, s, {at(1.0)}, ev);
+  EXPECT_EQ(ev.dstate(e), 0.0);
+  EXPECT_EQ(ev.dstate(n + e), 0.0);
+  EventList none;
+  EXPECT_EQ(treatWaterlines(tank, 1.0, s, {at(1.0)}, none), 0);  // at the edge: nothing more to do
+}

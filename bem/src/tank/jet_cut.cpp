@@ -90,6 +90,16 @@ Cut cutAt(ContactChange kind, const Side& sd, int J, const HullOutline::Foot& f)
   return c;
 }
 
+/// Whether a contact at p (B) reached its deck edge on `side` within the step and is not on it
+/// yet: the boundary has it at the edge (its closest point within kVertexSnap h of the edge,
+/// Tank::projectOnHull) but it is not at the edge (isAtDeckEdge), so not yet held
+/// (pinContactsAtDeckEdges). Put on the edge, it is held from the next step on.
+bool reachedDeckEdge(const HullOutline& O, const Vec& p, int side, double h) {
+  if (!(O.deckSpan() > 0.0) || isAtDeckEdge(O, p, side, h)) return false;
+  const Vec edge = O.at(O.deckEdge(side));
+  return (O.snapped(p, kVertexSnap * h).p - edge).norm() <= 1e-12 * O.length();
+}
+
 /// Step 1: nodes inside the outline (a repair); else a contact off it: back on it, or,
 /// when it climbed past its deck edge (its closest point is the edge and it is above the
 /// deck level), onto the deck just inboard of the edge, the old contact kept as the next
@@ -125,12 +135,19 @@ Cut findRepair(const HullOutline& O, const Side& sd, double h, int side) {
     c.phi = sd.phi[0];
     return c;
   }
-  if (!(f0.dist > kContactDrift * h)) return c;
   // Within kVertexSnap h of the edge: the boundary has the contact at the edge itself then
   // (Tank::projectOnHull), and a contact that rose along the face's line past it lies on
   // the cone of both edges' normals, its closest point either the edge or the deck next to it.
-  const bool pastEdge =
-      std::abs(O.arcBetween(f0.s, sE)) <= kVertexSnap * h && sd.p[0].y() > O.deckLevel() + kContactDrift * h;
+  const bool pastEdge = f0.dist > kContactDrift * h && std::abs(O.arcBetween(f0.s, sE)) <= kVertexSnap * h &&
+                        sd.p[0].y() > O.deckLevel() + kContactDrift * h;
+  if (!pastEdge && reachedDeckEdge(O, sd.p[0], side, h)) {
+    c.kind = ContactChange::Projected;
+    c.drop = 1;
+    c.contact = O.at(sE);
+    c.phi = sd.phi[0];
+    return c;
+  }
+  if (!(f0.dist > kContactDrift * h)) return c;
   if (pastEdge && O.deckSpan() > 0.0) {
     c.kind = ContactChange::Overtopping;
     c.drop = 0;  // inserted in front of the old contact

@@ -174,7 +174,7 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
   // Where a segment's end meets its wall or hull at a thin (or nearly flat) wedge, the
   // 2x2 system above is singular: the wall side's velocity takes over (waterline.h).
   blendContactVelocities(s, ev);
-  pinContactsAtDeckEdges(hulls_, s, ev);
+  pinContactsAtDeckEdges(hulls_, o_.mesh.waterlineSpacing(), s, ev);
   if (!ev.breaking.empty()) addBreakingDamping(s, ev, o_.mesh.free_surface_spacing);  // breaking.h
   else ev.breakingPhit.resize(0);
   if (active_.enabled()) {

@@ -56,7 +56,8 @@ void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev) {
   }
 }
 
-void pinContactsAtDeckEdges(const std::vector<HullSection>& hulls, const FreeSurfaceState& s, TankEvaluation& ev) {
+void pinContactsAtDeckEdges(const std::vector<HullSection>& hulls, double h, const FreeSurfaceState& s,
+                            TankEvaluation& ev) {
   const BoundaryMesh& m = ev.mesh;
   const int n = s.size();
   for (int seg = 0; seg < s.numSegments(); ++seg) {
@@ -71,11 +72,15 @@ void pinContactsAtDeckEdges(const std::vector<HullSection>& hulls, const FreeSur
       const BodyState& b = ev.bodies[k];
       const int i = m.node(piece, j);
       const Eigen::Vector2d edge = O.at(O.deckEdge(side));
-      if (!((b.toBody(m.position(i)) - edge).norm() <= 1e-12 * O.length())) continue;  // not at its deck edge
+      const int js = o + cnt - 1 - j;
+      // Held only when the contact itself (the state) is at the edge, as the after-step
+      // treatment leaves it (jet_cut.h), not one the boundary merely puts there within the
+      // step in which it arrives: the change of the right-hand side then falls on a step's
+      // end, where the integrator restarts (Gear & Osterby 1984).
+      if (!isAtDeckEdge(O, b.toBody({s.x(js), s.y(js)}), side, h)) continue;
       // The face's direction down from the edge, in W.
       const double eps = 1e-3 * O.length();
       const Eigen::Vector2d down = (b.toWorld(O.at(O.deckEdge(side) - side * eps)) - b.toWorld(edge)).normalized();
-      const int js = o + cnt - 1 - j;
       const Eigen::Vector2d u = ev.u_fs.row(js).transpose(), v = b.velocityAt(m.position(i));
       if ((u - v).dot(down) > 0.0) continue;  // the water falls from the edge: the contact slides down the face
       ev.dstate(js) += v.x() - u.x();
@@ -83,6 +88,10 @@ void pinContactsAtDeckEdges(const std::vector<HullSection>& hulls, const FreeSur
       ev.dstate(2 * n + js) += v.dot(u) - u.squaredNorm();  // -g y - |u|^2 / 2 + v . u
     }
   }
+}
+
+bool isAtDeckEdge(const HullOutline& O, const Eigen::Vector2d& p_B, int side, double h) {
+  return O.deckSpan() > 0.0 && (p_B - O.at(O.deckEdge(side))).norm() <= kHeldAtEdge * h;
 }
 
 HullOutline::HullOutline(const HullSection& h) {

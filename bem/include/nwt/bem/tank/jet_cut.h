@@ -47,6 +47,9 @@ constexpr double kContactDrift = 0.02;
 ///     over the edge, the contact onto the deck h/4 inboard of the edge, the old contact
 ///     kept as the next node (EventKind::Overtopping, no volume; with
 ///     hull.green_water = Stop a RunError "water over hull1's deck at t = ... s" instead).
+///     A contact that the boundary has at its deck edge (within kVertexSnap h of it) but that
+///     is not at it (isAtDeckEdge) and did not rise past it goes onto the edge exactly (no
+///     event), where it is held from the next step on (pinContactsAtDeckEdges).
 ///  2. a jet: the nodes next to the contact within h of the outline with the hull on
 ///     their fluid side (a film between the surface and the face, or a layer on the deck);
 ///     where the film's thickness reaches h, interpolated between nodes, at a length L

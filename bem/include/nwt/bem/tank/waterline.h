@@ -35,6 +35,19 @@ constexpr double kContactBlendHigh = 0.42261826174069944;
 /// overtopping contact is put onto the deck (jet_cut.h), which stays a piece of its own.
 constexpr double kVertexSnap = 0.125;
 
+/// A contact within kHeldAtEdge h [-] of its deck edge (h the waterline spacing) is at the
+/// edge and held there (isAtDeckEdge, pinContactsAtDeckEdges). The after-step treatment puts
+/// a contact that reached the edge exactly on it; held, it moves with the body point's
+/// velocity and stays near the edge (at a step's end within 1e-14 m, measured; at the
+/// integrator's intermediate states off it by the scheme's error on the body's motion). A
+/// contact arriving within a step lands anywhere along its step's travel (|u| dt ~ 1 cm), so
+/// that the chance of its being taken as held is about kHeldAtEdge h / (|u| dt). Measured on
+/// the 600 s survival run restarted at 210 s (docs/validation.md): 1e-6 h and 1e-4 h give the
+/// same run to 225 s, byte for byte; 1e-8 h (2e-10 m) drops held contacts at intermediate
+/// states and stops at 217.35 s; kContactDrift h (4e-4 m) took an arriving corrector for a
+/// held contact (0.37 mm off the edge) at 217.37 s.
+constexpr double kHeldAtEdge = 1e-6;
+
 /// The free-surface node pairs next to a hull contact, counted from it, whose x may come
 /// out of order within a step when the surface folds along the face (Tank::isContactFold);
 /// the after-step treatment cuts them (jet_cut.h).
@@ -73,9 +86,9 @@ Eigen::Vector2d calcContactVelocity(const Eigen::Vector2d& n_w, const Eigen::Vec
 /// are left bit for bit.
 void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev);
 
-/// After blendContactVelocities: a free-surface end node whose boundary point is its hull's
-/// deck edge on that side (a polygon's; Tank::projectOnHull puts a contact within
-/// kVertexSnap h of the edge on it) is held at the edge, moving with the body, while the
+/// After blendContactVelocities: a free-surface end node at its hull's deck edge on that
+/// side (a polygon's; the node's own position in the state within kHeldAtEdge h of the
+/// edge, isAtDeckEdge, h [m] the waterline spacing) is held at the edge, moving with the body, while the
 /// water there does not fall away from it ((u - v) . t_down <= 0, u the fluid's velocity at
 /// the node, v the body's at the edge, t_down the face's direction down from the edge): the
 /// contact line pinned at a sharp edge (Gibbs' inequality: an edge holds a contact line over
@@ -88,8 +101,19 @@ void blendContactVelocities(const FreeSurfaceState& s, TankEvaluation& ev);
 /// 26 m/s within one step at hull 1's inboard deck edge in the survival case Hs 0.14 m,
 /// Tp 1.8 s at t = 28.28 s. The water goes over the edge in the after-step treatment
 /// (jet_cut.h: once the surface next to the pinned contact rises above the deck level).
+/// A contact that reaches the edge within a step is not held in that step's evaluations,
+/// though the boundary has it at the edge (Tank::projectOnHull); the after-step treatment
+/// puts it on the edge, and the hold starts with the next step, after the integrator's
+/// restart: a right-hand side that changes inside a step of a multistep method spoils the
+/// step (Gear & Osterby 1984, ACM TOMS 10, 23-44: locate the change, restart there).
+/// Held from the step's predictor on, the contact arriving at hull 1's weather deck edge in
+/// the 600 s survival run (Hs 0.11 m, Tp 1.4 s) at t = 217.37 s had the pinned DPhi/Dt
+/// (-|u|^2 / 2 with the corner's |u| = 3.8 m/s) in its corrector, which put it 7.6 mm below
+/// the edge, sliding, with its Phi 0.015 m^2/s under its neighbour's: it ran down the face at
+/// 1.7 m/s, then 6.7 m/s, and the nodes crossed at 217.383 s (docs/validation.md).
 /// u_fs (the fluid's velocity) is left as it is.
-void pinContactsAtDeckEdges(const std::vector<HullSection>& hulls, const FreeSurfaceState& s, TankEvaluation& ev);
+void pinContactsAtDeckEdges(const std::vector<HullSection>& hulls, double h, const FreeSurfaceState& s,
+                            TankEvaluation& ev);
 
 /// A hull section's exact outline in its body frame B [m]: the polygon's edges or the
 /// circle, with a contour coordinate s [m], the arc length counter-clockwise from
@@ -144,5 +168,9 @@ class HullOutline {
   std::vector<double> s_;           // contour coordinate of each vertex
   double length_ = 0, top_ = 0, deckRight_ = 0, deckLeft_ = 0;
 };
+
+/// Whether the point p_B [m] (in B) is at the deck edge on `side` (HullOutline::deckEdge) of
+/// an outline with a deck: within kHeldAtEdge h of it, h [m] the waterline spacing. A contact there is held (pinContactsAtDeckEdges).
+bool isAtDeckEdge(const HullOutline& O, const Eigen::Vector2d& p_B, int side, double h);
 
 }  // namespace nwt::bem
