@@ -178,7 +178,7 @@ void Tank::solveOnBoundary(const FreeSurfaceState& s, const std::vector<BodyStat
   // the next nodes (compensateContactSweep).
   const Eigen::VectorXd d0 = ev.dstate;
   blendContactVelocities(s, ev);
-  pinContactsAtDeckEdges(hulls_, s, ev);
+  pinContactsAtDeckEdges(hulls_, o_.mesh.waterlineSpacing(), s, ev);
   for (int seg = 0; seg < s.numSegments(); ++seg) {
     const int cnt = s.segments[seg], o = s.segmentStart(seg);
     for (int j : {0, cnt - 1}) {
