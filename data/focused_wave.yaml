@@ -33,9 +33,9 @@ mesh:
   wall_spacing: 0.1           # m
   bottom_spacing: 0.3         # m
 time:
-  dt: 0.016           # s
+  dt: auto            # s: the phase error at f_max (docs/scenario.md)
   end: 28.0           # s
-  integrator: rk4
+  integrator: abm4
 gauges:
   - {name: x400, x: 4.0}
   - {name: x425, x: 4.25}

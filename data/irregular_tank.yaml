@@ -35,9 +35,9 @@ mesh:
   wall_spacing: 0.1           # m
   bottom_spacing: 0.3         # m
 time:
-  dt: 0.016           # s (87 steps per peak period; Courant 0.85 at the peak)
+  dt: auto            # s: 0.0127 s, the phase error at f_max (docs/scenario.md); RK4 at 0.016 s took 2.3x the CPU for the same check-1 figures
   end: 120.0          # s
-  integrator: rk4
+  integrator: abm4
 gauges:
   - {name: g3, x: 3.0}
   - {name: g6, x: 6.0}

@@ -243,6 +243,17 @@ void advise(Scenario& s) {
           "wavemaker: linear wave steepness k H / 2 = {:.3g} (H = {:.3g} m, lambda = {:.3g} m) is beyond the linear "
           "range (0.2): expect nonlinear waves, a height below Biesel's, and possibly breaking",
           ka, H, lambda));
+    if (w.signal == bem::WaveSignal::Irregular && w.spectrum.hs > 0.0 && w.spectrum.tp > 0.0) {
+      // Sea-state steepness S_p = 2 pi Hs / (g Tp^2); 1/15 is the limit of DNV-RP-C205
+      // (2010, §3.5.5) for Tp <= 8 s, beyond which no stationary sea exists.
+      const double sp = 2 * kPi * w.spectrum.hs / (o.fluid.gravity * w.spectrum.tp * w.spectrum.tp);
+      if (sp > 1.0 / 15.0)
+        s.warnings.push_back(fmt::format(
+            "wavemaker: sea-state steepness S_p = 2 pi Hs / (g Tp^2) = {:.3g} (Hs = {} m, Tp = {} s) is beyond the "
+            "limiting 1/15 = 0.0667 of DNV-RP-C205: no stationary sea is this steep; its crests break all along the "
+            "tank (waves.breaking)",
+            sp, str(w.spectrum.hs), str(w.spectrum.tp)));
+    }
     if (spectral) {
       const double kmax = bem::analytic::waveNumber(2 * kPi * w.f_max, h, o.fluid.gravity);
       adviseResolution(s, 2 * kPi / kmax, ", at wavemaker.f_max");

@@ -558,6 +558,17 @@ TEST(Scenario, WarningsGiveTheirNumbers) {
   EXPECT_NE(unstable.find("for the mesh's shortest wave"), std::string::npos) << unstable;
   const std::string beach = warnings({"beach.enabled=true", "beach.length=1.0"});
   EXPECT_NE(beach.find("beach.length = 1 m is shorter than one wavelength (1.56 m)"), std::string::npos) << beach;
+  // An irregular sea: S_p = 2 pi Hs / (g Tp^2) = 2 pi 0.11 / 9.81 = 0.0705 > 1/15 at Tp = 1 s;
+  // Hs = 0.08 m gives 0.0512, within the limit.
+  auto sea = [&](const std::string& hs) {
+    return warnings({"wavemaker.signal=irregular", "wavemaker.amplitude=0", "wavemaker.spectrum=jonswap", "wavemaker.hs=" + hs,
+                     "wavemaker.tp=1.0", "wavemaker.components=50", "wavemaker.f_min=0.5", "wavemaker.f_max=2.0"});
+  };
+  const std::string oversteep = sea("0.11");
+  EXPECT_NE(oversteep.find("sea-state steepness S_p = 2 pi Hs / (g Tp^2) = 0.0705 (Hs = 0.11 m, Tp = 1 s)"),
+            std::string::npos)
+      << oversteep;
+  EXPECT_EQ(sea("0.08").find("sea-state steepness"), std::string::npos);
 }
 
 // Inputs the fuzzer (tests/fuzz, docs/robustness.md) made crash the loader or the

@@ -170,3 +170,22 @@ TEST(TimeStep, AutoStepBadInputs) {
   in.dx_min = 0.0;
   EXPECT_THROW(calcAutoTimeStep(in), nwt::InputError);
 }
+
+// Hand: a focused group's top frequency is its band edge, whatever its hs: the group's
+// height is wavemaker.crest, and its spectrum's hs may be 0 (focusedComponents); the
+// default edge is 3 fp (componentBand). Before, `time.dt: auto` threw "wavemaker.hs = 0 m".
+TEST(TimeStep, FocusedGroupTopFrequencyNeedsNoHs) {
+  WavemakerOptions w;
+  w.signal = WaveSignal::Focused;
+  w.amplitude = 0.0;
+  w.crest = 0.01;
+  w.spectrum.type = SpectrumType::Jonswap;
+  w.spectrum.hs = 0.0;
+  w.spectrum.tp = 1.4;
+  w.components = 200;
+  EXPECT_DOUBLE_EQ(calcTopWaveFrequency(w), 3.0 / 1.4);
+  w.f_max = 2.0;
+  EXPECT_DOUBLE_EQ(calcTopWaveFrequency(w), 2.0);
+  w.signal = WaveSignal::Irregular;  // an irregular sea needs its hs
+  EXPECT_THROW(calcTopWaveFrequency(w), nwt::InputError);
+}

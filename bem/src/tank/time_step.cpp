@@ -87,8 +87,8 @@ double calcTopWaveFrequency(const WavemakerOptions& w) {
   switch (w.signal) {
     case WaveSignal::Regular: return w.frequency;
     case WaveSignal::Bichromatic: return w.frequencies.empty() ? 0.0 : *std::max_element(w.frequencies.begin(), w.frequencies.end());
-    case WaveSignal::Irregular:
-    case WaveSignal::Focused: return componentBand(w, WaveSpectrum(w.spectrum)).f_max;
+    case WaveSignal::Irregular: return componentBand(w, WaveSpectrum(w.spectrum)).f_max;
+    case WaveSignal::Focused: return componentBand(w, WaveSpectrum(getFocusedShape(w.spectrum))).f_max;
     case WaveSignal::File: return 0.0;
   }
   return 0.0;

@@ -183,9 +183,15 @@ std::vector<WaveComponent> irregularComponents(const WavemakerOptions& o, double
   return c;
 }
 
+SpectrumOptions getFocusedShape(const SpectrumOptions& o) {
+  SpectrumOptions shape = o;
+  if (!(shape.hs > 0.0)) shape.hs = 1.0;
+  return shape;
+}
+
 std::vector<WaveComponent> focusedComponents(const WavemakerOptions& o, double depth, double gravity) {
   WavemakerOptions shape = o;  // only the spectrum's shape matters: its height is `crest`
-  if (!(shape.spectrum.hs > 0.0)) shape.spectrum.hs = 1.0;
+  shape.spectrum = getFocusedShape(o.spectrum);
   std::vector<WaveComponent> c = bandComponents(shape, depth, gravity, [](int, double sdf) { return sdf; });
   double sum = 0.0;
   for (const auto& w : c) sum += w.a;

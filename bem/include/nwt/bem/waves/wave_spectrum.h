@@ -87,6 +87,9 @@ double paddleTransfer(const WavemakerOptions& o, double k, double depth);
 /// with random_amplitudes, a_i = sqrt(-2 ln(1 - u) S(f_i) df) (Rayleigh, mean square
 /// 2 S df; the next N draws), else a_i = sqrt(2 S(f_i) df).
 std::vector<WaveComponent> irregularComponents(const WavemakerOptions& o, double depth, double gravity);
+/// The spectrum whose shape a focused group takes: `o` with hs = 1 m where hs is not
+/// given (> 0), since the group's height is wavemaker.crest.
+SpectrumOptions getFocusedShape(const SpectrumOptions& o);
 /// NewWave group (Tromans, Anaturk & Hagemeijer 1991): a_i = crest S_i df / sum_j S_j df,
 /// phi_i = omega_i focus_t - k_i focus_x, so that every crest meets at (focus_x, focus_t).
 /// Only the spectrum's shape is used (spectrum.hs may be 0).
