@@ -119,13 +119,21 @@ void readNumerics(const Reader& r, const YAML::Node& root, bem::TankOptions& o) 
   v.max_iterations = int(r.integer(solver, "solver.max_iterations", v.max_iterations).v);
 }
 
-/// time.* (end and dt required), initial.* (but statics: readBodies) and gauges: the
+/// Whether time.dt is `auto`, as it is when left out.
+bool isAutoStep(const YAML::Node& time) {
+  const YAML::Node dt = Reader::get(time, "dt");
+  return !dt.IsDefined() || (dt.IsScalar() && dt.Scalar() == "auto");
+}
+
+/// time.* (end required), initial.* (but statics: readBodies) and gauges: the
 /// tank's time and gauges, the run's end, sub-steps and gauge names.
 void readTimeAndGauges(const Reader& r, const YAML::Node& root, bem::TankOptions& o, bem::RunSettings& run) {
   const YAML::Node time = Reader::get(root, "time"), init = Reader::get(root, "initial");
   auto& t = o.time;
   run.end = r.number(time, "time.end", std::nullopt).v;
-  t.integrator = r.choice(time, "time.integrator", kIntegrators, t.integrator);
+  // The default pair is the fast one: ABM4 with `time.dt: auto` (time.dt left out); a
+  // given step keeps RK4 unless the file asks (issue 32).
+  t.integrator = r.choice(time, "time.integrator", kIntegrators, isAutoStep(time) ? bem::Integrator::ABM4 : t.integrator);
   t.dphidt = r.choice(time, "time.dphidt", kDphiDt, t.dphidt);
   t.corrector_reuse = r.number(time, "time.corrector_reuse", t.corrector_reuse).v;
   run.structure_substeps = int(r.integer(time, "time.structure_substeps", run.structure_substeps).v);
@@ -185,14 +193,14 @@ CourantScale courantScale(const bem::TankOptions& o, bool hasBodies) {
   return cs;
 }
 
-/// Key time.dt: a step [s], or `auto`: bem::calcAutoTimeStep on the free surface's
+/// Key time.dt: a step [s], or `auto` (also when left out): bem::calcAutoTimeStep on the free surface's
 /// smallest spacing and the wavemaker's highest frequency with time.dt_phase_error
 /// [rad] per period (default 1e-4), apart from the outputs (their rows are
 /// interpolated between the steps); the Courant-type time is reported. After
 /// readNumerics and readTimeAndGauges (the integrator).
 void readTimeStep(const Reader& r, const YAML::Node& root, Scenario& s) {
-  const YAML::Node time = Reader::get(root, "time"), dtNode = Reader::get(time, "dt");
-  const bool autoDt = dtNode.IsScalar() && dtNode.Scalar() == "auto";
+  const YAML::Node time = Reader::get(root, "time");
+  const bool autoDt = isAutoStep(time);
   const Num pe = r.number(time, "time.dt_phase_error", bem::AutoTimeStepInputs{}.phase_error);
   if (!autoDt) {
     s.tank.time.dt = r.number(time, "time.dt", std::nullopt).v;

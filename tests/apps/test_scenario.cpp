@@ -808,6 +808,24 @@ TEST(Scenario, TheLibrarysRulesAtTheirLine) {
   expectError(kBase + "initial: {type: solitary_wave}\n", "initial.amplitude", {"t.yaml:19:10", "initial.amplitude = 0 m"});
 }
 
+// The default pair is the fast one: time.dt left out is `auto`, and with `auto` (left out
+// or given) the integrator defaults to ABM4; a given step keeps RK4; a given integrator
+// wins. The resolved tree states both, so a rerun of it is the same run.
+TEST(Scenario, TheDefaultStepIsTheFastPair) {
+  const std::string noDt = with("  dt: 0.01\n", "");
+  const Scenario s = loadScenarioFromString(noDt, "t.yaml");
+  ASSERT_TRUE(s.auto_dt.has_value());
+  EXPECT_EQ(s.tank.time.dt, s.auto_dt->dt);
+  EXPECT_EQ(s.tank.time.integrator, nwt::bem::Integrator::ABM4);
+  EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml", {"time.dt=auto"}).tank.time.integrator, nwt::bem::Integrator::ABM4);
+  EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml").tank.time.integrator, nwt::bem::Integrator::RK4);
+  EXPECT_EQ(loadScenarioFromString(noDt, "t.yaml", {"time.integrator=rk4"}).tank.time.integrator,
+            nwt::bem::Integrator::RK4);
+  const Scenario again = loadScenarioFromString(resolvedYaml(s), "resolved.yaml");
+  EXPECT_EQ(again.tank.time.dt, s.tank.time.dt);
+  EXPECT_EQ(again.tank.time.integrator, nwt::bem::Integrator::ABM4);
+}
+
 // time.dt: auto: the lesser of the two limits (bem/tank/time_step.h) to three digits, the
 // same whatever the outputs, stated once in the resolved tree (a number: the same run
 // again), and its tolerance only with it.
