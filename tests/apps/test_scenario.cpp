@@ -558,6 +558,17 @@ TEST(Scenario, WarningsGiveTheirNumbers) {
   EXPECT_NE(unstable.find("for the mesh's shortest wave"), std::string::npos) << unstable;
   const std::string beach = warnings({"beach.enabled=true", "beach.length=1.0"});
   EXPECT_NE(beach.find("beach.length = 1 m is shorter than one wavelength (1.56 m)"), std::string::npos) << beach;
+  // An irregular sea: S_p = 2 pi Hs / (g Tp^2) = 2 pi 0.11 / 9.81 = 0.0705 > 1/15 at Tp = 1 s;
+  // Hs = 0.08 m gives 0.0512, within the limit.
+  auto sea = [&](const std::string& hs) {
+    return warnings({"wavemaker.signal=irregular", "wavemaker.amplitude=0", "wavemaker.spectrum=jonswap", "wavemaker.hs=" + hs,
+                     "wavemaker.tp=1.0", "wavemaker.components=50", "wavemaker.f_min=0.5", "wavemaker.f_max=2.0"});
+  };
+  const std::string oversteep = sea("0.11");
+  EXPECT_NE(oversteep.find("sea-state steepness S_p = 2 pi Hs / (g Tp^2) = 0.0705 (Hs = 0.11 m, Tp = 1 s)"),
+            std::string::npos)
+      << oversteep;
+  EXPECT_EQ(sea("0.08").find("sea-state steepness"), std::string::npos);
 }
 
 // Inputs the fuzzer (tests/fuzz, docs/robustness.md) made crash the loader or the
@@ -795,6 +806,24 @@ TEST(Scenario, TheLibrarysRulesAtTheirLine) {
               {"time.structure_substeps=2"});
   // a default that breaks a rule is reported at its section (or the file) with its key
   expectError(kBase + "initial: {type: solitary_wave}\n", "initial.amplitude", {"t.yaml:19:10", "initial.amplitude = 0 m"});
+}
+
+// The default pair is the fast one: time.dt left out is `auto`, and with `auto` (left out
+// or given) the integrator defaults to ABM4; a given step keeps RK4; a given integrator
+// wins. The resolved tree states both, so a rerun of it is the same run.
+TEST(Scenario, TheDefaultStepIsTheFastPair) {
+  const std::string noDt = with("  dt: 0.01\n", "");
+  const Scenario s = loadScenarioFromString(noDt, "t.yaml");
+  ASSERT_TRUE(s.auto_dt.has_value());
+  EXPECT_EQ(s.tank.time.dt, s.auto_dt->dt);
+  EXPECT_EQ(s.tank.time.integrator, nwt::bem::Integrator::ABM4);
+  EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml", {"time.dt=auto"}).tank.time.integrator, nwt::bem::Integrator::ABM4);
+  EXPECT_EQ(loadScenarioFromString(kBase, "t.yaml").tank.time.integrator, nwt::bem::Integrator::RK4);
+  EXPECT_EQ(loadScenarioFromString(noDt, "t.yaml", {"time.integrator=rk4"}).tank.time.integrator,
+            nwt::bem::Integrator::RK4);
+  const Scenario again = loadScenarioFromString(resolvedYaml(s), "resolved.yaml");
+  EXPECT_EQ(again.tank.time.dt, s.tank.time.dt);
+  EXPECT_EQ(again.tank.time.integrator, nwt::bem::Integrator::ABM4);
 }
 
 // time.dt: auto: the lesser of the two limits (bem/tank/time_step.h) to three digits, the
