@@ -233,7 +233,18 @@ TEST(WaterlineEdges, ContactReachingTheDeckEdgeIsHeldFromTheNextStep) {
   const FreeSurfaceState before = s;
   EventList events;
   EXPECT_EQ(treatWaterlines(tank, 1.0, s, {at(1.0)}, events), 1);
-  EXPECT_TRUE(events.empty());
+  // The boundary had the contact at the edge, the flow at its foot 1.5 mm down the face: the
+  // area between them (the snap's, ~ 1/2 1.5 mm x 2 cm) is booked with the move, against the
+  // area of the state before as a tank with h / 8 under 1.5 mm has it (the contact at its
+  // foot; the same surface nodes, the hull's straight edges).
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, EventKind::WaterlineRepair);
+  TankOptions fine = bt.o;
+  fine.mesh.body_spacing = 0.008;
+  const Tank atFoot(fine, bt.hulls);
+  EXPECT_NEAR(events[0].volume, meshArea(atFoot, before) - meshArea(tank, s), 1e-14);
+  EXPECT_LT(events[0].volume, -0.5 * 0.5 * 0.0015 * 0.02);  // area gained
+  EXPECT_GT(events[0].volume, -2.0 * 0.5 * 0.0015 * 0.02);
   EXPECT_EQ(s.x(e), 0.8);
   EXPECT_EQ(s.y(e), 0.2);
   EXPECT_EQ(s.phi(e), before.phi(e));

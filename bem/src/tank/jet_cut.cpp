@@ -255,14 +255,16 @@ std::string hullName(const HullSection& h, int k) { return h.name.empty() ? deta
 /// side's nodes `old` became `now` (they agree from index `window` on), as the boundary
 /// has them: the free-surface piece's splines before and after (each contact at its
 /// closest point of the outline, or a vertex within kVertexSnap h: where the boundary puts
-/// it) and the outline between the two contacts, along which the boundary runs from the
+/// it; with oldAtFoot the old contact at its closest point: where the flow put it) and the
+/// outline between the two contacts, along which the boundary runs from the
 /// right contact and to the left one.
 void areaChange(const HullOutline& O, const BodyState& b, const Side& old, const Side& now, int window, int side,
-                double h, double& dA, double& dM) {
+                double h, double& dA, double& dM, bool oldAtFoot = false) {
   const int n = static_cast<int>(old.p.size());
   // The contacts where the boundary has them: their closest points, or a vertex within
   // kVertexSnap h (Tank::projectOnHull).
-  const HullOutline::Foot fNew = O.snapped(now.p[0], kVertexSnap * h), fOld = O.snapped(old.p[0], kVertexSnap * h);
+  const HullOutline::Foot fNew = O.snapped(now.p[0], kVertexSnap * h),
+                          fOld = oldAtFoot ? O.closest(old.p[0]) : O.snapped(old.p[0], kVertexSnap * h);
   std::vector<Vec> before(n), after(n);  // in the piece's order, right to left
   for (int j = 0; j < n; ++j) {
     const int jj = side > 0 ? n - 1 - j : j;  // the piece's node j is the contact side's jj
@@ -353,11 +355,18 @@ int treatWaterlines(const Tank& tank, double t, FreeSurfaceState& s, const std::
       const Cut* main = nullptr;
       for (const Cut& cut : cuts)
         if (cut.kind != ContactChange::Projected && (!main || cut.drop > 0)) main = &cut;
-      if (!main) continue;
+      // A contact that arrived within its deck edge's snap zone in this step (on the outline,
+      // not yet at the edge: reachedDeckEdge) lay where the flow put it, at its foot, while
+      // the boundary had it at the edge (Tank::projectOnHull): the area between the two,
+      // which the step's volume took in at the snap, is the treatment's, booked with it
+      // (alone a WaterlineRepair when nothing else changed the contact).
+      const bool arrived = reachedDeckEdge(O, old.p[0], side, h) && O.closest(old.p[0]).dist <= kContactDrift * h;
+      if (!main && !arrived) continue;
       double dA, dM;
-      areaChange(O, b, old, sd, window, side, h, dA, dM);
+      areaChange(O, b, old, sd, window, side, h, dA, dM, arrived);
       Event e;
-      e.kind = main->kind == ContactChange::JetCut       ? EventKind::JetCut
+      e.kind = !main                                     ? EventKind::WaterlineRepair
+               : main->kind == ContactChange::JetCut       ? EventKind::JetCut
                : main->kind == ContactChange::Overtopping ? EventKind::Overtopping
                                                           : EventKind::WaterlineRepair;
       e.t = t;
@@ -367,7 +376,7 @@ int treatWaterlines(const Tank& tank, double t, FreeSurfaceState& s, const std::
       e.volume = -dA;
       e.energy = -rhoG * dM;
       e.runup = runup;
-      e.span = main->span;
+      e.span = main ? main->span : 0.0;
       events.push_back(e);
     }
   }

@@ -19,7 +19,8 @@ enum class EventKind {
   JetCut = 2,          ///< a thin run-up jet on a hull face (or a wall) cut off
   WetDeckContact = 3,  ///< the free surface at or above a beam's wet-deck underside
   WaterlineRepair = 4, ///< free-surface nodes next to a hull's contact found inside the hull and
-                       ///< dropped, the contact moved to the surface's crossing (jet_cut.h)
+                       ///< dropped, the contact moved to the surface's crossing; or a contact
+                       ///< that arrived next to its deck edge put on it (jet_cut.h)
 };
 constexpr int kNumEventKinds = 5;
 

@@ -48,8 +48,11 @@ constexpr double kContactDrift = 0.02;
 ///     kept as the next node (EventKind::Overtopping, no volume; with
 ///     hull.green_water = Stop a RunError "water over hull1's deck at t = ... s" instead).
 ///     A contact that the boundary has at its deck edge (within kVertexSnap h of it) but that
-///     is not at it (isAtDeckEdge) and did not rise past it goes onto the edge exactly (no
-///     event), where it is held from the next step on (pinContactsAtDeckEdges).
+///     is not at it (isAtDeckEdge) and did not rise past it goes onto the edge exactly,
+///     where it is held from the next step on (pinContactsAtDeckEdges). The area between
+///     its foot (where the flow put it) and the edge, which the boundary's snap took into
+///     the step's volume, is booked with its change (EventKind::WaterlineRepair when
+///     nothing else changed the contact; else in the contact's event).
 ///  2. a jet: the nodes next to the contact within h of the outline with the hull on
 ///     their fluid side (a film between the surface and the face, or a layer on the deck);
 ///     where the film's thickness reaches h, interpolated between nodes, at a length L
