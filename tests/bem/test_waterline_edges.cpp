@@ -88,6 +88,28 @@ TEST(WaterlineEdges, ContactNextToAVertexIsAtTheVertex) {
   }
 }
 
+// A vertex on a straight side, (-0.2, 0.05) on the box's left face, is no corner: a contact
+// 1 mm above it stays where the state has it (the snap there moved the boundary's contact
+// up to h / 8 off the node, and data/bilge_heave_decay.yaml's energy balance from 8.4e-4
+// to 2.8e-3 with it). The box's corners are corners; 1 mm from the deck edge still snaps.
+TEST(WaterlineEdges, ContactNextToAVertexOnAStraightSideStaysWhereItIs) {
+  BoxTank bt;
+  bt.hulls[0] = HullSection::polygon({{-0.2, -0.2}, {0.2, -0.2}, {0.2, 0.2}, {-0.2, 0.2}, {-0.2, 0.05}}, 9);
+  const Tank tank(bt.o, bt.hulls);
+  const std::vector<Vec> v{{-0.2, -0.2}, {0.2, -0.2}, {0.2, 0.2}, {-0.2, 0.2}, {-0.2, 0.05}};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(isPolygonCorner(v, i), i != 4) << i;
+  FreeSurfaceState s = tank.initialState({at(1.0)});
+  const int e = s.segmentStart(0) + s.segments[0] - 1;
+  s.x(e) = 0.8, s.y(e) = 0.051;
+  TankEvaluation ev;
+  tank.evaluate(0.0, s, {at(1.0)}, ev);
+  const Vec p = ev.mesh.position(ev.mesh.node(ev.fsPieces[0], 0));
+  EXPECT_NEAR((p - Vec(0.8, 0.051)).norm(), 0.0, 1e-15);
+  const HullOutline O(bt.hulls[0]);
+  EXPECT_NEAR((O.snapped({-0.2, 0.051}, kVertexSnap * 0.02).p - Vec(-0.2, 0.051)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((O.snapped({-0.199, 0.2}, kVertexSnap * 0.02).p - Vec(-0.2, 0.2)).norm(), 0.0, 1e-15);
+}
+
 // A contact at its deck edge with the water rising along the face (Phi = 0.5 y on the
 // surface: the flow goes up): held at the edge, Dx/Dt = Dy/Dt = 0 (the box is still) and
 // DPhi/Dt = -g y - |u|^2 / 2 with u the fluid's velocity there. With the water falling

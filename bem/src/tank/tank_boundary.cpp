@@ -40,17 +40,19 @@ Eigen::Vector2d Tank::projectOnHull(int k, const BodyState& b, const Eigen::Vect
   const int n = static_cast<int>(H.vertices_B.size());
   Eigen::Vector2d best = r, p0 = r, q0 = r;
   double bestD = INFINITY;
+  int i0 = 0;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d p = b.toWorld(H.vertices_B[i]), q = b.toWorld(H.vertices_B[(i + 1) % n]);
     const double tq = std::clamp((r - p).dot(q - p) / (q - p).squaredNorm(), 0.0, 1.0);
     const Eigen::Vector2d c = p + tq * (q - p);
-    if ((c - r).norm() < bestD) bestD = (c - r).norm(), best = c, p0 = p, q0 = q;
+    if ((c - r).norm() < bestD) bestD = (c - r).norm(), best = c, p0 = p, q0 = q, i0 = i;
   }
-  // A waterline point within kVertexSnap h of a vertex is the vertex (waterline.h): the
-  // hull piece between them would be too short for its nodes.
+  // A waterline point within kVertexSnap h of a corner is the corner (waterline.h): the
+  // hull piece between them would be too short for its nodes. A vertex on a straight
+  // side is no corner: the point stays where the state has it.
   const double snap = kVertexSnap * o_.mesh.waterlineSpacing();
-  if ((best - p0).norm() < snap) return p0;
-  if ((best - q0).norm() < snap) return q0;
+  if ((best - p0).norm() < snap && isPolygonCorner(H.vertices_B, i0)) return p0;
+  if ((best - q0).norm() < snap && isPolygonCorner(H.vertices_B, (i0 + 1) % n)) return q0;
   return best;
 }
 

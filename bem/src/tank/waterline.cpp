@@ -196,10 +196,16 @@ HullOutline::Foot HullOutline::closest(const Eigen::Vector2d& q) const {
   return f;
 }
 
+bool isPolygonCorner(const std::vector<Eigen::Vector2d>& v, int i) {
+  const int n = static_cast<int>(v.size());
+  const Eigen::Vector2d a = v[i] - v[(i - 1 + n) % n], b = v[(i + 1) % n] - v[i];
+  return std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-12 * a.norm() * b.norm();
+}
+
 HullOutline::Foot HullOutline::snapped(const Eigen::Vector2d& q, double tol) const {
   Foot f = closest(q);
   for (size_t i = 0; i < v_.size(); ++i)
-    if ((f.p - v_[i]).norm() < tol) {
+    if ((f.p - v_[i]).norm() < tol && isPolygonCorner(v_, static_cast<int>(i))) {
       f.p = v_[i];
       f.s = s_[i];
       f.dist = (q - v_[i]).norm();

@@ -33,7 +33,17 @@ constexpr double kContactBlendHigh = 0.42261826174069944;
 /// in the survival case Hs 0.14 m, Tp 1.8 s at t = 20.72 s, the run stopped 3 ms later).
 /// h / 8: below the waterline elements' resolution, and under the h / 4 by which an
 /// overtopping contact is put onto the deck (jet_cut.h), which stays a piece of its own.
+/// Only a corner snaps (isPolygonCorner): a vertex on a straight side splits its edge but
+/// the outline does not turn there, no singular flow, and the snap only moved the
+/// boundary's contact up to h / 8 off the state's node, the volume and energy with it
+/// (data/bilge_heave_decay.yaml: its waterline passing the side's vertices took the energy
+/// balance from 8.37e-4 to 2.83e-3 of its largest, docs/validation.md).
 constexpr double kVertexSnap = 0.125;
+
+/// Whether the outline turns at vertex i of the closed polygon v (its edges in and out
+/// not parallel: |a x b| > 1e-12 |a| |b|, the tank bottom's rule for a kink,
+/// tank_options.h): the corners kVertexSnap acts at.
+bool isPolygonCorner(const std::vector<Eigen::Vector2d>& v, int i);
 
 /// A contact within kHeldAtEdge h [-] of its deck edge (h the waterline spacing) is at the
 /// edge and held there (isAtDeckEdge, pinContactsAtDeckEdges). The after-step treatment puts
