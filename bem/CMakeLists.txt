@@ -6,6 +6,7 @@ add_library(nwt_bem
   src/solver/bem_solver.cpp
   src/solver/bem_assembly.cpp
   src/tank/tank.cpp
+  src/tank/surface_filter.cpp
   src/tank/tank_checks.cpp
   src/tank/tank_boundary.cpp
   src/tank/tank_evaluate.cpp

@@ -108,6 +108,9 @@ void readNumerics(const Reader& r, const YAML::Node& root, bem::TankOptions& o) 
   m.wall_spacing = r.number(mesh, "mesh.wall_spacing", m.wall_spacing).v;
   m.bottom_spacing = r.number(mesh, "mesh.bottom_spacing", m.bottom_spacing).v;
   m.smoothing_every = int(r.integer(mesh, "mesh.smoothing_every", m.smoothing_every).v);
+  m.smoothing_points = int(r.integer(mesh, "mesh.smoothing_points", m.smoothing_points).v);
+  m.smoothing_taper = int(r.integer(mesh, "mesh.smoothing_taper", m.smoothing_taper).v);
+  m.smoothing_contact_nodes = int(r.integer(mesh, "mesh.smoothing_contact_nodes", m.smoothing_contact_nodes).v);
   m.regrid_every = int(r.integer(mesh, "mesh.regrid_every", m.regrid_every).v);
   m.regrid_ratio = r.number(mesh, "mesh.regrid_ratio", m.regrid_ratio).v;
   m.body_spacing = r.number(mesh, "mesh.body_spacing", m.body_spacing).v;
@@ -209,6 +212,10 @@ void readTimeStep(const Reader& r, const YAML::Node& root, Scenario& s) {
   in.phase_error = pe.v;
   in.duration = s.run.end;
   in.smoothing_every = s.tank.mesh.smoothing_every;
+  in.smoothing_points = s.tank.mesh.smoothing_points;
+  const bem::MeshOptions& m = s.tank.mesh;
+  if (m.smoothing_contact_nodes > 0 && m.smoothing_points > 5 && bodies.IsSequence() && bodies.size() > 0)
+    in.dx_wide = m.spacingAtNodes(0.5 * m.smoothing_contact_nodes);
   s.auto_dt = r.library([&] {
     in.f_top = bem::calcTopWaveFrequency(s.tank.wavemaker);
     return bem::calcAutoTimeStep(in);

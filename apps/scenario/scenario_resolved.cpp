@@ -92,6 +92,9 @@ YAML::Node buildResolved(const Scenario& s, const YAML::Node& bodies, const YAML
   r["mesh"]["body_spacing"] = scalar(o.mesh.body_spacing);
   r["mesh"]["body_transition"] = scalar(o.mesh.body_transition);
   r["mesh"]["smoothing_every"] = o.mesh.smoothing_every;
+  r["mesh"]["smoothing_points"] = o.mesh.smoothing_points;
+  r["mesh"]["smoothing_taper"] = o.mesh.smoothing_taper;
+  r["mesh"]["smoothing_contact_nodes"] = o.mesh.smoothing_contact_nodes;
   r["mesh"]["regrid_every"] = o.mesh.regrid_every;
   r["mesh"]["regrid_ratio"] = scalar(o.mesh.regrid_ratio);
   r["solver"]["linear"] = nameOf(kLinearSolvers, o.solver.linear);

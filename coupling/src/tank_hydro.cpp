@@ -77,14 +77,15 @@ bool TankHydro::remapFluidState(long step, Eigen::VectorXd& z, FluidCarry& carry
   const bool smooth = mesh.smoothing_every > 0 && step % mesh.smoothing_every == 0;
   if (!smooth && !bem::regridEnabled(mesh)) return false;
   bem::FreeSurfaceState s = calcSurface(z);
-  if (smooth) bem::Tank::smooth(s);  // mesh.smoothing_every, as TankSimulation does
+  const bem::SurfaceFilter filter = mesh.smoothingFilter();
+  if (smooth) bem::Tank::smooth(s, filter);  // mesh.smoothing_every, as TankSimulation does
   bem::RegridMap map;
   const bool regridded = bem::regridEnabled(mesh) && bem::regridIfDue(step, s, mesh, &map) > 0;
   if (!smooth && !regridded) return false;
   z = s.pack();
   const std::vector<int> segments = s.segments;
-  carry = [map = std::move(map), smooth, segments](Eigen::Ref<Eigen::VectorXd> v) {
-    if (smooth) bem::Tank::smoothPacked(v, segments);
+  carry = [map = std::move(map), smooth, segments, filter](Eigen::Ref<Eigen::VectorXd> v) {
+    if (smooth) bem::Tank::smoothPacked(v, segments, filter);
     map.apply(v);  // none when the surface was not regridded
   };
   return true;

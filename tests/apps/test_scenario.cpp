@@ -110,6 +110,8 @@ void expectSameOptions(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.mesh.wall_spacing, y.mesh.wall_spacing);
   EXPECT_EQ(x.mesh.bottom_spacing, y.mesh.bottom_spacing);
   EXPECT_EQ(x.mesh.smoothing_every, y.mesh.smoothing_every);
+  EXPECT_EQ(x.mesh.smoothing_points, y.mesh.smoothing_points);
+  EXPECT_EQ(x.mesh.smoothing_taper, y.mesh.smoothing_taper);
   EXPECT_EQ(x.mesh.regrid_every, y.mesh.regrid_every);
   EXPECT_EQ(x.mesh.regrid_ratio, y.mesh.regrid_ratio);
   EXPECT_EQ(x.time.dt, y.time.dt);
@@ -789,6 +791,8 @@ TEST(Scenario, TheLibrarysRulesAtTheirLine) {
                 .tank.wavemaker.hinge_height, 3.0);
   // the library's own keys: a mesh finer than the node limit, a negative band edge
   expectError(kBase + "mesh: {smoothing_every: -2}\n", "mesh.smoothing_every", {"t.yaml:19:25", "must be >= 0"});
+  expectError(kBase + "mesh: {smoothing_points: 8}\n", "mesh.smoothing_points",
+              {"t.yaml:19:26", "mesh.smoothing_points = 8 nodes: must be 5, 7, 9, 11 or 13"});
   expectError(with("  seed: 7\n", "  seed: 7\n  f_min: -0.2\n", kIrregular), "wavemaker.f_min",
               {"t.yaml:14:10", "wavemaker.f_min = -0.2 Hz: must be > 0"});
   expectError(kBase, "time.structure_substeps", {"t.yaml (--set time.structure_substeps=2):", "needs time.integrator: abm4"},

@@ -23,6 +23,23 @@ inline TankOptions stillTankOptions(double L, double h, double dx) {
   return o;
 }
 
+/// A box hull 0.6 m wide, 0.2 m draft, 0.1 m freeboard (its polygon in B).
+inline HullSection boxHull() {
+  HullSection box;
+  box.shape = HullSection::Shape::Polygon;
+  box.vertices_B = {{0.3, -0.2}, {0.3, 0.1}, {-0.3, 0.1}, {-0.3, -0.2}};
+  return box;
+}
+
+/// One body held at rest at (x, 0) [m].
+inline PrescribedBodies heldAt(double x) {
+  return [x](double, std::vector<BodyState>& b, Eigen::VectorXd& a) {
+    b.assign(1, BodyState{});
+    b[0].p_WB = {x, 0.0};
+    a.setZero(3);
+  };
+}
+
 /// n points evenly from a to b [m], both ends included (a straight boundary piece).
 inline std::vector<Eigen::Vector2d> line(Eigen::Vector2d a, Eigen::Vector2d b, int n) {
   std::vector<Eigen::Vector2d> v;

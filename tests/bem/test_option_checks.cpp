@@ -128,6 +128,12 @@ TEST(OptionChecks, FormerLoaderOnlyRules) {
                  "must be in (0, tank.depth = 1 m]");
   expectRejected(tankWith([](TankOptions& o) { o.mesh.smoothing_every = -1; }), "mesh.smoothing_every",
                  "mesh.smoothing_every = -1 steps: must be >= 0");
+  expectRejected(tankWith([](TankOptions& o) { o.mesh.smoothing_points = 6; }), "mesh.smoothing_points",
+                 "mesh.smoothing_points = 6 nodes: must be 5, 7, 9, 11 or 13");
+  expectRejected(tankWith([](TankOptions& o) { o.mesh.smoothing_points = 15; }), "mesh.smoothing_points",
+                 "must be 5, 7, 9, 11 or 13");
+  expectRejected(tankWith([](TankOptions& o) { o.mesh.smoothing_taper = -1; }), "mesh.smoothing_taper",
+                 "mesh.smoothing_taper = -1 nodes: must be >= 0");
   expectRejected(tankWith([](TankOptions& o) { o.initial.mode = 0; }), "initial.mode", "initial.mode = 0: must be >= 1");
   expectRejected(tankWith([](TankOptions& o) { o.initial.amplitude = 1.0; }), "initial.amplitude",
                  "initial.amplitude = 1 m: must be in [0, tank.depth = 1 m)");

@@ -12,6 +12,7 @@
 #include "nwt/bem/geometry/regrid.h"
 #include "nwt/bem/tank/simulation.h"
 #include "nwt/bem/tank/tank.h"
+#include "tank_test_util.h"
 
 using namespace nwt::bem;
 
@@ -194,15 +195,8 @@ TEST(Regrid, StillTankStaysStill) {
   o.wavemaker.amplitude = 0.0;
   o.time.integrator = Integrator::ABM4;
   o.mesh.regrid_every = 1;
-  HullSection box;
-  box.shape = HullSection::Shape::Polygon;
-  box.vertices_B = {{0.3, -0.2}, {0.3, 0.1}, {-0.3, 0.1}, {-0.3, -0.2}};
-  const Tank tank(o, {box});
-  TankSimulation sim(tank, [](double, std::vector<BodyState>& b, Eigen::VectorXd& a) {
-    b.assign(1, BodyState{});
-    b[0].p_WB = {2.0, 0.0};
-    a.setZero(3);
-  });
+  const Tank tank(o, {nwt::bem::testing::boxHull()});
+  TankSimulation sim(tank, nwt::bem::testing::heldAt(2.0));
   const FreeSurfaceState s0 = sim.getSurface();
   for (int i = 0; i < 5; ++i) sim.step();
   const FreeSurfaceState s = sim.getSurface();

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "nwt/bem/error.h"
+#include "nwt/bem/tank/tank_options.h"
 #include "nwt/bem/tank/time_stepper.h"
 
 using namespace nwt::bem;
@@ -153,6 +154,38 @@ TEST(TimeStep, AutoStepGrowthLimit) {
   in.method = Integrator::RK4;
   in.smoothing_every = 0;
   EXPECT_TRUE(std::isinf(calcAutoTimeStep(in).dt_growth));
+}
+
+// The wider filters (mesh.smoothing_points) leave more of ABM4's growth of the mesh waves
+// between the two-node wave and the long ones: data/catamaran_irregular.yaml's 600 s with
+// smoothing every 20 gets 0.019 s with 5 points, 0.0151 s with 9 (the growth limit: the
+// run's growth e^3 to the bisection's 1e-6). With the 5-point filter kept at the hulls'
+// fine spacing (dx_wide, mesh.smoothing_contact_nodes) the limit is the worse of the 5-point
+// filter at dx_min and the 9-point one at dx_wide: dx_wide = dx_min gives the 9-point
+// filter's own limit (its rate is the larger at every spacing), and 14 contact nodes
+// (dx_wide = 0.0376 m, MeshOptions::spacingAtNodes(7)) give 0.019 s back.
+TEST(TimeStep, AutoStepGrowthLimitOfWiderFilters) {
+  AutoTimeStepInputs in;
+  in.dx_min = 0.02;
+  in.f_top = 1.4285714285714286;
+  in.duration = 600.0;
+  in.smoothing_every = 20;
+  in.smoothing_points = 9;
+  const AutoTimeStep a = calcAutoTimeStep(in);
+  EXPECT_EQ(a.dt, 0.0151);
+  const double rate = calcMeshWaveGrowthRate(Integrator::ABM4, a.omega_nyquist * a.dt_growth, 20, 9);
+  EXPECT_NEAR(600.0 / a.dt_growth * rate, kMeshWaveGrowthLog, 1e-4);
+  EXPECT_GT(rate, calcMeshWaveGrowthRate(Integrator::ABM4, a.omega_nyquist * a.dt_growth, 20, 5));
+  in.dx_wide = in.dx_min;
+  EXPECT_EQ(calcAutoTimeStep(in).dt_growth, a.dt_growth);
+  MeshOptions m;
+  m.free_surface_spacing = 0.065;
+  m.body_spacing = 0.02;
+  m.body_transition = 0.5;
+  in.dx_wide = m.spacingAtNodes(7.0);
+  EXPECT_NEAR(in.dx_wide, 0.02 * std::exp(7.0 * 0.045 / 0.5), 1e-15);
+  EXPECT_EQ(calcAutoTimeStep(in).dt, 0.019);
+  EXPECT_EQ(m.spacingAtNodes(40.0), 0.065);  // at most free_surface_spacing
 }
 
 TEST(TimeStep, AutoStepBadInputs) {

@@ -108,12 +108,13 @@ void TankSimulation::step() {
   const int every = tank_.getOptions().mesh.smoothing_every;
   if (every > 0 && steps_ % every == 0) {
     FreeSurfaceState s = getSurface();
-    Tank::smooth(s);
+    const SurfaceFilter filter = tank_.getOptions().mesh.smoothingFilter();
+    Tank::smooth(s, filter);
     y_ = s.pack();
     last_ = -1;
     // The filter is linear and fixed: the history's derivatives go through it too, and
     // f is evaluated at the smoothed state (ABM4 goes on without start-up steps).
-    stepper_.carryHistory([&](Eigen::VectorXd& f) { Tank::smoothPacked(f, segments_); }, t_, y_,
+    stepper_.carryHistory([&](Eigen::VectorXd& f) { Tank::smoothPacked(f, segments_, filter); }, t_, y_,
                           [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) { rhs(t, y, d); });
   }
   for (int i = 0; i < y_.size(); ++i)

@@ -150,30 +150,17 @@ FreeSurfaceState Tank::initialState(const std::vector<BodyState>& bodies) const 
   return s;
 }
 
-namespace {
-/// The 5-point filter on each segment of f (the nodes of `segments` in order).
-void filterSegments(Eigen::Ref<Eigen::VectorXd> f, const std::vector<int>& segments) {
-  for (size_t g = 0, o = 0; g < segments.size(); o += segments[g++]) {
-    const int n = segments[g];
-    if (n < 7) continue;
-    const Eigen::VectorXd v = f.segment(o, n);
-    for (int j = 2; j < n - 2; ++j)
-      f(o + j) = (-v(j - 2) + 4.0 * v(j - 1) + 10.0 * v(j) + 4.0 * v(j + 1) - v(j + 2)) / 16.0;
-  }
-}
-}  // namespace
-
-void Tank::smooth(FreeSurfaceState& s) {
-  filterSegments(s.y, s.segments);
-  filterSegments(s.phi, s.segments);
+void Tank::smooth(FreeSurfaceState& s, const SurfaceFilter& filter) {
+  filter.apply(s.y, s.segments);
+  filter.apply(s.phi, s.segments);
 }
 
-void Tank::smoothPacked(Eigen::Ref<Eigen::VectorXd> v, const std::vector<int>& segments) {
+void Tank::smoothPacked(Eigen::Ref<Eigen::VectorXd> v, const std::vector<int>& segments, const SurfaceFilter& filter) {
   int n = 0;
   for (int c : segments) n += c;
   NWT_ASSERT(v.size() >= 3 * n, "smoothPacked: a vector of [x; y; phi] of every node (then the paddle's states, left)");
-  filterSegments(v.segment(n, n), segments);
-  filterSegments(v.segment(2 * n, n), segments);
+  filter.apply(v.segment(n, n), segments);
+  filter.apply(v.segment(2 * n, n), segments);
 }
 
 }  // namespace nwt::bem

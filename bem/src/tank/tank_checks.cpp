@@ -67,6 +67,11 @@ void checkMesh(const MeshOptions& m, const TankGeometryOptions& t, double farDep
                  farDepth > t.depth ? "the far wall's depth" : "tank.depth");
   requireSpacing(m.bottom_spacing, "mesh.bottom_spacing", L, "tank.length", L, "tank.length");
   require(m.smoothing_every >= 0, "mesh.smoothing_every", m.smoothing_every, "steps", "must be >= 0 (0 = off)");
+  require(m.smoothing_points >= 5 && m.smoothing_points <= 13 && m.smoothing_points % 2 == 1, "mesh.smoothing_points",
+          m.smoothing_points, "nodes", "must be 5, 7, 9, 11 or 13");
+  require(m.smoothing_taper >= 0, "mesh.smoothing_taper", m.smoothing_taper, "nodes", "must be >= 0 (0 = none)");
+  require(m.smoothing_contact_nodes >= 0, "mesh.smoothing_contact_nodes", m.smoothing_contact_nodes, "nodes",
+          "must be >= 0 (0 = none)");
   require(m.regrid_every >= 0, "mesh.regrid_every", m.regrid_every, "steps", "must be >= 0 (0 = off)");
   require(m.regrid_ratio == 0.0 || (m.regrid_ratio > 1.0 && std::isfinite(m.regrid_ratio)), "mesh.regrid_ratio",
           m.regrid_ratio, "", "must be 0 (regrid at every check) or > 1");

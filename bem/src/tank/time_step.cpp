@@ -8,6 +8,7 @@
 
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/error.h"
+#include "nwt/bem/tank/surface_filter.h"
 #include "nwt/bem/waves/wave_spectrum.h"
 #include "nwt/bem/waves/wavemaker.h"
 
@@ -66,7 +67,7 @@ double calcPhaseErrorPerPeriod(Integrator method, double x) {
   return std::abs(std::arg(calcOscillatorAmplification(method, x)) - x) * 2.0 * kPi / x;
 }
 
-double calcMeshWaveGrowthRate(Integrator method, double xN, int smoothingEvery) {
+double calcMeshWaveGrowthRate(Integrator method, double xN, int smoothingEvery, int smoothingPoints) {
   checkX(xN);
   double worst = -INFINITY;
   const int m = 96;  // theta = pi j / m
@@ -74,7 +75,7 @@ double calcMeshWaveGrowthRate(Integrator method, double xN, int smoothingEvery) 
     const double theta = kPi * j / m, x = xN * std::sqrt(theta / kPi);
     double r = std::log(calcOscillatorGrowth(method, x));
     if (smoothingEvery > 0) {
-      const double s = std::sin(0.5 * theta), response = 1.0 - s * s * s * s;
+      const double response = SurfaceFilter{smoothingPoints}.response(theta);
       r += response > 0.0 ? std::log(response) / smoothingEvery : -INFINITY;
     }
     worst = std::max(worst, r);
@@ -122,8 +123,14 @@ AutoTimeStep calcAutoTimeStep(const AutoTimeStepInputs& in) {
   if (in.wave_speed > 0.0) a.dt_courant = in.dx_min / in.wave_speed;  // reported, not a limit
   if (in.duration > 0.0) {
     // The growth over the run, (duration / dt) rate(omega_N dt), rises with dt: bisect.
+    const bool blended = in.dx_wide > 0.0 && in.smoothing_points > 5;
+    const double omegaWide = blended ? calcShortestWaveFrequency(in.gravity, in.dx_wide) : 0.0;
     auto grown = [&](double dt) {
-      return in.duration / dt * calcMeshWaveGrowthRate(in.method, a.omega_nyquist * dt, in.smoothing_every);
+      double r = calcMeshWaveGrowthRate(in.method, a.omega_nyquist * dt, in.smoothing_every,
+                                        blended ? 5 : in.smoothing_points);
+      if (blended)
+        r = std::max(r, calcMeshWaveGrowthRate(in.method, omegaWide * dt, in.smoothing_every, in.smoothing_points));
+      return in.duration / dt * r;
     };
     if (grown(a.dt_stability) > kMeshWaveGrowthLog) {
       double lo = 0.0, hi = a.dt_stability;

@@ -183,16 +183,17 @@ class Tank {
   /// time t [s] in state s: the prescribed one, plus the active absorber's correction.
   void calcPaddle(double t, const FreeSurfaceState& s, double& X, double& theta) const;
 
-  /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi (interior nodes j = 2 ..
-  /// n-3 of each segment of at least 7 nodes): f_j <- (-f_{j-2} + 4 f_{j-1} + 10 f_j +
-  /// 4 f_{j+1} - f_{j+2}) / 16, the response 1 - sin^4(k h / 2) to a wave of k h radians a
-  /// node (0 for the two-node wave).
-  static void smooth(FreeSurfaceState& s);
+  /// The smoothing of y and Phi on each free-surface segment by `filter` (surface_filter.h;
+  /// the default: Longuet-Higgins & Cokelet's 5 points, f_j <- (-f_{j-2} + 4 f_{j-1} +
+  /// 10 f_j + 4 f_{j+1} - f_{j+2}) / 16 on nodes j = 2 .. n-3 of each segment of at least
+  /// 7 nodes, the response 1 - sin^4(k h / 2): 0 for the two-node wave).
+  static void smooth(FreeSurfaceState& s, const SurfaceFilter& filter = {});
   /// The same linear map on the y and phi thirds of `v`, laid out like
   /// FreeSurfaceState::pack() with these `segments` (the paddle's states after them are
   /// left as they are; a derivative of the state: the
   /// integrator's history, carried through a smoothing).
-  static void smoothPacked(Eigen::Ref<Eigen::VectorXd> v, const std::vector<int>& segments);
+  static void smoothPacked(Eigen::Ref<Eigen::VectorXd> v, const std::vector<int>& segments,
+                           const SurfaceFilter& filter = {});
 
   /// nu(x) of the absorbing beach [1/s].
   double calcBeachDamping(double x) const;

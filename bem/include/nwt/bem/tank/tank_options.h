@@ -5,10 +5,14 @@
 // A TankOptions is validated by Tank's constructor (InputError): the one set of rules (the scenario loader's too).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "nwt/bem/tank/surface_filter.h"
 
 namespace nwt::bem {
 
@@ -171,10 +175,32 @@ struct MeshOptions {
   /// The waterline spacing h [m] the contact treatments scale with (waterline.h, jet_cut.h):
   /// body_spacing, else (0) free_surface_spacing.
   double waterlineSpacing() const { return body_spacing > 0.0 ? body_spacing : free_surface_spacing; }
+  /// [m] the initial layout's spacing `nodes` nodes from a waterline point (gradedNodes'
+  /// law h = body_spacing + (free_surface_spacing - body_spacing) d / body_transition, so
+  /// h = body_spacing e^{nodes (free_surface_spacing - body_spacing) / body_transition}),
+  /// at most free_surface_spacing; free_surface_spacing without body_spacing.
+  double spacingAtNodes(double nodes) const {
+    if (body_spacing <= 0.0) return free_surface_spacing;
+    return std::min(free_surface_spacing,
+                    body_spacing * std::exp(nodes * (free_surface_spacing - body_spacing) / body_transition));
+  }
   double wall_spacing = 0.05;          ///< [m] node spacing on walls and wavemaker
   double bottom_spacing = 0.1;         ///< [m] node spacing on the bottom
-  /// Longuet-Higgins & Cokelet 5-point smoothing of y and Phi every n steps; 0 = off.
+  /// Smoothing of y and Phi every n steps (SurfaceFilter, surface_filter.h); 0 = off.
   int smoothing_every = 0;
+  /// [nodes] the filter's width 2p + 1: 5 (Longuet-Higgins & Cokelet), 7, 9, 11 or 13, the
+  /// response 1 - sin^{2p}(k h / 2). Tank throws InputError for any other value.
+  int smoothing_points = 5;
+  /// [nodes] the filter's strength rises linearly over this many nodes from a hull's
+  /// contact (SurfaceFilter::taper); 0 = none. Tank throws InputError below 0.
+  int smoothing_taper = 0;
+  /// [nodes] within this many nodes of a hull's contact the filter blends linearly to the
+  /// 5-point one (SurfaceFilter::contact_nodes); 0 = none. Tank throws InputError below 0.
+  int smoothing_contact_nodes = 0;
+  /// The filter of smoothing_points, smoothing_taper and smoothing_contact_nodes.
+  SurfaceFilter smoothingFilter() const {
+    return SurfaceFilter{smoothing_points, smoothing_taper, smoothing_contact_nodes};
+  }
   /// Free-surface regridding (bem/geometry/regrid.h): a check every regrid_every steps (0 with
   /// regrid_ratio > 0: every step; both 0: off, the default). Tank throws InputError
   /// for regrid_every < 0.

@@ -38,13 +38,14 @@ double getOscillatorStepBound(Integrator method);
 /// The growth of the free surface's waves over a run [-, natural log per step]: the
 /// largest over the mesh's waves of k h = theta in (0, pi] radians a node (x = x_N
 /// sqrt(theta / pi), the deep-water dispersion) of ln calcOscillatorGrowth(x), with the
-/// 5-point smoothing's response 1 - sin^4(theta / 2) applied once every `smoothingEvery`
-/// steps (0 = none): max_theta [ln g(x) + ln(1 - sin^4(theta / 2)) / n]. ABM4 PECE's
+/// smoothing's response R(theta) = 1 - sin^{2p}(theta / 2) (SurfaceFilter of
+/// `smoothingPoints` = 2p + 1 nodes; 5: sin^4) applied once every `smoothingEvery`
+/// steps (0 = none): max_theta [ln g(x) + ln R(theta) / n]. ABM4 PECE's
 /// principal root grows on the imaginary axis (1.0065 a step at x = 0.75), so without
 /// smoothing the two-node wave (theta = pi) grows by g(x_N) each step; the smoothing
 /// removes it and leaves the slower growth of longer mesh waves. RK4 damps: <= 0.
 /// `xN` >= 0 is omega_N dt.
-double calcMeshWaveGrowthRate(Integrator method, double xN, int smoothingEvery);
+double calcMeshWaveGrowthRate(Integrator method, double xN, int smoothingEvery, int smoothingPoints = 5);
 
 /// The growth of the mesh's waves that `time.dt: auto` allows over a run [-, natural
 /// log]: e^3 = 20. Measured on data/catamaran_irregular.yaml (no smoothing): the runs
@@ -74,6 +75,12 @@ struct AutoTimeStepInputs {
   double wave_speed = 0.0;    ///< [m/s] c of the Courant-type advice c dt / dx_min <= 1 (reported only); 0 = none
   double duration = 0.0;      ///< [s] the run's length (time.end) for the growth limit; 0 = none
   int smoothing_every = 0;    ///< [steps] mesh.smoothing_every (0 = none), for the growth limit
+  int smoothing_points = 5;   ///< [nodes] mesh.smoothing_points, the filter's width
+  /// [m] > 0 with smoothing_points > 5 and mesh.smoothing_contact_nodes N: the spacing from
+  /// which on the wide filter is taken to act alone (MeshOptions::spacingAtNodes(N / 2));
+  /// the growth limit is then the worse of the 5-point filter at dx_min and the wide one at
+  /// dx_wide. 0 = the wide filter everywhere (at dx_min).
+  double dx_wide = 0.0;
 };
 
 /// The step chosen and what chose it.
@@ -82,7 +89,7 @@ struct AutoTimeStep {
   double dt_stability = 0.0;    ///< [s] getOscillatorStepBound / omega_N
   double dt_accuracy = std::numeric_limits<double>::infinity();  ///< [s] phase_error met at f_top
   /// [s] the longest step whose mesh waves grow by at most e^kMeshWaveGrowthLog over the
-  /// run: (duration / dt) calcMeshWaveGrowthRate(omega_N dt, smoothing_every) <= 3
+  /// run: (duration / dt) calcMeshWaveGrowthRate(omega_N dt, smoothing_every, smoothing_points) <= 3
   double dt_growth = std::numeric_limits<double>::infinity();
   /// [s] dx_min / wave_speed, the Courant-type advice: reported (and warned of), not a
   /// limit of the step; the seed catamaran runs at c dt / dx = 1.56 (docs/scenario.md)
