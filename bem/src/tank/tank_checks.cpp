@@ -7,6 +7,7 @@
 #include "nwt/bem/error.h"
 #include "nwt/bem/detail/str.h"
 #include "nwt/bem/solver/bem_solver.h"
+#include "nwt/bem/tank/waterline.h"
 
 namespace nwt::bem {
 
@@ -177,8 +178,7 @@ std::vector<Eigen::Vector2d> bottomCorners(const TankGeometryOptions& tank) {
     const Eigen::Vector2d p(i + 1 == B.size() ? L : B[i].x, -B[i].depth);
     if (c.size() >= 2) {  // drop the previous corner when it is no kink
       const Eigen::Vector2d a = c[c.size() - 2], m = c.back();
-      const Eigen::Vector2d u = m - a, v = p - m;
-      if (std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm()) c.pop_back();
+      if (!isKink(m - a, p - m)) c.pop_back();
     }
     c.push_back(p);
   }

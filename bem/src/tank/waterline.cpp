@@ -196,10 +196,13 @@ HullOutline::Foot HullOutline::closest(const Eigen::Vector2d& q) const {
   return f;
 }
 
+bool isKink(const Eigen::Vector2d& in, const Eigen::Vector2d& out) {
+  return std::abs(in.x() * out.y() - in.y() * out.x()) > 1e-12 * in.norm() * out.norm();
+}
+
 bool isPolygonCorner(const std::vector<Eigen::Vector2d>& v, int i) {
   const int n = static_cast<int>(v.size());
-  const Eigen::Vector2d a = v[i] - v[(i - 1 + n) % n], b = v[(i + 1) % n] - v[i];
-  return std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-12 * a.norm() * b.norm();
+  return isKink(v[i] - v[(i - 1 + n) % n], v[(i + 1) % n] - v[i]);
 }
 
 HullOutline::Foot HullOutline::snapped(const Eigen::Vector2d& q, double tol) const {

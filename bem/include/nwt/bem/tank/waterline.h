@@ -40,9 +40,14 @@ constexpr double kContactBlendHigh = 0.42261826174069944;
 /// balance from 8.37e-4 to 2.83e-3 of its largest, docs/validation.md).
 constexpr double kVertexSnap = 0.125;
 
-/// Whether the outline turns at vertex i of the closed polygon v (its edges in and out
-/// not parallel: |a x b| > 1e-12 |a| |b|, the tank bottom's rule for a kink,
-/// tank_options.h): the corners kVertexSnap acts at.
+/// Whether a boundary turns from its edge `in` to the next one `out` (any lengths [m]):
+/// they are not parallel, |in x out| > 1e-12 |in| |out|. A corner of a hull's polygon
+/// (isPolygonCorner), and a kink of the tank bottom (a bottom point where it is not one is
+/// dropped, tank_checks.cpp).
+bool isKink(const Eigen::Vector2d& in, const Eigen::Vector2d& out);
+
+/// Whether the outline turns at vertex i of the closed polygon v (isKink of its edges in
+/// and out): the corners kVertexSnap acts at.
 bool isPolygonCorner(const std::vector<Eigen::Vector2d>& v, int i);
 
 /// A contact within kHeldAtEdge h [-] of its deck edge (h the waterline spacing) is at the
